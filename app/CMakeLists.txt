@@ -1,0 +1,25 @@
+# footnav_app: the Qt non-widget layer (sources, walk store, worker, recorder,
+# export, settings). Nothing here includes QtWidgets or anything from ui/.
+# footnav_link: the link to the foot module (serial port, virtual module,
+# recording). Qt Core + SerialPort only, so the CLI and the worker share it.
+file(GLOB FOOTNAV_LINK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/link/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/link/*.hpp)
+add_library(footnav_link STATIC ${FOOTNAV_LINK_SOURCES})
+target_include_directories(footnav_link PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(footnav_link PUBLIC footnav_nav Qt6::Core Qt6::SerialPort PRIVATE footnav_warnings)
+
+file(GLOB FOOTNAV_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+add_library(footnav_app STATIC ${FOOTNAV_APP_SOURCES})
+target_include_directories(footnav_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(footnav_app PUBLIC footnav_link footnav_nav Qt6::Core Qt6::Gui Qt6::SerialPort Qt6::Concurrent
+                      PRIVATE footnav_warnings)
+
+# footnav-cli: a thin main; each subcommand registers itself (cli/command.hpp).
+file(GLOB FOOTNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.hpp)
+qt_add_executable(footnav-cli ${FOOTNAV_CLI_SOURCES})
+target_link_libraries(footnav-cli PRIVATE footnav_app footnav_ui footnav_warnings)
+target_compile_definitions(footnav-cli PRIVATE FOOTNAV_VERSION="${PROJECT_VERSION}")
+set_target_properties(footnav-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS footnav-cli RUNTIME DESTINATION bin)

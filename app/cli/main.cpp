@@ -1,0 +1,56 @@
+// footnav-cli: the ground station's work without a window (spec: cli.md).
+#include "app/cli/command.hpp"
+
+#include <QCoreApplication>
+
+#include <cstdio>
+
+namespace footnav::cli {
+std::map<std::string, Command>& commands() {
+  static std::map<std::string, Command> registry;
+  return registry;
+}
+}  // namespace footnav::cli
+
+namespace {
+void printUsage(std::FILE* to) {
+  std::fprintf(to, "Usage: footnav-cli COMMAND [OPTIONS]\n\nCommands:\n");
+  for (const auto& [name, cmd] : footnav::cli::commands()) {
+    std::fprintf(to, "  %-16s %s\n", name.c_str(), cmd.summary.c_str());
+  }
+  std::fprintf(to,
+               "\nEvery command has --help. Exit status: 0 done, 2 bad usage, 3 bad input, "
+               "4 device error.\n");
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName(QStringLiteral("footnav-cli"));
+  QCoreApplication::setOrganizationName(QStringLiteral("footnav"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(FOOTNAV_VERSION));
+  QStringList args = QCoreApplication::arguments();
+  if (args.size() < 2) {
+    printUsage(stderr);
+    return footnav::cli::kExitUsage;
+  }
+  const QString name = args.at(1);
+  if (name == QLatin1String("--help") || name == QLatin1String("-h") ||
+      name == QLatin1String("help")) {
+    printUsage(stdout);
+    return footnav::cli::kExitOk;
+  }
+  if (name == QLatin1String("--version")) {
+    std::printf("footnav-cli %s\n", FOOTNAV_VERSION);
+    return footnav::cli::kExitOk;
+  }
+  auto& registry = footnav::cli::commands();
+  const auto it = registry.find(name.toStdString());
+  if (it == registry.end()) {
+    std::fprintf(stderr, "footnav-cli: unknown command '%s'\n\n", qPrintable(name));
+    printUsage(stderr);
+    return footnav::cli::kExitUsage;
+  }
+  args.removeFirst();  // program name; the subcommand stays first for its parser
+  return it->second.run(args);
+}

@@ -1,0 +1,65 @@
+// Quaternion helpers (algorithms.md 1.2): Hamilton, scalar first, q = q_nb
+// rotates body to nav; body increments multiply on the right, nav-frame
+// corrections on the left.
+#pragma once
+
+#include "nav/types.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace footnav {
+
+/// Exp(theta) = [cos(|theta|/2); sin(|theta|/2) theta/|theta|] (1.2).
+[[nodiscard]] inline Quat quatExp(const Vec3& theta) {
+  const double a = theta.norm();
+  if (a < 1e-8) {
+    Quat q(1.0, 0.5 * theta.x(), 0.5 * theta.y(), 0.5 * theta.z());
+    q.normalize();
+    return q;
+  }
+  const double s = std::sin(0.5 * a) / a;
+  return Quat(std::cos(0.5 * a), s * theta.x(), s * theta.y(), s * theta.z());
+}
+
+[[nodiscard]] inline Mat3 skew(const Vec3& a) {
+  Mat3 m;
+  m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return m;
+}
+
+/// Roll, pitch, yaw (rad) of C_b^n = Rz(yaw) Ry(pitch) Rx(roll).
+[[nodiscard]] inline Vec3 rollPitchYaw(const Quat& q) {
+  const Mat3 c = q.toRotationMatrix();
+  const double pitch = std::asin(std::clamp(-c(2, 0), -1.0, 1.0));
+  const double roll = std::atan2(c(2, 1), c(2, 2));
+  const double yaw = std::atan2(c(1, 0), c(0, 0));
+  return {roll, pitch, yaw};
+}
+
+[[nodiscard]] inline Quat fromRollPitchYaw(double roll, double pitch, double yaw) {
+  return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
+              Eigen::AngleAxisd(roll, Vec3::UnitX()));
+}
+
+/// Wraps an angle to (-pi, pi].
+[[nodiscard]] inline double wrapPi(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a <= 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+/// Yaw (rad) of body x from East, CCW, of the attitude q.
+[[nodiscard]] inline double yawOf(const Quat& q) { return rollPitchYaw(q).z(); }
+
+/// Heading error (rad) such that Rz(err) * h_est points along magnetic north
+/// (sin D, cos D): the yaw-only error of algorithms.md 3.2 step 3.
+[[nodiscard]] inline double magneticYawError(const Quat& q, const Vec3& magBody,
+                                             double declinationRad) {
+  const Vec3 h = q * magBody;
+  const double nx = std::sin(declinationRad);
+  const double ny = std::cos(declinationRad);
+  return std::atan2(h.x() * ny - h.y() * nx, h.x() * nx + h.y() * ny);
+}
+
+}  // namespace footnav

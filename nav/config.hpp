@@ -1,0 +1,146 @@
+// Every parameter of every stage, one plain struct per stage, with the seed
+// paper's (or algorithms.md's) defaults and units. Serialised to the JSON that
+// `footnav-cli --config` reads and the window's settings dialog writes
+// (nav/config_json.hpp). Section numbers refer to docs/algorithms.md.
+#pragma once
+
+#include "nav/types.hpp"
+
+#include <string>
+
+namespace footnav {
+
+/// Initial alignment from the first still seconds (1.3).
+struct AlignmentConfig {
+  double maxSeconds = 2.0;      ///< s, longest still interval averaged
+  double minSeconds = 0.2;      ///< s, shortest; less than this and the walk starts moving
+  double motionGyro = 0.5;      ///< rad/s, |w| above which the module is no longer still
+  bool gyroBias = true;         ///< take the still gyro mean as the initial gyro bias
+  double declinationDeg = 0.0;  ///< magnetic declination D, east positive
+};
+
+/// PI complementary (Mahony) attitude fusion, seed paper 2.1.4 (3.2-3.4).
+struct FusionConfig {
+  double kp = 1.0;              ///< 1/s, proportional gain (Kp ~ 1/tau)
+  double ki = 0.02;             ///< 1/s^2, integral gain
+  double integralMax = 0.05;    ///< rad/s, anti-windup clamp of the integral term
+  double accGate = 0.5;         ///< m/s^2, accel correction only if ||f|-g| < accGate
+  double gyroGate = 0.5;        ///< rad/s, and |w| < gyroGate
+  bool stanceOnly = true;       ///< accel correction only in detected stance (3.3)
+  bool useMagnetometer = true;  ///< yaw correction from the tilt-compensated magnetometer
+  double magWeight = 1.0;       ///< w_m
+};
+
+enum class DetectorType { MultiCondition, Shoe };
+
+/// Zero-velocity detector (4.1 multi-condition, seed paper eqs. 6-9; 4.2 SHOE).
+/// Windows are in seconds so one setting serves 60 Hz to 1 kHz.
+struct DetectorConfig {
+  DetectorType type = DetectorType::MultiCondition;
+  double accMin = 9.0;           ///< m/s^2, T_a,min (C1)
+  double accMax = 11.0;          ///< m/s^2, T_a,max (C1)
+  double varianceWindow = 0.15;  ///< s, centred window of the |a| variance (n = 15 at 100 Hz)
+  double accVarMax = 1.0;        ///< (m/s^2)^2, T_sigma_a (C2)
+  double gyroMax = 0.87;         ///< rad/s, T_w (C3), 50 deg/s
+  double medianWindow = 0.11;    ///< s, median filter of the binary decision (11 at 100 Hz)
+  double minStance = 0.05;       ///< s, shorter stance runs are dropped
+  // SHOE / GLRT (Skog et al. 2010)
+  double shoeWindow = 0.03;                ///< s, W (3 samples at 100 Hz)
+  double shoeSigmaAcc = 0.01;              ///< m/s^2, detector weight sigma_a
+  double shoeSigmaGyro = 0.1 * kDegToRad;  ///< rad/s, detector weight sigma_w
+  double shoeGamma = 3e4;                  ///< threshold gamma
+};
+
+/// Continuous-time noise densities of the error-state model (2.2).
+struct ProcessNoise {
+  double accNoise = 0.05;      ///< m/s^2/sqrt(Hz), sigma_a (practical ZUPT tuning)
+  double gyroNoise = 8.7e-4;   ///< rad/s/sqrt(Hz), sigma_g
+  double accBiasWalk = 1e-4;   ///< m/s^2/sqrt(s), sigma_ba
+  double gyroBiasWalk = 1e-5;  ///< rad/s/sqrt(s), sigma_bg
+};
+
+/// Initial covariance (std) of the error state (2.2).
+struct InitialUncertainty {
+  double position = 1e-5;    ///< m
+  double velocity = 1e-5;    ///< m/s
+  double attitudeDeg = 0.1;  ///< deg (roll, pitch, yaw)
+  double accBias = 0.3;      ///< m/s^2
+  double gyroBiasDeg = 0.3;  ///< deg/s
+};
+
+/// The fixed-R ZUPT error-state filter, the seed paper's "KF" (2.3-2.5).
+struct KfConfig {
+  ProcessNoise noise;
+  InitialUncertainty initial;
+  double sigmaZupt = 0.01;          ///< m/s, sigma_zv of the zero-velocity measurement
+  bool positionHold = false;        ///< stance position hold pseudo-measurement [I-2]
+  double sigmaPositionHold = 0.01;  ///< m
+  bool zaru = false;                ///< zero angular-rate update in stance
+  double sigmaZaru = 0.01;          ///< rad/s
+  double innovationClip = 0.0;      ///< |v_i| limit in units of sqrt(S_ii); 0 = off (KF: off)
+};
+
+/// The OEKF's additions (5-8); with every switch off it is the KF.
+struct OekfConfig {
+  bool sageHusa = true;         ///< simplified Sage-Husa R estimation (5.2)
+  double b = 0.97;              ///< forgetting factor b of d_k
+  double rMin = 0.005 * 0.005;  ///< (m/s)^2, lower clamp of R diagonal
+  double rMax = 0.02 * 0.02;    ///< (m/s)^2, upper clamp (tight near sigma_zv, 8.1)
+  int skipFirstUpdates = 3;     ///< updates at the start of a stance not used for R (8.1)
+  bool outlierTest = true;      ///< innovation orthogonality test + activation weight (6)
+  double kappa = 3.0;           ///< gate in sigmas: epsilon_i = (kappa^2 - 1) G_i
+  bool divergenceTest = true;   ///< covariance matching + strong tracking (7)
+  /// Reserve coefficient of the divergence test (7.1). With clipping at kappa
+  /// the weighted innovation obeys v~^T v~ <= kappa^2 tr(S), so lambda must lie
+  /// in ((kappa^2 + m - 1)/m, kappa^2) = (3.67, 9) for m = 3 for the test to
+  /// fire at all: 7 fires when the whole innovation vector is off (divergence),
+  /// never on a single clipped component (an outlier). algorithms.md 8 proposes
+  /// 10, which with kappa = 3 can never fire; see docs/decisions.md.
+  double lambda = 7.0;
+  double rho = 0.95;    ///< forgetting of the innovation covariance V_k
+  double beta = 1.0;    ///< softening factor
+  double muMax = 10.0;  ///< cap of the fading factor
+};
+
+/// Magnetometer heading aiding in stance for KF and OEKF (2.3), gated so that
+/// indoor disturbances cannot drag the heading.
+struct MagAidingConfig {
+  bool enabled = true;              ///< only acts when the log has a magnetometer
+  double sigmaDeg = 5.0;            ///< deg, heading measurement noise
+  double fieldTolerance = 0.1;      ///< relative |m| deviation from the reference allowed
+  double dipToleranceDeg = 5.0;     ///< deg, dip deviation from the reference allowed
+  double innovationGateDeg = 20.0;  ///< deg, larger heading innovations are refused
+  double minStanceSeconds = 0.1;    ///< s, aid only after the stance has lasted this long
+};
+
+/// Optional prefilter of the raw signals (section 10 and the analysis issue).
+struct PrefilterConfig {
+  bool enabled = false;  ///< off by default (see README for the measurement)
+  std::string wavelet = "db6";
+  int level = 3;  ///< J <= 3 for walking data (I-13)
+  std::string threshold = "rigrsure";
+  bool soft = true;
+  std::string scaling = "mln";
+  double blockSeconds = 2.56;  ///< s, sliding block of the live variant
+};
+
+struct PipelineConfig {
+  double gravity = kStandardGravity;  ///< m/s^2, same g in detector and mechanization
+  AlignmentConfig alignment;
+  FusionConfig fusion;
+  DetectorConfig detector;
+  KfConfig kf;
+  OekfConfig oekf;
+  MagAidingConfig magAiding;
+  PrefilterConfig prefilter;
+  /// A step whose dt lies outside [dtMinFactor, dtMaxFactor] x the nominal
+  /// period is counted as irregular (jitter, lost samples). It is integrated
+  /// with the dt the module's clock gives: lost samples widen dt, they are
+  /// never invented (architecture: Time).
+  double dtMinFactor = 0.5;
+  double dtMaxFactor = 2.0;
+  double maxStepSeconds =
+      0.5;  ///< s, a longer gap (a pause, an unplugged cable) is integrated as this
+};
+
+}  // namespace footnav

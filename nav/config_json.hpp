@@ -1,0 +1,19 @@
+// PipelineConfig <-> JSON. Missing keys keep their defaults; unknown keys are
+// an error naming the key, so a typo in a profile is never silently ignored.
+#pragma once
+
+#include "nav/config.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+
+namespace footnav {
+
+[[nodiscard]] nlohmann::json toJson(const PipelineConfig& cfg);
+/// Throws std::invalid_argument("config: unknown key 'kf.sigmaZup'") and the like.
+[[nodiscard]] PipelineConfig configFromJson(const nlohmann::json& j);
+[[nodiscard]] PipelineConfig loadConfigFile(const std::string& path);
+void saveConfigFile(const std::string& path, const PipelineConfig& cfg);
+
+}  // namespace footnav

@@ -1,0 +1,155 @@
+#include "nav/eval/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace footnav::eval {
+namespace {
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+AxisError axisError(const std::vector<double>& e, const std::vector<double>& ref) {
+  AxisError a;
+  if (e.empty()) return a;
+  a.min = *std::min_element(e.begin(), e.end());
+  a.max = *std::max_element(e.begin(), e.end());
+  double se = 0.0;
+  double mean = 0.0;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    se += e[i] * e[i];
+    mean += ref[i];
+  }
+  mean /= static_cast<double>(ref.size());
+  double sr = 0.0;
+  for (double r : ref) sr += (r - mean) * (r - mean);
+  a.rmse = std::sqrt(se / static_cast<double>(e.size()));
+  a.residualRatePct = sr > 0.0 ? 100.0 * std::sqrt(se) / std::sqrt(sr) : 0.0;
+  a.confidencePct = 100.0 - a.residualRatePct;
+  return a;
+}
+}  // namespace
+
+Vec3 interpolate(const std::vector<TruthPoint>& truth, double t) {
+  if (truth.empty()) return Vec3::Zero();
+  if (t <= truth.front().t) return truth.front().p;
+  if (t >= truth.back().t) return truth.back().p;
+  const auto it = std::lower_bound(truth.begin(), truth.end(), t,
+                                   [](const TruthPoint& p, double x) { return p.t < x; });
+  const TruthPoint& b = *it;
+  const TruthPoint& a = *(it - 1);
+  const double span = b.t - a.t;
+  const double u = span > 0.0 ? (t - a.t) / span : 0.0;
+  return a.p + u * (b.p - a.p);
+}
+
+double pathLength(const std::vector<TrackPoint>& track) {
+  double d = 0.0;
+  for (std::size_t i = 1; i < track.size(); ++i)
+    d += (track[i].p - track[i - 1].p).head<2>().norm();
+  return d;
+}
+
+double pathLength(const std::vector<TruthPoint>& truth) {
+  double d = 0.0;
+  for (std::size_t i = 1; i < truth.size(); ++i)
+    d += (truth[i].p - truth[i - 1].p).head<2>().norm();
+  return d;
+}
+
+TrackErrors errorsAgainstTruth(const std::vector<TrackPoint>& track,
+                               const std::vector<TruthPoint>& truth) {
+  TrackErrors out;
+  if (track.empty() || truth.empty()) return out;
+  std::vector<double> ee, en, re, rn, radial;
+  ee.reserve(track.size());
+  en.reserve(track.size());
+  re.reserve(track.size());
+  rn.reserve(track.size());
+  radial.reserve(track.size());
+  const double t0 = truth.front().t;
+  const double t1 = truth.back().t;
+  double sum2 = 0.0;
+  double sum = 0.0;
+  Vec3 lastErr = Vec3::Zero();
+  for (const TrackPoint& tp : track) {
+    if (tp.t < t0 - 1e-9 || tp.t > t1 + 1e-9) continue;
+    const Vec3 ref = interpolate(truth, tp.t);
+    const Vec3 e = tp.p - ref;
+    ee.push_back(e.x());
+    en.push_back(e.y());
+    re.push_back(ref.x());
+    rn.push_back(ref.y());
+    const double r = e.head<2>().norm();
+    radial.push_back(r);
+    sum2 += r * r;
+    sum += r;
+    out.max2d = std::max(out.max2d, r);
+    lastErr = e;
+  }
+  out.n = radial.size();
+  if (out.n == 0) return out;
+  out.east = axisError(ee, re);
+  out.north = axisError(en, rn);
+  out.rmse2d = std::sqrt(sum2 / static_cast<double>(out.n));
+  out.mean2d = sum / static_cast<double>(out.n);
+  out.final = lastErr.head<2>().norm();
+  out.distance = pathLength(truth);
+  out.finalPctDistance = out.distance > 0.0 ? 100.0 * out.final / out.distance : 0.0;
+  out.cep50 = percentile(radial, 0.5);
+  out.cep95 = percentile(radial, 0.95);
+  return out;
+}
+
+CheckpointErrors errorsAgainstCheckpoints(const std::vector<TrackPoint>& track,
+                                          const std::vector<Checkpoint>& cps) {
+  CheckpointErrors out;
+  if (track.empty() || cps.empty()) return out;
+  out.distance = pathLength(track);
+  const Eigen::Vector2d end = track.back().p.head<2>();
+  out.final = (end - Eigen::Vector2d(cps.back().x, cps.back().y)).norm();
+  out.finalPctDistance = out.distance > 0.0 ? 100.0 * out.final / out.distance : 0.0;
+  for (const Checkpoint& c : cps) {
+    double best = std::numeric_limits<double>::infinity();
+    const Eigen::Vector2d cp(c.x, c.y);
+    for (const TrackPoint& tp : track) best = std::min(best, (tp.p.head<2>() - cp).norm());
+    out.nearest.push_back(best);
+  }
+  return out;
+}
+
+double headingAlignment(const std::vector<TrackPoint>& track, const std::vector<TruthPoint>& truth,
+                        double metres) {
+  if (track.empty() || truth.empty()) return 0.0;
+  const Vec3 t0 = truth.front().p;
+  Eigen::Vector2d dTruth = Eigen::Vector2d::Zero();
+  for (const TruthPoint& p : truth) {
+    if ((p.p - t0).head<2>().norm() >= metres) {
+      dTruth = (p.p - t0).head<2>();
+      break;
+    }
+  }
+  const Vec3 s0 = track.front().p;
+  Eigen::Vector2d dTrack = Eigen::Vector2d::Zero();
+  for (const TrackPoint& p : track) {
+    if ((p.p - s0).head<2>().norm() >= metres) {
+      dTrack = (p.p - s0).head<2>();
+      break;
+    }
+  }
+  if (dTruth.isZero() || dTrack.isZero()) return 0.0;
+  return std::atan2(dTruth.y(), dTruth.x()) - std::atan2(dTrack.y(), dTrack.x());
+}
+
+void rotateTrack(std::vector<TrackPoint>& track, const Vec3& centre, double angle) {
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
+  for (TrackPoint& p : track) p.p = centre + r * (p.p - centre);
+}
+
+}  // namespace footnav::eval

@@ -1,0 +1,203 @@
+#include "nav/filters/estimators.hpp"
+
+#include "nav/attitude/fusion.hpp"
+#include "nav/attitude/rotation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace footnav {
+namespace {
+constexpr std::array<int, 3> kVel{kIdxV, kIdxV + 1, kIdxV + 2};
+constexpr std::array<int, 3> kPos{kIdxP, kIdxP + 1, kIdxP + 2};
+constexpr std::array<int, 3> kGyroBias{kIdxBg, kIdxBg + 1, kIdxBg + 2};
+constexpr std::array<int, 1> kYaw{kIdxTheta + 2};
+
+EstimatorState initialState(const EstimatorInit& init) {
+  EstimatorState x;
+  x.p = init.position;
+  x.q = init.alignment.q;
+  x.bg = init.alignment.gyroBias;
+  return x;
+}
+
+double nis3(const Vec3& v, const Mat3& s) { return v.dot(s.ldlt().solve(v)); }
+}  // namespace
+
+// ---------------------------------------------------------------- INS
+
+void InsEstimator::reset(const EstimatorInit& init) {
+  m_x = initialState(init);
+  m_info = UpdateInfo{};
+}
+
+void InsEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
+  m_info = UpdateInfo{};
+  // Attitude from the fusion filter (option A, 3.5); specific force rotated
+  // at mid-interval (2.1); the only correction is the ZUPT velocity reset.
+  const Quat qMid = ctx.fusionBefore.slerp(0.5, ctx.fusionAfter);
+  integrateVelocityPosition(m_x.p, m_x.v, qMid * s.acc, dt, m_gravity);
+  m_x.q = ctx.fusionAfter;
+  if (ctx.stance) {
+    m_info.innovation = -m_x.v;
+    m_info.updated = true;
+    m_x.v.setZero();
+  }
+}
+
+// ---------------------------------------------------------------- KF
+
+KfEstimator::KfEstimator(const KfConfig& kf, const MagAidingConfig& mag, double gravity)
+    : m_kf(kf), m_mag(mag), m_gravity(gravity) {}
+
+void KfEstimator::reset(const EstimatorInit& init) {
+  m_core.reset(initialState(init), m_kf.initial);
+  m_rateHz = init.rateHz;
+  m_declination = init.declinationRad;
+  m_magRef = init.alignment.magFieldUt;
+  m_dipRefDeg = init.alignment.magDipDeg;
+  m_holdPosition = init.position;
+  m_info = UpdateInfo{};
+}
+
+void KfEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
+  m_info = UpdateInfo{};
+  m_core.predict(s, dt, m_kf.noise, m_gravity);
+  if (!ctx.stance) return;  // 8 step 5: P = P-
+  zuptUpdate(s, ctx);
+  stancePseudoMeasurements(s, ctx);
+  headingUpdate(s, ctx);
+}
+
+void KfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& /*ctx*/) {
+  // 2.3: z = 0 - v^, H = [0 I 0 0 0], R fixed; with reset, v_k = z_k [I-7].
+  const Vec3 v = -m_core.state().v;
+  const Mat3 r = Mat3::Identity() * (m_kf.sigmaZupt * m_kf.sigmaZupt);
+  Vec3 w = Vec3::Ones();
+  const Mat3 s = m_core.hpht<3>(kVel) + r;
+  if (m_kf.innovationClip > 0.0) {
+    for (int i = 0; i < 3; ++i) {
+      const double gate = m_kf.innovationClip * std::sqrt(s(i, i));
+      if (std::abs(v(i)) > gate) w(i) = gate / std::abs(v(i));
+    }
+  }
+  m_info.nis = nis3(v, s);
+  m_core.update<3>(v, kVel, r, w);
+  m_info.updated = true;
+  m_info.innovation = v;
+  m_info.weights = w;
+  m_info.rDiag = r.diagonal();
+}
+
+void KfEstimator::stancePseudoMeasurements(const ImuSample& s, const StepContext& ctx) {
+  if (m_kf.positionHold) {  // [I-2]: hold the position of the first stance sample
+    if (ctx.stanceSamples == 0) {
+      m_holdPosition = m_core.state().p;
+    } else {
+      const Vec3 v = m_holdPosition - m_core.state().p;
+      const Mat3 r = Mat3::Identity() * (m_kf.sigmaPositionHold * m_kf.sigmaPositionHold);
+      m_core.update<3>(v, kPos, r, Vec3::Ones());
+    }
+  }
+  if (m_kf.zaru && ctx.stanceSamples >= 2) {  // zero angular rate in the core of the stance
+    const Vec3 v = s.gyr - m_core.state().bg;
+    const Mat3 r = Mat3::Identity() * (m_kf.sigmaZaru * m_kf.sigmaZaru);
+    m_core.update<3>(v, kGyroBias, r, Vec3::Ones());
+  }
+}
+
+void KfEstimator::headingUpdate(const ImuSample& s, const StepContext& ctx) {
+  // 2.3 magnetic heading, gated (3.3) so that indoor disturbances cannot drag yaw:
+  // field strength and dip must match the alignment's, the stance must have
+  // settled, and the innovation must be plausible. About 10 updates a second.
+  if (!m_mag.enabled || m_magRef <= 0.0 || !s.hasMag()) return;
+  const auto settle = static_cast<std::size_t>(std::lround(m_mag.minStanceSeconds * m_rateHz));
+  const auto every =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(m_rateHz / 10.0)));
+  if (ctx.stanceSamples < settle || (ctx.stanceSamples - settle) % every != 0) return;
+  const Quat& q = m_core.state().q;
+  if (!magneticGate(q, s.mag, m_magRef, m_dipRefDeg, m_mag.fieldTolerance, m_mag.dipToleranceDeg))
+    return;
+  const double z = magneticYawError(q, s.mag, m_declination);
+  if (std::abs(z) > m_mag.innovationGateDeg * kDegToRad) return;
+  const double sigma = m_mag.sigmaDeg * kDegToRad;
+  m_core.update<1>(Eigen::Matrix<double, 1, 1>(z), kYaw, Eigen::Matrix<double, 1, 1>(sigma * sigma),
+                   Eigen::Matrix<double, 1, 1>(1.0));
+  m_info.headingAided = true;
+}
+
+// ---------------------------------------------------------------- OEKF
+
+OekfEstimator::OekfEstimator(const KfConfig& kf, const OekfConfig& oekf, const MagAidingConfig& mag,
+                             double gravity)
+    : KfEstimator(kf, mag, gravity), m_oekf(oekf) {}
+
+void OekfEstimator::reset(const EstimatorInit& init) {
+  KfEstimator::reset(init);
+  m_r = Mat3::Identity() * (m_kf.sigmaZupt * m_kf.sigmaZupt);  // R_0 = sigma_zv^2 I
+  m_v.setZero();
+  m_haveV = false;
+  m_kR = 0;
+}
+
+void OekfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& ctx) {
+  // Section 8, steps 6-15.
+  const Vec3 v = -m_core.state().v;     // 6: z = v (reset form)
+  Mat3 s = m_core.hpht<3>(kVel) + m_r;  // 7
+  Vec3 f = Vec3::Ones();                // 8: eqs. 18-21 [I-8]
+  if (m_oekf.outlierTest) {
+    for (int i = 0; i < 3; ++i) {
+      const double g = s(i, i);  // G_i = S_ii
+      const double eps = (m_oekf.kappa * m_oekf.kappa - 1.0) * g;
+      const double mi = v(i) * v(i);  // M_i = v_i^2
+      if (mi > g + eps) f(i) = std::sqrt(g + eps) / std::sqrt(mi);
+    }
+  }
+  const Vec3 vw = f.cwiseProduct(v);  // v~ = F v
+  const bool outlier = (f.array() < 1.0).any();
+  if (!m_haveV) {  // 9
+    m_v = vw * vw.transpose();
+    m_haveV = true;
+  } else {
+    m_v = (m_oekf.rho * m_v + vw * vw.transpose()) / (1.0 + m_oekf.rho);
+  }
+  double mu = 1.0;
+  const bool diverged =
+      m_oekf.divergenceTest && vw.squaredNorm() > m_oekf.lambda * s.trace();  // 10
+  if (diverged) {                                                  // 11: eqs. 24-27 [I-10]
+    const Mat3 a = m_core.propagated().block<3, 3>(kIdxV, kIdxV);  // H A H^T
+    const Mat3 hqh = m_core.processNoise().segment<3>(kIdxV).asDiagonal();
+    const double num = (m_v - hqh - m_oekf.beta * m_r).trace();
+    const double den = a.trace();
+    if (den > 0.0) mu = std::clamp(num / den, 1.0, m_oekf.muMax);
+    if (mu > 1.0) {
+      m_core.applyFading(mu);
+      s = m_core.hpht<3>(kVel) + m_r;
+    }
+  }
+  m_info.nis = nis3(v, s);
+  const Mat3 rUsed = m_r;
+  const Vec15 dx = m_core.update<3>(v, kVel, rUsed, f);  // 12-14, 16
+  // 15: simplified Sage-Husa, residual form (5.2) [I-6], frozen on faults and
+  // at the first updates of a stance (8.1).
+  if (m_oekf.sageHusa && !diverged && !outlier &&
+      ctx.stanceSamples >= static_cast<std::size_t>(std::max(0, m_oekf.skipFirstUpdates))) {
+    const double d = (1.0 - m_oekf.b) / (1.0 - std::pow(m_oekf.b, static_cast<double>(m_kR + 1)));
+    ++m_kR;
+    const Vec3 e = v - dx.segment<3>(kIdxV);           // e = (I - H K~) v
+    const Vec3 hph = m_core.hpht<3>(kVel).diagonal();  // H P_k H^T (posterior)
+    for (int i = 0; i < 3; ++i) {                      // diagonal only, clamped (5.3)
+      const double ri = (1.0 - d) * m_r(i, i) + d * (e(i) * e(i) + hph(i));
+      m_r(i, i) = std::clamp(ri, m_oekf.rMin, m_oekf.rMax);
+    }
+  }
+  m_info.updated = true;
+  m_info.innovation = v;
+  m_info.weights = f;
+  m_info.fading = mu;
+  m_info.rDiag = rUsed.diagonal();
+  m_info.outlier = outlier;
+  m_info.diverged = diverged;
+}
+
+}  // namespace footnav

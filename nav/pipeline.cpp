@@ -1,0 +1,159 @@
+#include "nav/pipeline.hpp"
+
+#include "nav/attitude/alignment.hpp"
+#include "nav/attitude/fusion.hpp"
+#include "nav/filters/estimators.hpp"
+#include "nav/zupt/detector.hpp"
+
+#include <algorithm>
+#include <deque>
+
+namespace footnav {
+
+const char* estimatorName(EstimatorId id) {
+  switch (id) {
+    case EstimatorId::Ins:
+      return "ins";
+    case EstimatorId::Kf:
+      return "kf";
+    case EstimatorId::Oekf:
+      return "oekf";
+  }
+  return "?";
+}
+
+struct Pipeline::Impl {
+  Impl(const PipelineConfig& c, const StartPose& s, double rate)
+      : cfg(c),
+        start(s),
+        rateHz(rate > 0.0 ? rate : 100.0),
+        detector(c.detector, c.gravity, rateHz),
+        fusion(c.fusion, c.gravity),
+        ins(c.gravity),
+        kf(c.kf, c.magAiding, c.gravity),
+        oekf(c.kf, c.oekf, c.magAiding, c.gravity) {}
+
+  void drain(std::vector<NavEpoch>& out) {
+    DetectorStats st;
+    while (detector.pop(st)) {
+      const ImuSample s = pending.front();
+      pending.pop_front();
+      if (alignment.done) {
+        run(s, st, out);
+      } else {
+        collect(s, st, out);
+      }
+    }
+  }
+
+  // Alignment waits for the still start (1.3): it ends at the first moving
+  // sample, or after maxSeconds.
+  void collect(const ImuSample& s, const DetectorStats& st, std::vector<NavEpoch>& out) {
+    const bool still = st.stance && s.gyr.norm() < cfg.alignment.motionGyro;
+    if (still && stillCount == held.size()) ++stillCount;
+    held.emplace_back(s, st);
+    const double span = held.back().first.t - held.front().first.t;
+    if (!still || span >= cfg.alignment.maxSeconds) align(out);
+  }
+
+  void align(std::vector<NavEpoch>& out) {
+    if (held.empty()) return;
+    std::vector<ImuSample> still;
+    const std::size_t n = std::max<std::size_t>(1, stillCount);
+    still.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) still.push_back(held[i].first);
+    alignment = alignStill(still, cfg.alignment, start.headingDeg);
+    EstimatorInit init;
+    init.alignment = alignment;
+    init.position = start.position;
+    init.rateHz = rateHz;
+    init.gravity = cfg.gravity;
+    init.declinationRad = cfg.alignment.declinationDeg * kDegToRad;
+    fusion.reset(alignment.q, alignment.gyroBias, alignment.magFieldUt, alignment.magDipDeg,
+                 init.declinationRad);
+    ins.reset(init);
+    kf.reset(init);
+    oekf.reset(init);
+    for (const auto& [s, st] : held) run(s, st, out);
+    held.clear();
+  }
+
+  void run(const ImuSample& s, const DetectorStats& st, std::vector<NavEpoch>& out) {
+    double dt = first ? 0.0 : s.t - lastT;
+    first = false;
+    lastT = s.t;
+    const double nominal = 1.0 / rateHz;
+    const bool irregular =
+        dt > 0.0 && (dt < cfg.dtMinFactor * nominal || dt > cfg.dtMaxFactor * nominal);
+    if (irregular) ++clamped;
+    dt = std::clamp(dt, 0.0, cfg.maxStepSeconds);
+
+    StepContext ctx;
+    ctx.stance = st.stance;
+    stanceSamples = (st.stance && prevStance) ? stanceSamples + 1 : 0;
+    prevStance = st.stance;
+    ctx.stanceSamples = stanceSamples;
+    ctx.fusionBefore = fusion.attitude();
+    fusion.update(s, dt, st.stance);
+    ctx.fusionAfter = fusion.attitude();
+
+    ins.step(s, dt, ctx);
+    kf.step(s, dt, ctx);
+    oekf.step(s, dt, ctx);
+
+    NavEpoch e;
+    e.t = s.t;
+    e.detector = st;
+    e.fusion = ctx.fusionAfter;
+    e.est[0] = ins.state();
+    e.est[1] = kf.state();
+    e.est[2] = oekf.state();
+    e.info[0] = ins.info();
+    e.info[1] = kf.info();
+    e.info[2] = oekf.info();
+    e.dtClamped = irregular;
+    out.push_back(e);
+  }
+
+  PipelineConfig cfg;
+  StartPose start;
+  double rateHz;
+  ZuptDetector detector;
+  AttitudeFusion fusion;
+  InsEstimator ins;
+  KfEstimator kf;
+  OekfEstimator oekf;
+  Alignment alignment;
+  std::deque<ImuSample> pending;
+  std::vector<std::pair<ImuSample, DetectorStats>> held;
+  std::size_t stillCount = 0;
+  bool first = true;
+  double lastT = 0.0;
+  bool prevStance = false;
+  std::size_t stanceSamples = 0;
+  std::size_t clamped = 0;
+};
+
+Pipeline::Pipeline(const PipelineConfig& cfg, const StartPose& start, double nominalRateHz)
+    : m_impl(std::make_unique<Impl>(cfg, start, nominalRateHz)) {}
+
+Pipeline::~Pipeline() = default;
+
+void Pipeline::push(const ImuSample& s, std::vector<NavEpoch>& out) {
+  m_impl->detector.push(s);
+  m_impl->pending.push_back(s);
+  m_impl->drain(out);
+}
+
+void Pipeline::finish(std::vector<NavEpoch>& out) {
+  m_impl->detector.finish();
+  m_impl->drain(out);
+  if (!m_impl->alignment.done) m_impl->align(out);
+}
+
+const PipelineConfig& Pipeline::config() const { return m_impl->cfg; }
+const Alignment& Pipeline::alignment() const { return m_impl->alignment; }
+std::size_t Pipeline::latencySamples() const { return m_impl->detector.latency(); }
+std::size_t Pipeline::clampedSteps() const { return m_impl->clamped; }
+
+}  // namespace footnav

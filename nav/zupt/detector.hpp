@@ -1,0 +1,72 @@
+// Zero-velocity detection (algorithms.md 4): the seed paper's multi-condition
+// detector (eqs. 6-9: C1 |a| band, C2 windowed variance of |a|, C3 |w|,
+// combined with AND) and SHOE/GLRT (Skog et al. 2010), followed by a median
+// filter of the decision and removal of too-short stance runs.
+//
+// Streaming with a fixed look-ahead: the decision for sample k is final once
+// sample k + latency() has arrived (or at finish()). Offline and live use the
+// same code, so they give the same decisions.
+#pragma once
+
+#include "nav/config.hpp"
+#include "nav/pipeline.hpp"
+#include "nav/types.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+
+namespace footnav {
+
+class ZuptDetector {
+ public:
+  ZuptDetector(const DetectorConfig& cfg, double gravity, double rateHz);
+
+  void push(const ImuSample& s);
+  /// No more samples: the remaining decisions use truncated windows.
+  void finish();
+  /// Takes the next final decision (in sample order); false when none is ready.
+  bool pop(DetectorStats& out);
+
+  [[nodiscard]] std::size_t latency() const { return m_half + m_medianHalf + (m_minRun - 1); }
+  [[nodiscard]] std::size_t varianceHalfWindow() const { return m_varHalf; }
+  [[nodiscard]] std::size_t shoeHalfWindow() const { return m_shoeHalf; }
+  [[nodiscard]] std::size_t medianHalfWindow() const { return m_medianHalf; }
+  [[nodiscard]] std::size_t minRun() const { return m_minRun; }
+
+ private:
+  struct Input {
+    Vec3 acc;
+    Vec3 gyr;
+    double accNorm;
+  };
+  void advance();
+  void computeRaw(std::size_t k);
+  void computeMedian(std::size_t k);
+  void computeFinal(std::size_t k);
+  [[nodiscard]] const Input& in(std::size_t k) const { return m_in[k - m_inBase]; }
+  [[nodiscard]] bool med(std::size_t k) const { return m_med[k - m_medBase] != 0; }
+
+  DetectorConfig m_cfg;
+  double m_gravity;
+  std::size_t m_varHalf;
+  std::size_t m_shoeHalf;
+  std::size_t m_half;
+  std::size_t m_medianHalf;
+  std::size_t m_minRun;
+  bool m_finished = false;
+
+  std::deque<Input> m_in;
+  std::size_t m_inBase = 0;
+  std::size_t m_inCount = 0;
+  std::deque<DetectorStats> m_raw;  // stats of samples [m_rawBase, m_rawNext)
+  std::size_t m_rawBase = 0;
+  std::size_t m_rawNext = 0;
+  std::deque<std::uint8_t> m_med;  // median-filtered decisions [m_medBase, m_medNext)
+  std::size_t m_medBase = 0;
+  std::size_t m_medNext = 0;
+  std::size_t m_finalNext = 0;
+  std::deque<DetectorStats> m_out;
+};
+
+}  // namespace footnav

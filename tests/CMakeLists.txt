@@ -1,0 +1,65 @@
+# Every test runs through CTest. nav/: GoogleTest; app/ and ui/: Qt Test
+# offscreen; e2e/: the CLI and pseudo-terminals; bench/: Google Benchmark
+# (built, not run as tests: speed is reported, never asserted).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(FOOTNAV_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# One GoogleTest program per nav/ area (tests/nav/<area>/*.cpp).
+foreach(area core io analysis sim)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nav/${area}/*.cpp)
+  if(srcs)
+    add_executable(footnav_${area}_tests ${srcs})
+    target_link_libraries(footnav_${area}_tests PRIVATE footnav_nav_${area} GTest::gtest GTest::gtest_main
+                          footnav_warnings)
+    if(area STREQUAL "core" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nav/core/with_sim)
+      target_link_libraries(footnav_${area}_tests PRIVATE footnav_nav_sim footnav_nav_io)
+    endif()
+    target_compile_definitions(footnav_${area}_tests PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}")
+    gtest_discover_tests(footnav_${area}_tests DISCOVERY_TIMEOUT 120 TEST_PREFIX "nav.${area}."
+                         PROPERTIES LABELS "nav" TIMEOUT 900)
+  endif()
+endforeach()
+
+if(FOOTNAV_BUILD_GUI)
+  # Qt Test programs: every tst_*.cpp under app/ and ui/ is its own executable.
+  function(footnav_add_qt_tests dir lib label)
+    file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/tst_*.cpp)
+    foreach(src ${tests})
+      get_filename_component(name ${src} NAME_WE)
+      qt_add_executable(${name} ${src})
+      target_link_libraries(${name} PRIVATE ${lib} Qt6::Test footnav_warnings)
+      target_compile_definitions(${name} PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}"
+                                 FOOTNAV_CLI="$<TARGET_FILE:footnav-cli>")
+      add_test(NAME ${label}.${name} COMMAND ${name})
+      set_tests_properties(${label}.${name} PROPERTIES LABELS "${label}" TIMEOUT 600
+                           ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    endforeach()
+  endfunction()
+  footnav_add_qt_tests(app footnav_app app)
+  footnav_add_qt_tests(ui footnav_ui ui)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
+    add_subdirectory(e2e)
+  endif()
+endif()
+
+if(FOOTNAV_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    file(GLOB FOOTNAV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
+    foreach(src ${FOOTNAV_BENCH_SOURCES})
+      get_filename_component(name ${src} NAME_WE)
+      add_executable(${name} ${src})
+      target_link_libraries(${name} PRIVATE footnav_nav benchmark::benchmark footnav_warnings)
+      if(name MATCHES "^bench_(app|ui|serial|window)")
+        target_link_libraries(${name} PRIVATE footnav_ui)
+      endif()
+      target_compile_definitions(${name} PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}")
+    endforeach()
+  endif()
+endif()
+
+if(FOOTNAV_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
