@@ -41,28 +41,28 @@ enum class LogFormat {
 
 /// What a reader met on the way, for the user and for the `log` JSON block.
 struct LogStats {
-  std::size_t rows = 0;                 ///< data rows read (before any skip)
-  std::size_t skippedRows = 0;          ///< rows skipped: non-increasing t, duplicates, bad rows
-  std::size_t duplicateRows = 0;        ///< of which exact repeats of the previous row
-  std::size_t nonIncreasingRows = 0;    ///< of which rows whose t did not increase
-  std::size_t badRows = 0;              ///< of which unparsable rows (only with skipBadRows)
-  std::size_t gaps = 0;                 ///< gaps in t larger than 1.5 sample periods
-  std::size_t lostSamples = 0;          ///< samples missing in those gaps (estimated from the rate)
-  std::vector<std::string> warnings;    ///< first few messages "FILE:LINE: ...", capped
+  std::size_t rows = 0;               ///< data rows read (before any skip)
+  std::size_t skippedRows = 0;        ///< rows skipped: non-increasing t, duplicates, bad rows
+  std::size_t duplicateRows = 0;      ///< of which exact repeats of the previous row
+  std::size_t nonIncreasingRows = 0;  ///< of which rows whose t did not increase
+  std::size_t badRows = 0;            ///< of which unparsable rows (only with skipBadRows)
+  std::size_t gaps = 0;               ///< gaps in t larger than 1.5 sample periods
+  std::size_t lostSamples = 0;        ///< samples missing in those gaps (estimated from the rate)
+  std::vector<std::string> warnings;  ///< first few messages "FILE:LINE: ...", capped
 };
 
 struct WalkLog {
   std::vector<ImuSample> samples;
-  Metadata meta;                ///< `# key: value` lines in order (foreign layouts: synthesized)
-  double rateHz = 0.0;          ///< from `rate_hz` metadata, else the median sample interval
+  Metadata meta;        ///< `# key: value` lines in order (foreign layouts: synthesized)
+  double rateHz = 0.0;  ///< from `rate_hz` metadata, else the median sample interval
   LogFormat format = LogFormat::FootnavV1;
-  bool hasMag = false;          ///< true when any sample has a magnetometer reading
+  bool hasMag = false;  ///< true when any sample has a magnetometer reading
   LogStats stats;
 };
 
 struct ReadOptions {
   LogFormat format = LogFormat::Auto;
-  bool skipBadRows = false;     ///< skip (and count) unparsable rows instead of failing
+  bool skipBadRows = false;  ///< skip (and count) unparsable rows instead of failing
 };
 
 /// Reads a walk log from a file (any supported layout). Throws InputError.
@@ -86,7 +86,8 @@ void writeTruth(std::ostream& os, const std::vector<TruthPoint>& truth);
 void writeTruthFile(const std::string& path, const std::vector<TruthPoint>& truth);
 
 [[nodiscard]] std::vector<Checkpoint> readCheckpoints(const std::string& path);
-[[nodiscard]] std::vector<Checkpoint> parseCheckpoints(std::string_view text, const std::string& name);
+[[nodiscard]] std::vector<Checkpoint> parseCheckpoints(std::string_view text,
+                                                       const std::string& name);
 void writeCheckpoints(std::ostream& os, const std::vector<Checkpoint>& cps);
 
 /// One row of an exported track (log-format.md section 4).
@@ -94,7 +95,7 @@ struct TrackRow {
   double t = 0.0;
   Vec3 p = Vec3::Zero();
   Vec3 v = Vec3::Zero();
-  Vec3 rpyDeg = Vec3::Zero();   ///< roll, pitch, yaw in degrees (z-y-x)
+  Vec3 rpyDeg = Vec3::Zero();  ///< roll, pitch, yaw in degrees (z-y-x)
   bool zupt = false;
 };
 

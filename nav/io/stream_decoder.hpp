@@ -24,25 +24,25 @@ enum class Encoding { Auto, Binary, Text };
 
 /// Counters every receiver keeps (names as hostile.json where they overlap).
 struct DecoderCounters {
-  std::uint64_t bytes = 0;                 ///< bytes fed
-  std::uint64_t framesOk = 0;              ///< frames whose CRC checks, any type
-  std::uint64_t crcErrors = 0;             ///< candidate frames whose CRC failed
-  std::uint64_t bytesSkipped = 0;          ///< bytes skipped while hunting for sync
-  std::uint64_t bytesOutsideGoodFrames = 0;///< stream bytes in no good frame
-  std::uint64_t unknownFrames = 0;         ///< good frames of unknown type
-  std::uint64_t samples = 0;               ///< samples delivered
-  std::uint64_t rejectedSamples = 0;       ///< NaN/inf/implausible samples dropped
-  std::uint64_t lostSamples = 0;           ///< gaps in seq (binary) or in t (text)
-  std::uint64_t textLines = 0;             ///< text lines that parsed as samples
-  std::uint64_t badTextLines = 0;          ///< text lines that did not parse
-  std::uint64_t statusFrames = 0;          ///< 0x11 status frames
-  std::uint64_t moduleFaults = 0;          ///< status frames with the sensor-fault bit
-  std::uint64_t moduleOverruns = 0;        ///< status frames with the buffer-overrun bit
+  std::uint64_t bytes = 0;                   ///< bytes fed
+  std::uint64_t framesOk = 0;                ///< frames whose CRC checks, any type
+  std::uint64_t crcErrors = 0;               ///< candidate frames whose CRC failed
+  std::uint64_t bytesSkipped = 0;            ///< bytes skipped while hunting for sync
+  std::uint64_t bytesOutsideGoodFrames = 0;  ///< stream bytes in no good frame
+  std::uint64_t unknownFrames = 0;           ///< good frames of unknown type
+  std::uint64_t samples = 0;                 ///< samples delivered
+  std::uint64_t rejectedSamples = 0;         ///< NaN/inf/implausible samples dropped
+  std::uint64_t lostSamples = 0;             ///< gaps in seq (binary) or in t (text)
+  std::uint64_t textLines = 0;               ///< text lines that parsed as samples
+  std::uint64_t badTextLines = 0;            ///< text lines that did not parse
+  std::uint64_t statusFrames = 0;            ///< 0x11 status frames
+  std::uint64_t moduleFaults = 0;            ///< status frames with the sensor-fault bit
+  std::uint64_t moduleOverruns = 0;          ///< status frames with the buffer-overrun bit
   // Added by nav/io (not in hostile.json):
-  std::uint64_t badLengthFrames = 0;       ///< good-CRC frames of a known type but wrong len
-  std::uint64_t duplicateSamples = 0;      ///< sample frames repeating the previous seq (dropped)
-  std::uint64_t seqResets = 0;             ///< seq jumped backwards (module restart): clock re-anchored
-  std::uint64_t nonIncreasingTime = 0;     ///< samples whose clock did not advance (dropped)
+  std::uint64_t badLengthFrames = 0;   ///< good-CRC frames of a known type but wrong len
+  std::uint64_t duplicateSamples = 0;  ///< sample frames repeating the previous seq (dropped)
+  std::uint64_t seqResets = 0;         ///< seq jumped backwards (module restart): clock re-anchored
+  std::uint64_t nonIncreasingTime = 0;  ///< samples whose clock did not advance (dropped)
 };
 
 /// Latest 0x11 status.
@@ -63,7 +63,7 @@ class StreamDecoder {
   /// End of stream: a final unterminated text line is parsed if complete.
   void finish(std::vector<ImuSample>& out);
 
-  [[nodiscard]] Encoding encoding() const;   ///< Auto while still hunting
+  [[nodiscard]] Encoding encoding() const;  ///< Auto while still hunting
   [[nodiscard]] const DecoderCounters& counters() const;
   /// Device info key=value pairs (0x10 frames; `#` metadata lines in text).
   [[nodiscard]] const Metadata& deviceInfo() const;
