@@ -1,0 +1,390 @@
+#include "app/link/virtual_module.hpp"
+
+#include "nav/sim/simulator.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/stat.h>
+#include <termios.h>
+#include <unistd.h>
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+namespace footnav::link {
+namespace {
+
+double parseNumber(const std::string& key, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < 0) {
+    throw std::invalid_argument("fault '" + key + "': '" + text + "' is not a non-negative number");
+  }
+  return v;
+}
+
+double parseProbability(const std::string& key, const std::string& text) {
+  const double p = parseNumber(key, text);
+  if (p > 1.0) throw std::invalid_argument("fault '" + key + "': a probability is at most 1");
+  return p;
+}
+
+void appendBytes(std::string& out, const std::vector<std::uint8_t>& bytes) {
+  out.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+std::string joinInfo(const Metadata& info) {
+  std::string s;
+  for (const auto& [k, v] : info) s += (s.empty() ? "" : ";") + k + "=" + v;
+  return s;
+}
+
+}  // namespace
+
+VirtualFaults VirtualFaults::parse(const std::string& spec) {
+  VirtualFaults f;
+  std::stringstream ss(spec);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) {
+      throw std::invalid_argument("fault '" + item +
+                                  "': expected key=value (garbage, badcrc, drop, unplug)");
+    }
+    const std::string key = item.substr(0, eq);
+    const std::string value = item.substr(eq + 1);
+    if (key == "garbage") {
+      f.garbage = parseProbability(key, value);
+    } else if (key == "badcrc") {
+      f.badCrc = parseProbability(key, value);
+    } else if (key == "drop" || key == "lost") {
+      f.drop = parseProbability(key, value);
+    } else if (key == "unplug") {
+      const auto colon = value.find(':');
+      if (colon == std::string::npos) {
+        throw std::invalid_argument("fault 'unplug': expected unplug=AT:SECONDS, e.g. unplug=10:2");
+      }
+      f.unplugs.emplace_back(parseNumber(key, value.substr(0, colon)),
+                             parseNumber(key, value.substr(colon + 1)));
+    } else {
+      throw std::invalid_argument("unknown fault '" + key +
+                                  "' (known: garbage, badcrc, drop, unplug)");
+    }
+  }
+  std::sort(f.unplugs.begin(), f.unplugs.end());
+  return f;
+}
+
+io::WalkLog VirtualModule::simulatedWalk(const std::string& route, double rateHz,
+                                         std::uint64_t seed) {
+  sim::SimConfig cfg;
+  cfg.route = route;
+  cfg.rateHz = rateHz;
+  cfg.seed = seed;
+  return sim::simulate(cfg).log;
+}
+
+VirtualModule::VirtualModule(io::WalkLog walk, VirtualModuleConfig cfg)
+    : m_walk(std::move(walk)), m_cfg(std::move(cfg)), m_rng(m_cfg.seed) {
+  if (m_cfg.encoding == io::Encoding::Auto) m_cfg.encoding = io::Encoding::Binary;
+  m_rateHz = m_walk.rateHz > 0 ? m_walk.rateHz : 100.0;
+  if (!m_walk.samples.empty()) {
+    m_duration = m_walk.samples.back().t - m_walk.samples.front().t + 1.0 / m_rateHz;
+  }
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%g", m_rateHz);
+  m_info = {
+      {"model", "footnav-virtual"}, {"fw", "1.0"}, {"rate_hz", rate}, {"source", m_cfg.sourceName}};
+}
+
+bool VirtualModule::finished() const { return !m_cfg.loop && m_next >= m_walk.samples.size(); }
+
+double VirtualModule::nextSampleTime() const {
+  const std::size_t n = m_walk.samples.size();
+  if (n == 0) return INFINITY;
+  const std::uint64_t loop = m_next / n;
+  const std::size_t i = m_next % n;
+  return (m_walk.samples[i].t - m_walk.samples.front().t) + double(loop) * m_duration;
+}
+
+std::optional<double> VirtualModule::unplugEnd(double t) const {
+  for (const auto& [at, span] : m_cfg.faults.unplugs) {
+    if (t >= at && t < at + span) return at + span;
+  }
+  return std::nullopt;
+}
+
+void VirtualModule::connectionStarted(std::string& out) {
+  if (m_cfg.encoding == io::Encoding::Text) {
+    out += "# rate_hz: " + metaValue(m_info, "rate_hz") + "\n";
+    out += "# device: " + joinInfo(m_info) + "\n";
+    out += m_walk.hasMag ? "t,ax,ay,az,gx,gy,gz,mx,my,mz\n" : "t,ax,ay,az,gx,gy,gz\n";
+  } else {
+    appendBytes(out, io::encodeInfoFrame(m_info));
+  }
+  ++m_counters.infoFrames;
+}
+
+void VirtualModule::produce(double untilS, std::string& out) {
+  const std::size_t n = m_walk.samples.size();
+  if (n == 0 || !m_streaming) return;
+  while (!finished()) {
+    const double t = nextSampleTime();
+    if (t >= untilS) break;
+    const std::size_t i = m_next % n;
+    if (inUnplug(t)) {
+      ++m_counters.unpluggedSamples;
+    } else {
+      emitSample(i, t, out);
+    }
+    ++m_next;
+    if (m_next % n == 0) ++m_counters.loops;
+  }
+}
+
+void VirtualModule::emitSample(std::size_t index, double moduleT, std::string& out) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const VirtualFaults& f = m_cfg.faults;
+  if (f.garbage > 0 && u(m_rng) < f.garbage) {
+    const int count = std::uniform_int_distribution<int>(1, 32)(m_rng);
+    for (int k = 0; k < count; ++k) {
+      // Text: printable junk ending in a newline, so it is one bad line.
+      const int c =
+          m_cfg.encoding == io::Encoding::Text
+              ? (k + 1 == count ? '\n' : std::uniform_int_distribution<int>('a', 'z')(m_rng))
+              : std::uniform_int_distribution<int>(0, 255)(m_rng);
+      out.push_back(static_cast<char>(c));
+    }
+    m_counters.garbageBytes += static_cast<std::uint64_t>(count);
+  }
+  if (f.drop > 0 && u(m_rng) < f.drop) {
+    ++m_counters.droppedFrames;
+    return;
+  }
+  const bool corrupt = f.badCrc > 0 && u(m_rng) < f.badCrc;
+  ImuSample s = m_walk.samples[index];
+  s.t = moduleT;
+  std::string bytes;
+  if (m_cfg.encoding == io::Encoding::Text) {
+    bytes = io::encodeTextLine(s);
+    if (corrupt) bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(bytes.find(',')), 'x');
+  } else {
+    const auto seq = static_cast<std::uint32_t>(m_next);
+    const auto tUs =
+        static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround(moduleT * 1e6)));
+    auto frame = io::encodeSampleFrame(seq, tUs, s);
+    if (corrupt) frame[frame.size() - 1] ^= 0x5A;  // CRC no longer matches
+    bytes.assign(reinterpret_cast<const char*>(frame.data()), frame.size());
+  }
+  if (corrupt) ++m_counters.badCrcFrames;
+  ++m_counters.samplesSent;
+  m_counters.bytesSent += bytes.size();
+  out += bytes;
+}
+
+void VirtualModule::handleHostBytes(std::span<const std::uint8_t> bytes, std::string& out) {
+  std::vector<HostCommand> cmds;
+  m_commands.feed(bytes, cmds);
+  for (const HostCommand& c : cmds) {
+    ++m_counters.hostCommands;
+    if (c.type == kCmdInfo) {
+      appendBytes(out, io::encodeInfoFrame(m_info));
+      ++m_counters.infoFrames;
+    } else if (c.type == kCmdStop) {
+      m_streaming = false;
+    } else if (c.type == kCmdStart) {
+      m_streaming = true;  // the rate is fixed by the walk; a different rate is not resampled
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+
+VirtualModuleSource::VirtualModuleSource(io::WalkLog walk, VirtualModuleConfig cfg, double speed,
+                                         QObject* parent)
+    : ByteSource(parent), m_module(std::move(walk), std::move(cfg)), m_speed(speed), m_timer(this) {
+  m_timer.setTimerType(Qt::PreciseTimer);
+  connect(&m_timer, &QTimer::timeout, this, &VirtualModuleSource::tick);
+}
+
+VirtualModuleSource* VirtualModuleSource::demo(QObject* parent) {
+  VirtualModuleConfig cfg;
+  cfg.loop = true;
+  cfg.sourceName = "route:paper";
+  return new VirtualModuleSource(VirtualModule::simulatedWalk("paper", 100.0, 1), cfg, 1.0, parent);
+}
+
+QString VirtualModuleSource::description() const {
+  return QStringLiteral("virtual module (%1, %2 Hz)")
+      .arg(QString::fromStdString(metaValue(m_module.deviceInfo(), "source")))
+      .arg(m_module.rateHz());
+}
+
+bool VirtualModuleSource::open() {
+  if (m_open) return true;
+  if (m_module.walk().samples.empty()) {
+    emit errorOccurred(QStringLiteral("The virtual module has no samples to send."));
+    return false;
+  }
+  m_open = true;
+  m_unplugged = false;
+  m_lastUs = monotonicUs();
+  m_pending.clear();
+  m_module.connectionStarted(m_pending);
+  emit connectionChanged(true, QStringLiteral("Connected to the %1.").arg(description()));
+  m_timer.start(5);
+  return true;
+}
+
+void VirtualModuleSource::close() {
+  if (!m_open) return;
+  m_timer.stop();
+  m_open = false;
+  if (!m_unplugged) emit connectionChanged(false, QStringLiteral("Closed the virtual module."));
+  m_unplugged = false;
+}
+
+void VirtualModuleSource::write(const QByteArray& bytes) {
+  if (!m_open) return;
+  const auto* p = reinterpret_cast<const std::uint8_t*>(bytes.constData());
+  m_module.handleHostBytes(std::span<const std::uint8_t>(p, static_cast<std::size_t>(bytes.size())),
+                           m_pending);
+}
+
+void VirtualModuleSource::setSpeed(double speed) { m_speed = std::max(0.01, speed); }
+
+void VirtualModuleSource::tick() {
+  const qint64 now = monotonicUs();
+  const double dt = double(now - m_lastUs) * 1e-6;
+  m_lastUs = now;
+  if (m_module.streaming()) m_moduleTime += dt * m_speed;
+  const bool unplugged = m_module.unplugEnd(m_moduleTime).has_value();
+  if (unplugged != m_unplugged) {
+    m_unplugged = unplugged;
+    if (unplugged) {
+      m_pending.clear();  // what was in the cable is lost with it
+      emit connectionChanged(false,
+                             QStringLiteral("The virtual module was unplugged (injected fault)."));
+    } else {
+      emit connectionChanged(true,
+                             QStringLiteral("The virtual module is back (injected fault ended)."));
+    }
+  }
+  m_module.produce(m_moduleTime, m_pending);
+  if (unplugged) {
+    m_pending.clear();
+    return;
+  }
+  if (!m_pending.empty()) {
+    emit bytesArrived(QByteArray(m_pending.data(), static_cast<qsizetype>(m_pending.size())), now);
+    m_pending.clear();
+  }
+  if (m_module.finished() && !m_finishedSent) {
+    m_finishedSent = true;
+    emit finished();
+  }
+}
+
+// ---------------------------------------------------------------------------
+
+PtyServer::~PtyServer() { close(); }
+
+bool PtyServer::open(std::string* error) {
+  close();
+  const auto fail = [&](const char* what) {
+    *error = std::string(what) + ": " + std::strerror(errno);
+    close();
+    return false;
+  };
+  m_master = ::posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
+  if (m_master < 0) return fail("posix_openpt");
+  ::fcntl(m_master, F_SETFD, FD_CLOEXEC);
+  if (::grantpt(m_master) != 0) return fail("grantpt");
+  if (::unlockpt(m_master) != 0) return fail("unlockpt");
+  char name[128];
+  if (::ptsname_r(m_master, name, sizeof name) != 0) return fail("ptsname");
+  m_slave = name;
+  // Raw termios on the slave so that nothing is echoed or held for a line;
+  // closing it again leaves the master in hang-up until a receiver opens it.
+  const int slave = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
+  if (slave < 0) return fail("open slave");
+  termios tio{};
+  if (::tcgetattr(slave, &tio) == 0) {
+    ::cfmakeraw(&tio);
+    ::cfsetispeed(&tio, B921600);
+    ::cfsetospeed(&tio, B921600);
+    ::tcsetattr(slave, TCSANOW, &tio);
+  }
+  ::close(slave);
+  return true;
+}
+
+void PtyServer::close() {
+  if (m_master >= 0) ::close(m_master);
+  m_master = -1;
+  m_slave.clear();
+}
+
+bool PtyServer::readerConnected() const {
+  if (m_master < 0) return false;
+  pollfd p{m_master, POLLIN, 0};
+  if (::poll(&p, 1, 0) < 0) return false;
+  return (p.revents & POLLHUP) == 0;
+}
+
+bool PtyServer::writeSome(std::string& data) {
+  while (!data.empty()) {
+    const ssize_t n = ::write(m_master, data.data(), data.size());
+    if (n > 0) {
+      data.erase(0, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;  // the pty is full; later
+    return false;
+  }
+  return true;
+}
+
+void PtyServer::readAvailable(std::string& out) {
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = ::read(m_master, buf, sizeof buf);
+    if (n > 0) {
+      out.append(buf, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    return;  // EAGAIN, or EIO while no receiver is connected
+  }
+}
+
+void PtyServer::wait(int timeoutMs) const {
+  pollfd p{m_master, POLLIN, 0};
+  const int r = ::poll(&p, m_master >= 0 ? 1 : 0, timeoutMs);
+  // POLLHUP stays set while no receiver is connected: sleep instead of spinning.
+  if (r > 0 && (p.revents & POLLHUP) != 0) ::poll(nullptr, 0, timeoutMs);
+}
+
+bool replaceSymlink(const std::string& link, const std::string& target, std::string* error) {
+  struct stat st {};
+  if (::lstat(link.c_str(), &st) == 0) {
+    if (!S_ISLNK(st.st_mode)) {
+      *error = link + " exists and is not a symlink; not replacing it";
+      return false;
+    }
+    ::unlink(link.c_str());
+  }
+  if (::symlink(target.c_str(), link.c_str()) != 0) {
+    *error = "cannot create the symlink " + link + ": " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace footnav::link
