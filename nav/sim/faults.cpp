@@ -1,0 +1,131 @@
+// FaultConfig::parse / toString (simulator.hpp; cli.md simulate --outliers).
+#include "nav/sim/simulator.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+
+namespace footnav::sim {
+namespace {
+
+constexpr std::array<std::string_view, 9> kKeys{
+    "spikes", "slips", "lost", "jitter", "mag", "spike_acc", "spike_gyr", "slip_speed", "mag_ut"};
+constexpr int kMaxCount = 1000000;
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+[[noreturn]] void fail(const std::string& spec, std::size_t item, std::string_view text,
+                       const std::string& why) {
+  throw std::invalid_argument("fault spec \"" + spec + "\": item " + std::to_string(item) + " \"" +
+                              std::string(text) + "\": " + why);
+}
+
+std::string knownKeys() {
+  std::string s;
+  for (std::string_view k : kKeys) s += (s.empty() ? "" : ", ") + std::string(k);
+  return s;
+}
+
+int parseCount(std::string_view v, bool& ok) {
+  int n = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  ok = ec == std::errc() && end == v.data() + v.size() && n >= 0 && n <= kMaxCount;
+  return n;
+}
+
+double parseAmount(std::string_view v, bool& ok) {
+  double x = 0.0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+  ok = ec == std::errc() && end == v.data() + v.size() && std::isfinite(x) && x >= 0.0;
+  return x;
+}
+
+std::string number(double x) {
+  std::array<char, 32> buf{};
+  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+  return ec == std::errc() ? std::string(buf.data(), end) : std::to_string(x);
+}
+
+/// Stores `value` under `key`; false if the value does not suit the key.
+bool assign(FaultConfig& f, std::string_view key, std::string_view value) {
+  bool ok = false;
+  if (key == "spikes") f.spikes = parseCount(value, ok);
+  if (key == "slips") f.slips = parseCount(value, ok);
+  if (key == "lost") f.lostSamples = parseCount(value, ok);
+  if (key == "mag") f.magDisturbances = parseCount(value, ok);
+  if (key == "jitter") f.jitterUs = parseAmount(value, ok);
+  if (key == "spike_acc") f.spikeAcc = parseAmount(value, ok);
+  if (key == "spike_gyr") f.spikeGyr = parseAmount(value, ok);
+  if (key == "slip_speed") f.slipSpeed = parseAmount(value, ok);
+  if (key == "mag_ut") f.magDisturbanceUt = parseAmount(value, ok);
+  return ok;
+}
+
+bool isCountKey(std::string_view key) {
+  return key == "spikes" || key == "slips" || key == "lost" || key == "mag";
+}
+
+}  // namespace
+
+FaultConfig FaultConfig::parse(const std::string& spec) {
+  FaultConfig f;
+  const std::string_view all = trim(spec);
+  if (all.empty() || all == "none") return f;
+  std::array<bool, kKeys.size()> seen{};
+  std::size_t item = 0;
+  std::size_t pos = 0;
+  while (pos <= all.size()) {
+    const std::size_t comma = std::min(all.find(',', pos), all.size());
+    const std::string_view text = trim(all.substr(pos, comma - pos));
+    pos = comma + 1;
+    ++item;
+    if (text.empty()) fail(spec, item, text, "empty item (expected key=value)");
+    const std::size_t eq = text.find('=');
+    if (eq == std::string_view::npos) fail(spec, item, text, "expected key=value");
+    const std::string_view key = trim(text.substr(0, eq));
+    const std::string_view value = trim(text.substr(eq + 1));
+    std::size_t k = 0;
+    while (k < kKeys.size() && kKeys[k] != key) ++k;
+    if (k == kKeys.size()) {
+      fail(spec, item, text,
+           "unknown key \"" + std::string(key) + "\" (known: " + knownKeys() + ")");
+    }
+    if (seen[k]) fail(spec, item, text, "\"" + std::string(key) + "\" given twice");
+    seen[k] = true;
+    if (!assign(f, key, value)) {
+      fail(spec, item, text,
+           isCountKey(key) ? "value must be a whole number from 0 to " + std::to_string(kMaxCount)
+                           : "value must be a finite number >= 0");
+    }
+  }
+  return f;
+}
+
+bool FaultConfig::any() const {
+  return spikes > 0 || slips > 0 || lostSamples > 0 || jitterUs > 0.0 || magDisturbances > 0;
+}
+
+std::string FaultConfig::toString() const {
+  const FaultConfig d;
+  std::string s;
+  auto add = [&s](const std::string& item) { s += (s.empty() ? "" : ",") + item; };
+  if (spikes > 0) add("spikes=" + std::to_string(spikes));
+  if (slips > 0) add("slips=" + std::to_string(slips));
+  if (lostSamples > 0) add("lost=" + std::to_string(lostSamples));
+  if (jitterUs > 0.0) add("jitter=" + number(jitterUs));
+  if (magDisturbances > 0) add("mag=" + std::to_string(magDisturbances));
+  if (spikeAcc != d.spikeAcc) add("spike_acc=" + number(spikeAcc));
+  if (spikeGyr != d.spikeGyr) add("spike_gyr=" + number(spikeGyr));
+  if (slipSpeed != d.slipSpeed) add("slip_speed=" + number(slipSpeed));
+  if (magDisturbanceUt != d.magDisturbanceUt) add("mag_ut=" + number(magDisturbanceUt));
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace footnav::sim
