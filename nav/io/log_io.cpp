@@ -103,6 +103,36 @@ WalkLog readLog(const std::string& path, const ReadOptions& opts) {
 
 // ---------------------------------------------------------------- writeLog
 
+namespace {
+
+void appendLogRow(std::string& buf, const ImuSample& s, bool mag, bool seq) {
+  char row[11 * detail::kMaxNumberChars];
+  char* p = detail::writeGeneral(row, s.t);
+  for (int i = 0; i < 3; ++i) {
+    *p++ = ',';
+    p = detail::writeGeneral(p, s.acc[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    *p++ = ',';
+    p = detail::writeGeneral(p, s.gyr[i]);
+  }
+  if (mag) {
+    const bool has = s.hasMag();  // empty cells = no reading (log-format.md section 1)
+    for (int i = 0; i < 3; ++i) {
+      *p++ = ',';
+      if (has) p = detail::writeGeneral(p, s.mag[i]);
+    }
+  }
+  if (seq) {
+    *p++ = ',';
+    if (s.hasSeq) p = detail::writeUint(p, s.seq);
+  }
+  *p++ = '\n';
+  buf.append(row, p);
+}
+
+}  // namespace
+
 void writeLog(std::ostream& os, const WalkLog& log) {
   const bool mag = log.hasMag || std::any_of(log.samples.begin(), log.samples.end(),
                                              [](const ImuSample& s) { return s.hasMag(); });
@@ -126,26 +156,7 @@ void writeLog(std::ostream& os, const WalkLog& log) {
   if (seq) buf += ",seq";
   buf += '\n';
   for (const auto& s : log.samples) {
-    detail::appendGeneral(buf, s.t);
-    for (int i = 0; i < 3; ++i) {
-      buf += ',';
-      detail::appendGeneral(buf, s.acc[i]);
-    }
-    for (int i = 0; i < 3; ++i) {
-      buf += ',';
-      detail::appendGeneral(buf, s.gyr[i]);
-    }
-    if (mag) {
-      for (int i = 0; i < 3; ++i) {
-        buf += ',';
-        if (s.hasMag()) detail::appendGeneral(buf, s.mag[i]);  // empty = no reading
-      }
-    }
-    if (seq) {
-      buf += ',';
-      if (s.hasSeq) detail::appendUint(buf, s.seq);
-    }
-    buf += '\n';
+    appendLogRow(buf, s, mag, seq);
     detail::writeChunk(os, buf, false);
   }
   detail::writeChunk(os, buf, true);

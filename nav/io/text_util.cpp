@@ -1,5 +1,6 @@
 #include "nav/io/text_util.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -77,6 +78,8 @@ void splitQuotedCells(std::string_view line, std::vector<std::string>& out) {
       out.push_back(cellWasQuoted ? cell : std::string(trim(cell)));
       cell.clear();
       cellWasQuoted = false;
+    } else if (cellWasQuoted && (c == ' ' || c == '\t')) {
+      // blanks between a closing quote and the comma
     } else {
       cell.push_back(c);
     }
@@ -107,69 +110,164 @@ bool LineReader::next(std::string_view& line) {
 
 namespace {
 
-bool appendNonFinite(std::string& out, double v) {
-  if (std::isnan(v)) {
-    out += "nan";
-    return true;
+constexpr std::array<std::uint64_t, 20> kPow10 = {1ULL,
+                                                  10ULL,
+                                                  100ULL,
+                                                  1000ULL,
+                                                  10000ULL,
+                                                  100000ULL,
+                                                  1000000ULL,
+                                                  10000000ULL,
+                                                  100000000ULL,
+                                                  1000000000ULL,
+                                                  10000000000ULL,
+                                                  100000000000ULL,
+                                                  1000000000000ULL,
+                                                  10000000000000ULL,
+                                                  100000000000000ULL,
+                                                  1000000000000000ULL,
+                                                  10000000000000000ULL,
+                                                  100000000000000000ULL,
+                                                  1000000000000000000ULL,
+                                                  10000000000000000000ULL};
+
+char* writeNonFinite(char* p, double v) {
+  const char* s = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  const std::size_t n = std::strlen(s);
+  std::memcpy(p, s, n);
+  return p + n;
+}
+
+/// Exactly-rounded integer of `scaled` unless it lies too close to a tie for
+/// double arithmetic to decide (then the caller takes the exact slow path).
+bool roundSafely(double scaled, std::uint64_t& out) {
+  const double fl = std::floor(scaled);
+  const double frac = scaled - fl;
+  if (std::fabs(frac - 0.5) < 1e-6) return false;
+  out = static_cast<std::uint64_t>(fl) + (frac > 0.5 ? 1 : 0);
+  return true;
+}
+
+char* writeDigits(char* p, std::uint64_t v, int width) {
+  for (int i = width - 1; i >= 0; --i) {
+    p[i] = static_cast<char>('0' + v % 10);
+    v /= 10;
   }
-  if (std::isinf(v)) {
-    out += v > 0 ? "inf" : "-inf";
-    return true;
+  return p + width;
+}
+
+/// printf("%.{sig}g") for 1e-4 <= |v| < 10^sig with integer arithmetic;
+/// false when the exact conversion must decide.
+bool fastGeneral(char*& p, double v, int sig) {
+  if (sig < 1 || sig > 15) return false;
+  const double a = std::fabs(v);
+  if (!(a >= 1e-4 && a < static_cast<double>(kPow10[static_cast<std::size_t>(sig)]))) {
+    return false;
   }
-  return false;
+  const std::uint64_t top = kPow10[static_cast<std::size_t>(sig)];
+  const std::uint64_t bottom = kPow10[static_cast<std::size_t>(sig - 1)];
+  int e = static_cast<int>(std::floor(std::log10(a)));
+  std::uint64_t d = 0;
+  bool done = false;
+  for (int attempt = 0; attempt < 3 && !done; ++attempt) {
+    const int k = sig - 1 - e;  // scale so that d has `sig` digits
+    if (k > 19 || k < -19) return false;
+    const double scaled = k >= 0 ? a * static_cast<double>(kPow10[static_cast<std::size_t>(k)])
+                                 : a / static_cast<double>(kPow10[static_cast<std::size_t>(-k)]);
+    if (!roundSafely(scaled, d)) return false;
+    if (d >= top) {
+      if (scaled < static_cast<double>(top)) {  // rounding carried into a new digit
+        d = bottom;
+        ++e;
+        done = true;
+      } else {
+        ++e;  // log10 came out low
+      }
+    } else if (d < bottom) {
+      --e;  // log10 came out high
+    } else {
+      done = true;
+    }
+  }
+  if (!done || e >= sig || e < -4) return false;
+  int nd = sig;  // strip trailing zeros as %g does
+  while (nd > 1 && d % 10 == 0) {
+    d /= 10;
+    --nd;
+  }
+  if (v < 0) *p++ = '-';
+  char digits[24];
+  writeDigits(digits, d, nd);
+  if (e >= 0) {
+    const int intDigits = e + 1;
+    for (int i = 0; i < intDigits; ++i) *p++ = i < nd ? digits[i] : '0';
+    if (nd > intDigits) {
+      *p++ = '.';
+      for (int i = intDigits; i < nd; ++i) *p++ = digits[i];
+    }
+  } else {
+    *p++ = '0';
+    *p++ = '.';
+    for (int i = 0; i < -e - 1; ++i) *p++ = '0';
+    for (int i = 0; i < nd; ++i) *p++ = digits[i];
+  }
+  return true;
 }
 
 }  // namespace
 
+char* writeUint(char* p, std::uint64_t v) { return std::to_chars(p, p + 24, v).ptr; }
+
+char* writeGeneral(char* p, double v, int significant) {
+  if (!std::isfinite(v)) return writeNonFinite(p, v);
+  if (v == 0.0) {
+    if (std::signbit(v)) *p++ = '-';
+    *p++ = '0';
+    return p;
+  }
+  char* q = p;
+  if (fastGeneral(q, v, significant)) return q;
+  return std::to_chars(p, p + kMaxNumberChars, v, std::chars_format::general, significant).ptr;
+}
+
+char* writeFixed(char* p, double v, int decimals) {
+  if (!std::isfinite(v)) return writeNonFinite(p, v);
+  decimals = std::clamp(decimals, 0, 9);
+  const std::uint64_t pw = kPow10[static_cast<std::size_t>(decimals)];
+  const double scaled = std::fabs(v) * static_cast<double>(pw);
+  std::uint64_t units = 0;
+  if (!(scaled < 9.0e15) || !roundSafely(scaled, units)) {
+    return std::to_chars(p, p + kMaxNumberChars, v, std::chars_format::fixed, decimals).ptr;
+  }
+  if (units != 0 && v < 0) *p++ = '-';
+  p = writeUint(p, units / pw);
+  if (decimals == 0) return p;
+  *p++ = '.';
+  return writeDigits(p, units % pw, decimals);
+}
+
 void appendGeneral(std::string& out, double v, int significant) {
-  if (appendNonFinite(out, v)) return;
-  std::array<char, 64> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general,
-                                 significant);
-  out.append(buf.data(), res.ptr);
+  char buf[kMaxNumberChars];
+  out.append(buf, writeGeneral(buf, v, significant));
 }
 
 void appendShortest(std::string& out, double v) {
-  if (appendNonFinite(out, v)) return;
-  std::array<char, 64> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), res.ptr);
+  char buf[kMaxNumberChars];
+  if (!std::isfinite(v)) {
+    out.append(buf, writeNonFinite(buf, v));
+    return;
+  }
+  out.append(buf, std::to_chars(buf, buf + sizeof(buf), v).ptr);
 }
 
 void appendUint(std::string& out, std::uint64_t v) {
-  std::array<char, 24> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  out.append(buf.data(), res.ptr);
+  char buf[24];
+  out.append(buf, writeUint(buf, v));
 }
 
 void appendFixed(std::string& out, double v, int decimals) {
-  if (appendNonFinite(out, v)) return;
-  static constexpr std::array<std::uint64_t, 10> kPow10 = {
-      1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
-  if (decimals < 0) decimals = 0;
-  if (decimals > 9) decimals = 9;
-  const double scale = static_cast<double>(kPow10[static_cast<std::size_t>(decimals)]);
-  const double scaled = std::fabs(v) * scale;
-  if (!(scaled < 9.0e15)) {
-    std::array<char, 400> buf{};
-    const auto res =
-        std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed, decimals);
-    out.append(buf.data(), res.ptr);
-    return;
-  }
-  const auto units = static_cast<std::uint64_t>(std::llround(scaled));
-  if (units != 0 && v < 0) out.push_back('-');
-  const std::uint64_t p = kPow10[static_cast<std::size_t>(decimals)];
-  appendUint(out, units / p);
-  if (decimals == 0) return;
-  out.push_back('.');
-  std::array<char, 16> frac{};
-  std::uint64_t f = units % p;
-  for (int i = decimals - 1; i >= 0; --i) {
-    frac[static_cast<std::size_t>(i)] = static_cast<char>('0' + f % 10);
-    f /= 10;
-  }
-  out.append(frac.data(), static_cast<std::size_t>(decimals));
+  char buf[kMaxNumberChars];
+  out.append(buf, writeFixed(buf, v, decimals));
 }
 
 std::string oneLine(std::string_view s) {

@@ -60,6 +60,13 @@ void appendFixed(std::string& out, double v, int decimals);
 
 void appendUint(std::string& out, std::uint64_t v);
 
+/// Raw-buffer forms of the above for the hot loops of the writers: each
+/// writes at `p` (room for kMaxNumberChars) and returns the end.
+inline constexpr std::size_t kMaxNumberChars = 400;
+[[nodiscard]] char* writeGeneral(char* p, double v, int significant = 9);
+[[nodiscard]] char* writeFixed(char* p, double v, int decimals);
+[[nodiscard]] char* writeUint(char* p, std::uint64_t v);
+
 /// A metadata value on one line (newlines would end the `#` comment).
 [[nodiscard]] std::string oneLine(std::string_view s);
 

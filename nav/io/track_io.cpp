@@ -22,20 +22,24 @@ constexpr std::array<const char*, 11> kTrackColumns = {"t",  "x",    "y",     "z
                                                        "vz", "roll", "pitch", "yaw", "zupt"};
 
 void appendRow(std::string& buf, const TrackRow& r) {
-  detail::appendFixed(buf, r.t, kPosDecimals);
+  char row[11 * detail::kMaxNumberChars];
+  char* p = detail::writeFixed(row, r.t, kPosDecimals);
   for (int i = 0; i < 3; ++i) {
-    buf += ',';
-    detail::appendFixed(buf, r.p[i], kPosDecimals);
+    *p++ = ',';
+    p = detail::writeFixed(p, r.p[i], kPosDecimals);
   }
   for (int i = 0; i < 3; ++i) {
-    buf += ',';
-    detail::appendFixed(buf, r.v[i], kPosDecimals);
+    *p++ = ',';
+    p = detail::writeFixed(p, r.v[i], kPosDecimals);
   }
   for (int i = 0; i < 3; ++i) {
-    buf += ',';
-    detail::appendFixed(buf, r.rpyDeg[i], kAngleDecimals);
+    *p++ = ',';
+    p = detail::writeFixed(p, r.rpyDeg[i], kAngleDecimals);
   }
-  buf += r.zupt ? ",1\n" : ",0\n";
+  *p++ = ',';
+  *p++ = r.zupt ? '1' : '0';
+  *p++ = '\n';
+  buf.append(row, p);
 }
 
 }  // namespace
