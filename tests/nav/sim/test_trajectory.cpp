@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace footnav::sim {
 namespace {
@@ -70,7 +71,9 @@ TEST(SimTrajectory, IdealImuIntegratesBackToTruthWithRk4) {
     worst = std::max(worst, (nav[i].p - tr.p).norm());
     worstAtt = std::max(worstAtt, tr.q.angularDistance(nav[i].q));
   }
-  RecordProperty("rk4_max_position_error_m", std::to_string(worst));
+  std::ostringstream os;
+  os << worst;
+  RecordProperty("rk4_max_position_error_m", os.str());
   EXPECT_LT(worst, 1e-3);
   EXPECT_LT(worstAtt, 1e-6);
   EXPECT_GT(r.log.samples.back().t, 18.0);
