@@ -27,9 +27,22 @@ std::string_view trim(std::string_view s) {
                               std::string(text) + "\": " + why);
 }
 
+/// `s` in double quotes (built by appending: GCC 12 warns falsely on "\"" + str).
+std::string quote(std::string_view s) {
+  std::string q;
+  q.reserve(s.size() + 2);
+  q += '"';
+  q += s;
+  q += '"';
+  return q;
+}
+
 std::string knownKeys() {
   std::string s;
-  for (std::string_view k : kKeys) s += (s.empty() ? "" : ", ") + std::string(k);
+  for (std::string_view k : kKeys) {
+    if (!s.empty()) s += ", ";
+    s += k;
+  }
   return s;
 }
 
@@ -94,10 +107,9 @@ FaultConfig FaultConfig::parse(const std::string& spec) {
     std::size_t k = 0;
     while (k < kKeys.size() && kKeys[k] != key) ++k;
     if (k == kKeys.size()) {
-      fail(spec, item, text,
-           "unknown key \"" + std::string(key) + "\" (known: " + knownKeys() + ")");
+      fail(spec, item, text, "unknown key " + quote(key) + " (known: " + knownKeys() + ")");
     }
-    if (seen[k]) fail(spec, item, text, "\"" + std::string(key) + "\" given twice");
+    if (seen[k]) fail(spec, item, text, quote(key) + " given twice");
     seen[k] = true;
     if (!assign(f, key, value)) {
       fail(spec, item, text,
@@ -115,7 +127,10 @@ bool FaultConfig::any() const {
 std::string FaultConfig::toString() const {
   const FaultConfig d;
   std::string s;
-  auto add = [&s](const std::string& item) { s += (s.empty() ? "" : ",") + item; };
+  auto add = [&s](const std::string& item) {
+    if (!s.empty()) s += ',';
+    s += item;
+  };
   if (spikes > 0) add("spikes=" + std::to_string(spikes));
   if (slips > 0) add("slips=" + std::to_string(slips));
   if (lostSamples > 0) add("lost=" + std::to_string(lostSamples));

@@ -19,7 +19,10 @@ std::vector<Checkpoint> namedRoute(const std::string& name) {
     return {{0.0, 0.0, "start"}, {30.0, 0.0, "turn"}, {0.0, 0.0, "end"}};
   }
   std::string known;
-  for (const std::string& n : routeNames()) known += (known.empty() ? "" : ", ") + n;
+  for (const std::string& n : routeNames()) {
+    if (!known.empty()) known += ", ";
+    known += n;
+  }
   throw std::invalid_argument("unknown route \"" + name + "\" (known routes: " + known + ")");
 }
 

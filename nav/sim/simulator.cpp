@@ -267,11 +267,20 @@ void planLost(std::size_t n, const SimConfig& c, const std::vector<char>& spiked
   rec.lostSamples = c.faults.lostSamples - left;
 }
 
+/// Route name for the metadata: the named route, or for given waypoints the
+/// name the caller put in `route` (e.g. the checkpoint file's), else "custom".
+std::string routeLabel(const SimConfig& c) {
+  if (c.waypoints.empty()) return c.route;
+  const std::vector<std::string> names = routeNames();
+  const bool named = std::find(names.begin(), names.end(), c.route) != names.end();
+  return (c.route.empty() || named) ? "custom" : c.route;
+}
+
 Metadata metadata(const SimConfig& c) {
   Metadata m;
   m.emplace_back("rate_hz", number(c.rateHz));
   m.emplace_back("device", std::string("model=footnav-sim;fw=") + FOOTNAV_VERSION);
-  m.emplace_back("route", c.waypoints.empty() ? c.route : "custom");
+  m.emplace_back("route", routeLabel(c));
   if (c.laps > 1) m.emplace_back("laps", std::to_string(c.laps));
   m.emplace_back("seed", std::to_string(c.seed));
   m.emplace_back("noise", noiseName(c.noise));

@@ -113,8 +113,10 @@ struct GaitConfig {
 };
 
 struct SimConfig {
-  std::string route = "paper";        ///< named route ("paper", "square", "corridor")
-  std::vector<Checkpoint> waypoints;  ///< when non-empty, used instead of `route`
+  /// Named route ("paper", "square", "corridor"). With `waypoints`, only the
+  /// name the log's `route` metadata gets ("custom" if it is a named route's).
+  std::string route = "paper";
+  std::vector<Checkpoint> waypoints;  ///< when non-empty, walked instead of the named route
   int laps = 1;  ///< walk the route this many times (open routes: back and forth)
   double rateHz = 100.0;
   std::uint64_t seed = 1;

@@ -57,6 +57,8 @@ TEST(SimRoutes, CustomWaypointsAreWalked) {
   EXPECT_EQ(metaValue(r.log.meta, "route"), "custom");
   EXPECT_EQ(r.truth.front().p, Vec3(1.0, 1.0, 0.0));
   EXPECT_NEAR((r.truth.back().p - Vec3(4.0, 5.0, 0.0)).norm(), 0.0, 1e-12);
+  c.route = "hall-b";  // e.g. the checkpoint file's name
+  EXPECT_EQ(metaValue(simulate(c).log.meta, "route"), "hall-b");
   EXPECT_NEAR(r.truth.back().yawDeg, std::atan2(4.0, 3.0) * kRadToDeg, 1e-9);
   // 5 m at 0.88 m per stride: 6 strides, 7 stance intervals.
   EXPECT_EQ(r.stanceIntervals.size(), 7u);
