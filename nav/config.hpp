@@ -40,7 +40,7 @@ struct DetectorConfig {
   double accMin = 9.0;           ///< m/s^2, T_a,min (C1)
   double accMax = 11.0;          ///< m/s^2, T_a,max (C1)
   double varianceWindow = 0.15;  ///< s, centred window of the |a| variance (n = 15 at 100 Hz)
-  double accVarMax = 1.0;        ///< (m/s^2)^2, T_sigma_a (C2)
+  double accVarMax = 0.5;        ///< (m/s^2)^2, T_sigma_a (C2); algorithms.md 4.1 "tighter 0.5-1"
   double gyroMax = 0.87;         ///< rad/s, T_w (C3), 50 deg/s
   double medianWindow = 0.11;    ///< s, median filter of the binary decision (11 at 100 Hz)
   double minStance = 0.05;       ///< s, shorter stance runs are dropped
@@ -97,9 +97,11 @@ struct OekfConfig {
   /// never on a single clipped component (an outlier). algorithms.md 8 proposes
   /// 10, which with kappa = 3 can never fire; see docs/decisions.md.
   double lambda = 7.0;
-  double rho = 0.95;    ///< forgetting of the innovation covariance V_k
-  double beta = 1.0;    ///< softening factor
-  double muMax = 10.0;  ///< cap of the fading factor
+  double rho = 0.95;              ///< forgetting of the innovation covariance V_k
+  double beta = 1.0;              ///< softening factor
+  double muMax = 10.0;            ///< cap of the fading factor
+  bool fadeVelocityOnly = true;   ///< fade the velocity block only (else p, v, roll, pitch)
+  bool trustOnDivergence = true;  ///< on divergence use the unclipped innovation (weights 1)
 };
 
 /// Magnetometer heading aiding in stance for KF and OEKF (2.3), gated so that

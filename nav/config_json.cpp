@@ -27,7 +27,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(KfConfig, noise, initial, sigmaZ
                                                 sigmaPositionHold, zaru, sigmaZaru, innovationClip)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(OekfConfig, sageHusa, b, rMin, rMax,
                                                 skipFirstUpdates, outlierTest, kappa,
-                                                divergenceTest, lambda, rho, beta, muMax)
+                                                divergenceTest, lambda, rho, beta, muMax,
+                                                fadeVelocityOnly, trustOnDivergence)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MagAidingConfig, enabled, sigmaDeg, fieldTolerance,
                                                 dipToleranceDeg, innovationGateDeg,
                                                 minStanceSeconds)

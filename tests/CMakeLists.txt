@@ -13,14 +13,23 @@ foreach(area core io analysis sim)
     add_executable(footnav_${area}_tests ${srcs})
     target_link_libraries(footnav_${area}_tests PRIVATE footnav_nav_${area} GTest::gtest GTest::gtest_main
                           footnav_warnings)
-    if(area STREQUAL "core" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nav/core/with_sim)
-      target_link_libraries(footnav_${area}_tests PRIVATE footnav_nav_sim footnav_nav_io)
-    endif()
     target_compile_definitions(footnav_${area}_tests PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}")
     gtest_discover_tests(footnav_${area}_tests DISCOVERY_TIMEOUT 120 TEST_PREFIX "nav.${area}."
                          PROPERTIES LABELS "nav" TIMEOUT 900)
   endif()
 endforeach()
+
+# Accuracy and determinism of the whole pipeline: simulated walks and the real
+# recordings in tests/data (links every nav/ library).
+file(GLOB FOOTNAV_ACCURACY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nav/accuracy/*.cpp)
+if(FOOTNAV_ACCURACY_SOURCES)
+  add_executable(footnav_accuracy_tests ${FOOTNAV_ACCURACY_SOURCES})
+  target_link_libraries(footnav_accuracy_tests PRIVATE footnav_nav GTest::gtest GTest::gtest_main
+                        footnav_warnings)
+  target_compile_definitions(footnav_accuracy_tests PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}")
+  gtest_discover_tests(footnav_accuracy_tests DISCOVERY_TIMEOUT 120 TEST_PREFIX "nav.accuracy."
+                       PROPERTIES LABELS "nav;slow" TIMEOUT 900)
+endif()
 
 if(FOOTNAV_BUILD_GUI)
   # Qt Test programs: every tst_*.cpp under app/ and ui/ is its own executable.

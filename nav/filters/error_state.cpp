@@ -48,10 +48,14 @@ void ErrorStateCore::predict(const ImuSample& s, double dt, const ProcessNoise& 
   m_p.diagonal() += m_qd;
 }
 
-void ErrorStateCore::applyFading(double mu) {
+void ErrorStateCore::applyFading(double mu, bool velocityOnly) {
   Vec15 l = Vec15::Ones();
   const double sq = std::sqrt(mu);
-  l.head<8>().setConstant(sq);  // p, v, dtheta_x, dtheta_y: observable by ZUPT
+  if (velocityOnly) {
+    l.segment<3>(kIdxV).setConstant(sq);
+  } else {
+    l.head<8>().setConstant(sq);  // p, v, dtheta_x, dtheta_y: observable by ZUPT
+  }
   m_p = l.asDiagonal() * m_a * l.asDiagonal();
   m_p.diagonal() += m_qd;
 }

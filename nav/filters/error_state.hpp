@@ -34,7 +34,8 @@ class ErrorStateCore {
 
   /// Strong tracking (7.2, eq. 24): P = L A L + Q with L = sqrt(mu) on the
   /// ZUPT-observable block (position, velocity, roll, pitch), 1 elsewhere (8.1).
-  void applyFading(double mu);
+  /// `velocityOnly` fades the velocity block alone.
+  void applyFading(double mu, bool velocityOnly = false);
 
   /// Measurement whose H selects error-state components `idx` (every
   /// measurement of 2.3 is of this form). The gain is K diag(weights)

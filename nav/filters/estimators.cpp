@@ -171,9 +171,12 @@ void OekfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& ctx) {
     const double den = a.trace();
     if (den > 0.0) mu = std::clamp(num / den, 1.0, m_oekf.muMax);
     if (mu > 1.0) {
-      m_core.applyFading(mu);
+      m_core.applyFading(mu, m_oekf.fadeVelocityOnly);
       s = m_core.hpht<3>(kVel) + m_r;
     }
+    // The whole innovation vector is off: the state is wrong, not the
+    // measurement, so clipping would only delay the correction.
+    if (m_oekf.trustOnDivergence) f = Vec3::Ones();
   }
   m_info.nis = nis3(v, s);
   const Mat3 rUsed = m_r;

@@ -173,6 +173,7 @@ namespace {
 struct TruthColumns {
   int t = -1, x = -1, y = -1, z = -1, yaw = -1;
   double tScale = 1.0;
+  bool zDown = false;  // UCR positionGt.csv: a z-down frame (see below)
   std::size_t count = 0;
 };
 
@@ -195,7 +196,13 @@ struct TruthColumns {
     if (n == "z" || n == "pos_" + side + "_z") c.z = idx;
     if (n == "yaw") c.yaw = idx;
   }
-  if (ucr) c.tScale = 1.0 / 60.0;  // UCR time_index at 60 Hz (cli.md)
+  if (ucr) {
+    c.tScale = 1.0 / 60.0;  // UCR time_index at 60 Hz (cli.md)
+    // The UCR capture frame is z-down (the source's EKF runs z-down and
+    // compares with it directly; with y kept, every turn of a z-up track is
+    // mirrored). footnav's frame is ENU, z up: take (x, -y, -z). docs/decisions.md.
+    c.zDown = true;
+  }
   const std::array<std::pair<int, const char*>, 4> req = {
       {{c.t, "t"}, {c.x, "x"}, {c.y, "y"}, {c.z, "z"}}};
   for (const auto& [idx, what] : req) {
@@ -249,6 +256,10 @@ std::vector<TruthPoint> parseTruth(std::string_view text, const std::string& nam
     p.t = truthCell(cells, cols.t, "t", name, ln) * cols.tScale;
     p.p = Vec3(truthCell(cells, cols.x, "x", name, ln), truthCell(cells, cols.y, "y", name, ln),
                truthCell(cells, cols.z, "z", name, ln));
+    if (cols.zDown) {
+      p.p.y() = -p.p.y();
+      p.p.z() = -p.p.z();
+    }
     if (cols.yaw >= 0) {
       const auto cell = detail::trim(cells[static_cast<std::size_t>(cols.yaw)]);
       double v = kNaN;

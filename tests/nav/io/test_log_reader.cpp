@@ -68,8 +68,11 @@ TEST(UcrTruth, BothFeet) {
   const auto right = readTruth(path, Foot::Right);
   ASSERT_EQ(left.size(), 7201u);
   ASSERT_EQ(right.size(), 7201u);
-  EXPECT_DOUBLE_EQ(left[0].p.y(), -0.305050598);
-  EXPECT_DOUBLE_EQ(right[0].p.y(), 0.016553087);
+  // The file's z-down capture frame is turned into ENU (x, -y, -z).
+  EXPECT_DOUBLE_EQ(left[0].p.y(), 0.305050598);
+  EXPECT_DOUBLE_EQ(right[0].p.y(), -0.016553087);
+  EXPECT_DOUBLE_EQ(left[0].p.x(), 0.00559473);
+  EXPECT_DOUBLE_EQ(left[0].p.z(), 0.07671904);
   EXPECT_DOUBLE_EQ(left[60].t, 1.0);
   EXPECT_TRUE(std::isnan(left[0].yawDeg));
 }
