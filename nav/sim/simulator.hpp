@@ -67,7 +67,9 @@ struct NoiseModel {
 /// Injected faults (all off by default). Counts are per walk; a count larger
 /// than the walk allows is clamped, and SimResult::faults tells what was done.
 struct FaultConfig {
-  int spikes = 0;          ///< single-sample accel+gyro spikes at random stance samples
+  /// Single-sample accel+gyro spikes at random samples of the stances between
+  /// the first and the last stride (never in the still periods at either end).
+  int spikes = 0;
   double spikeAcc = 30.0;  ///< m/s^2 amplitude of a spike (random direction)
   double spikeGyr = 3.0;   ///< rad/s amplitude of a spike (random direction)
   int slips = 0;           ///< stances in which the foot truly slides (truth includes it)
@@ -75,8 +77,10 @@ struct FaultConfig {
   /// below 0.45 m/s^2 so a zero-velocity detector still sees stance; with the
   /// default gait that limit sets the slide to about 4 cm.
   double slipSpeed = 0.3;
-  int lostSamples = 0;             ///< samples removed from the log (runs of 1-5)
-  double jitterUs = 0.0;           ///< timestamp jitter std, microseconds (log t only)
+  int lostSamples = 0;  ///< samples removed from the log (runs of 1-5; seq shows the gaps)
+  /// Timestamp jitter std, microseconds, in the log's t only (clipped at 0.45
+  /// sample periods so t keeps increasing).
+  double jitterUs = 0.0;
   int magDisturbances = 0;         ///< 2-5 s segments where a local field adds to the magnetometer
   double magDisturbanceUt = 30.0;  ///< uT, magnitude of that local field (random direction)
 

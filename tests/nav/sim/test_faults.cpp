@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace footnav::sim {
@@ -199,6 +201,41 @@ TEST(SimFaults, MagDisturbancesAddALocalField) {
     EXPECT_EQ(r.log.samples[k].acc, clean.log.samples[k].acc);
   }
   EXPECT_NEAR(peak, 30.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace footnav::sim
+
+namespace footnav::sim {
+namespace {
+
+std::string logText(const SimResult& r) {
+  std::ostringstream os;
+  io::writeLog(os, r.log);
+  return os.str();
+}
+
+TEST(SimFaults, WrittenLogIsByteIdenticalPerSeedAndShowsTheLosses) {
+  SimConfig c;
+  c.faults = FaultConfig::parse("spikes=5,slips=3,lost=10,jitter=200,mag=2");
+  const std::string a = logText(simulate(c));
+  EXPECT_EQ(a, logText(simulate(c)));
+  c.seed = 9;
+  EXPECT_NE(a, logText(simulate(c)));
+  EXPECT_EQ(a.rfind("# footnav log v1\n", 0), 0u);
+  EXPECT_NE(a.find("# device: model=footnav-sim;fw="), std::string::npos);
+  EXPECT_NE(a.find("# faults: spikes=5,slips=3,lost=10,jitter=200,mag=2"), std::string::npos);
+  // Read back: the seq column tells the reader about the 10 missing samples.
+  const io::WalkLog back = io::parseLog(a, "sim.csv");
+  c.seed = 1;
+  const SimResult r = simulate(c);
+  ASSERT_EQ(back.samples.size(), r.log.samples.size());
+  EXPECT_TRUE(back.hasMag);
+  EXPECT_EQ(back.rateHz, 100.0);
+  for (std::size_t i = 0; i < back.samples.size(); ++i) {
+    ASSERT_TRUE(back.samples[i].hasSeq);
+    EXPECT_EQ(back.samples[i].seq, r.log.samples[i].seq);
+  }
 }
 
 }  // namespace
