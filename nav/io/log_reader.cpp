@@ -271,7 +271,7 @@ void countGaps(WalkLog& log, const std::vector<std::size_t>& lines, const std::s
     } else {
       const double dt = b.t - a.t;
       if (dt > 1.5 * period) {
-        lost = static_cast<std::size_t>(std::max(1.0, std::round(dt / period) - 1.0));
+        lost = static_cast<std::size_t>(detail::lostInGap(dt, period));
       }
     }
     if (lost == 0) continue;

@@ -254,6 +254,11 @@ class BinaryDecoder : public SubDecoder {
       m_origin = m_clock.t64();
     }
     s.t = static_cast<double>(m_clock.t64() - m_origin) * 1e-6;
+    if (!(s.t > m_lastT)) {  // only past 2^53 us, where doubles run out
+      ++counters.nonIncreasingTime;
+      return;
+    }
+    m_lastT = s.t;
     s.seq = m_clock.seq64();
     s.hasSeq = true;
     ++counters.samples;
@@ -291,6 +296,7 @@ class BinaryDecoder : public SubDecoder {
   BinaryClock m_clock;
   bool m_haveOrigin = false;
   std::uint64_t m_origin = 0;
+  double m_lastT = -1.0;
 };
 
 // -------------------------------------------------------------------- text
@@ -428,15 +434,17 @@ class TextDecoder : public SubDecoder {
       ++counters.rejectedSamples;
       return;
     }
-    if (m_haveLast && !(s.t > m_lastT)) {
+    const double origin = m_haveLast ? m_origin : s.t;
+    const double rel = s.t - origin;  // may round onto the previous value far from the origin
+    if (!std::isfinite(rel) || (m_haveLast && !(rel > m_lastRel))) {
       ++counters.nonIncreasingTime;
       return;
     }
-    if (m_haveLast) countGap(s.t - m_lastT);
-    if (!m_haveLast) m_origin = s.t;
+    if (m_haveLast) countGap(rel - m_lastRel);
+    m_origin = origin;
     m_haveLast = true;
-    m_lastT = s.t;
-    s.t -= m_origin;
+    m_lastRel = rel;
+    s.t = rel;
     ++counters.samples;
     pending.push_back(s);
   }
@@ -446,8 +454,7 @@ class TextDecoder : public SubDecoder {
     m_minDt = std::min(m_minDt, dt);
     const double period = m_rateHz > 0.0 ? 1.0 / m_rateHz : m_minDt;
     if (dt > 1.5 * period) {
-      counters.lostSamples +=
-          static_cast<std::uint64_t>(std::max(1.0, std::round(dt / period) - 1));
+      counters.lostSamples += detail::lostInGap(dt, period);
     }
   }
 
@@ -460,7 +467,7 @@ class TextDecoder : public SubDecoder {
   std::size_t m_headerColumns = 0;
   double m_rateHz = 0.0;
   bool m_haveLast = false;
-  double m_lastT = 0.0;
+  double m_lastRel = 0.0;
   double m_origin = 0.0;
   double m_minDt = std::numeric_limits<double>::infinity();
 };

@@ -270,6 +270,13 @@ void appendFixed(std::string& out, double v, int decimals) {
   out.append(buf, writeFixed(buf, v, decimals));
 }
 
+std::uint64_t lostInGap(double dt, double period) {
+  constexpr double kCap = 1099511627776.0;  // 2^40
+  const double n = std::round(dt / period) - 1.0;
+  if (!(n >= 1.0)) return 1;
+  return static_cast<std::uint64_t>(std::min(n, kCap));
+}
+
 std::string oneLine(std::string_view s) {
   std::string r(s);
   for (char& c : r) {

@@ -67,6 +67,10 @@ inline constexpr std::size_t kMaxNumberChars = 400;
 [[nodiscard]] char* writeFixed(char* p, double v, int decimals);
 [[nodiscard]] char* writeUint(char* p, std::uint64_t v);
 
+/// Samples missing in a gap of `dt` at `period` (round(dt/period) - 1, at
+/// least 1), capped at 2^40 so absurd gaps cannot overflow a counter.
+[[nodiscard]] std::uint64_t lostInGap(double dt, double period);
+
 /// A metadata value on one line (newlines would end the `#` comment).
 [[nodiscard]] std::string oneLine(std::string_view s);
 
