@@ -196,6 +196,11 @@ void SerialSource::sendStart(std::uint16_t rateHz) { write(fnb1StartCommand(rate
 void SerialSource::sendStop() { write(fnb1StopCommand()); }
 void SerialSource::requestDeviceInfo() { write(fnb1InfoCommand()); }
 
+bool SerialSource::flushWrites(int timeoutMs) {
+  if (m_port == nullptr || m_port->bytesToWrite() == 0) return true;
+  return m_port->waitForBytesWritten(timeoutMs);
+}
+
 void SerialSource::sendConnectCommands() {
   if (m_settings.requestInfo) requestDeviceInfo();
   if (m_settings.startRateHz) sendStart(*m_settings.startRateHz);

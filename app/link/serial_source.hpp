@@ -90,6 +90,8 @@ class SerialSource : public ByteSource {
   void sendStart(std::uint16_t rateHz);
   void sendStop();
   void requestDeviceInfo();
+  /// Waits up to `timeoutMs` for queued writes to leave (before a close).
+  bool flushWrites(int timeoutMs);
 
   /// The sentence for an open failure (also used by tests and the CLI).
   [[nodiscard]] static QString openErrorSentence(PortError e, const QString& path,

@@ -267,6 +267,7 @@ void VirtualModuleSource::tick() {
   if (unplugged != m_unplugged) {
     m_unplugged = unplugged;
     if (unplugged) {
+      m_module.countUnplug();
       m_pending.clear();  // what was in the cable is lost with it
       emit connectionChanged(false,
                              QStringLiteral("The virtual module was unplugged (injected fault)."));

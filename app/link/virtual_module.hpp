@@ -84,6 +84,8 @@ class VirtualModule {
   /// Inside an unplug window at module time t: the window's end.
   [[nodiscard]] std::optional<double> unplugEnd(double t) const;
   [[nodiscard]] const VirtualModuleCounters& counters() const { return m_counters; }
+  /// The face that carries the bytes tells the module it was unplugged (for the counters).
+  void countUnplug() { ++m_counters.unplugs; }
   [[nodiscard]] const Metadata& deviceInfo() const { return m_info; }
   [[nodiscard]] const io::WalkLog& walk() const { return m_walk; }
 

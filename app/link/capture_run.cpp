@@ -1,0 +1,198 @@
+#include "app/link/capture_run.hpp"
+
+#include "app/link/quit_on_signal.hpp"
+#include "app/link/raw_capture.hpp"
+#include "app/link/raw_replay_source.hpp"
+#include "app/link/recorder.hpp"
+#include "app/link/serial_source.hpp"
+
+#include <QEventLoop>
+#include <QFile>
+#include <QFileInfo>
+#include <QTimer>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace footnav::link {
+namespace {
+
+bool isRawCaptureFile(const QString& path) {
+  if (!QFileInfo(path).isFile()) return false;
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return false;
+  return f.read(sizeof kRawMagic) == QByteArray(kRawMagic, sizeof kRawMagic);
+}
+
+void say(const CaptureOptions& o, const QString& text) {
+  std::fprintf(stderr, "footnav-cli %s: %s\n", qPrintable(o.command), qPrintable(text));
+}
+
+std::unique_ptr<ByteSource> makeSource(const CaptureOptions& o) {
+  if (isRawCaptureFile(o.port)) return std::make_unique<RawReplaySource>(o.port, o.replaySpeed);
+  SerialSettings s;
+  s.port = o.port;
+  s.baud = o.baud;
+  s.reconnect = o.reconnectTimeoutS > 0;
+  s.startRateHz = o.startRateHz;
+  s.requestInfo = o.requestInfo;
+  return std::make_unique<SerialSource>(s);
+}
+
+}  // namespace
+
+CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
+  CaptureResult result;
+  QEventLoop loop;
+  QuitOnSignal quitter;
+  std::unique_ptr<ByteSource> source = makeSource(opts);
+  Recorder recorder;
+  LinkSession session(source.get(), opts.encoding, &recorder);
+  if (sink) {
+    session.setSampleSink([&session, sink = std::move(sink)](std::span<const ImuSample> b) {
+      sink(b, session.decoder());
+    });
+  }
+  const qint64 startUs = monotonicUs();
+
+  const auto end = [&](CaptureEnd why) {
+    result.end = why;
+    loop.quit();
+  };
+  QObject::connect(&recorder, &Recorder::errorOccurred, [&](const QString& s) {
+    result.recordingFailed = true;
+    say(opts, s);
+  });
+  QObject::connect(source.get(), &ByteSource::errorOccurred,
+                   [&](const QString& s) { say(opts, s); });
+  QTimer hangupDeadline;
+  hangupDeadline.setSingleShot(true);
+  QObject::connect(&hangupDeadline, &QTimer::timeout, [&] {
+    say(opts, QStringLiteral("the port did not come back within %1 s; giving up.")
+                  .arg(opts.reconnectTimeoutS));
+    end(CaptureEnd::HangupTimeout);
+  });
+  QObject::connect(source.get(), &ByteSource::connectionChanged,
+                   [&](bool connected, const QString& message) {
+                     say(opts, message);
+                     if (connected) {
+                       hangupDeadline.stop();
+                     } else if (opts.reconnectTimeoutS > 0) {
+                       hangupDeadline.start(static_cast<int>(opts.reconnectTimeoutS * 1000));
+                     } else {
+                       end(CaptureEnd::HangupTimeout);
+                     }
+                   });
+  QObject::connect(source.get(), &ByteSource::finished, [&] { end(CaptureEnd::EndOfStream); });
+  QObject::connect(&quitter, &QuitOnSignal::signalled, [&](int) { end(CaptureEnd::Signal); });
+  QTimer duration;
+  duration.setSingleShot(true);
+  QObject::connect(&duration, &QTimer::timeout, [&] { end(CaptureEnd::Duration); });
+
+  RecorderConfig rc;
+  rc.logPath = opts.logPath;
+  rc.rawPath = opts.rawPath;
+  rc.sourceName = opts.port;
+  rc.extraMeta = {{"baud", std::to_string(opts.baud)}};
+  if (!opts.logPath.isEmpty() || !opts.rawPath.isEmpty()) recorder.start(rc);
+
+  if (!source->open()) {
+    result.end = CaptureEnd::OpenFailed;
+  } else {
+    if (opts.durationS > 0) duration.start(static_cast<int>(opts.durationS * 1000));
+    loop.exec();
+  }
+  session.finish();
+  if (opts.startRateHz) {
+    if (auto* serial = qobject_cast<SerialSource*>(source.get())) {
+      serial->sendStop();
+      serial->flushWrites(200);
+    }
+  }
+  // The run's own close is no hang-up: nothing more to say or count.
+  QObject::disconnect(source.get(), nullptr, nullptr, nullptr);
+  recorder.appendEvent(QStringLiteral("disconnected: end of the run"), monotonicUs());
+  source->close();
+  recorder.stop();
+  result.countersLine = session.countersLine();
+  result.samples = session.samples();
+  result.bytes = session.bytes();
+  result.seconds = double(monotonicUs() - startUs) * 1e-6;
+  result.deviceInfo = session.decoder().deviceInfo();
+  result.rateHz = session.decoder().announcedRateHz();
+  result.counters = session.decoder().counters();
+  result.recorder = recorder.counters();
+  return result;
+}
+
+void CaptureCliOptions::addTo(QCommandLineParser& p) const {
+  p.addOptions({port, baud, duration, raw, encoding, reconnect, startRate, info, speed});
+}
+
+QString CaptureCliOptions::read(const QCommandLineParser& p, CaptureOptions& o) const {
+  if (!p.isSet(port)) return QStringLiteral("--port is required");
+  o.port = p.value(port);
+  bool ok = false;
+  o.baud = p.value(baud).toInt(&ok);
+  if (!ok || o.baud <= 0) return QStringLiteral("--baud takes a positive integer");
+  if (p.isSet(duration)) {
+    o.durationS = p.value(duration).toDouble(&ok);
+    if (!ok || !std::isfinite(o.durationS) || o.durationS <= 0)
+      return QStringLiteral("--duration takes seconds > 0");
+  }
+  o.reconnectTimeoutS = p.value(reconnect).toDouble(&ok);
+  if (!ok || !std::isfinite(o.reconnectTimeoutS) || o.reconnectTimeoutS < 0) {
+    return QStringLiteral("--reconnect-timeout takes seconds >= 0");
+  }
+  const QString enc = p.value(encoding).toLower();
+  if (enc != "auto" && enc != "binary" && enc != "text")
+    return QStringLiteral("--encoding takes auto, binary or text");
+  o.encoding = io::encodingFromString(enc.toStdString());
+  if (p.isSet(startRate)) {
+    const int r = p.value(startRate).toInt(&ok);
+    if (!ok || r < 0 || r > 65535) return QStringLiteral("--start-rate takes 0..65535 Hz");
+    o.startRateHz = static_cast<std::uint16_t>(r);
+  }
+  o.requestInfo = p.isSet(info);
+  o.replaySpeed = p.value(speed).toDouble(&ok);
+  if (!ok || o.replaySpeed < 0) return QStringLiteral("--replay-speed takes a factor >= 0");
+  if (p.isSet(raw)) o.rawPath = p.value(raw);
+  return {};
+}
+
+bool captureFailedOnDevice(const CaptureResult& r) {
+  switch (r.end) {
+    case CaptureEnd::OpenFailed:
+    case CaptureEnd::HangupTimeout:
+      return true;
+    default:
+      return false;
+  }
+}
+
+const char* captureEndText(CaptureEnd e) {
+  switch (e) {
+    case CaptureEnd::Duration:
+      return "the duration was reached";
+    case CaptureEnd::Signal:
+      return "interrupted";
+    case CaptureEnd::EndOfStream:
+      return "end of stream";
+    case CaptureEnd::OpenFailed:
+      return "the port could not be opened";
+    case CaptureEnd::HangupTimeout:
+      return "the module hung up and did not come back";
+  }
+  return "";
+}
+
+void printCaptureSummary(const QString& cmd, const CaptureResult& r) {
+  std::fprintf(stderr, "footnav-cli %s: stopped: %s after %.1f s; %llu bytes, %llu samples.\n",
+               qPrintable(cmd), captureEndText(r.end), r.seconds,
+               static_cast<unsigned long long>(r.bytes),
+               static_cast<unsigned long long>(r.samples));
+  std::fprintf(stderr, "counters: %s\n", qPrintable(r.countersLine));
+}
+
+}  // namespace footnav::link

@@ -1,0 +1,85 @@
+// One receiving run for `footnav-cli record` and `live` (cli.md): open the
+// port (or replay a raw capture), decode, record, and end at --duration, at
+// end of stream, on SIGINT/SIGTERM, or when a hang-up outlasts the reconnect
+// timeout. Progress and problems go to stderr as sentences.
+#pragma once
+
+#include "app/link/link_session.hpp"
+#include "nav/io/stream_decoder.hpp"
+
+#include <QCommandLineOption>
+#include <QCommandLineParser>
+#include <QString>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+
+namespace footnav::link {
+
+struct CaptureOptions {
+  QString command = QStringLiteral("record");  ///< for messages
+  QString port;  ///< serial port, pty, symlink, or an FNRAW1 capture file
+  qint32 baud = 921600;
+  io::Encoding encoding = io::Encoding::Auto;
+  QString logPath;         ///< walk log; empty = none
+  QString rawPath;         ///< raw capture; empty = none
+  double durationS = 0.0;  ///< 0 = until the stream ends or a signal
+  double reconnectTimeoutS = 5.0;
+  std::optional<std::uint16_t> startRateHz;  ///< FNB1 0x20 on connect (0x21 at the end)
+  bool requestInfo = false;                  ///< FNB1 0x22 on connect
+  double replaySpeed = 0.0;                  ///< for a capture file: 0 = as fast as possible
+};
+
+enum class CaptureEnd { Duration, Signal, EndOfStream, OpenFailed, HangupTimeout };
+
+struct CaptureResult {
+  CaptureEnd end = CaptureEnd::Duration;
+  QString countersLine;  ///< the receiver's counters (LinkSession::countersLine)
+  std::uint64_t samples = 0;
+  std::uint64_t bytes = 0;
+  double seconds = 0.0;  ///< wall time of the run
+  Metadata deviceInfo;
+  double rateHz = 0.0;  ///< announced by the module, 0 if not
+  io::DecoderCounters counters;
+  RecorderCounters recorder;
+  bool recordingFailed = false;  ///< a file could not be written (the sentence was printed)
+};
+
+/// Sees every decoded batch, with the decoder (announced rate, device info, counters).
+using CaptureSink = std::function<void(std::span<const ImuSample>, const io::StreamDecoder&)>;
+
+/// Runs an event loop until the end; `sink` (may be empty) sees every decoded batch.
+[[nodiscard]] CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink);
+
+/// The command-line options `record` and `live` share (cli.md).
+struct CaptureCliOptions {
+  QCommandLineOption port{
+      "port", "Serial port, pseudo-terminal or symlink (or an FNRAW1 capture to replay).", "PORT"};
+  QCommandLineOption baud{"baud", "Baud rate (921600 for binary, 115200 for text modules).", "N",
+                          "921600"};
+  QCommandLineOption duration{"duration", "Stop after S seconds.", "S"};
+  QCommandLineOption raw{"raw", "Also write every byte as received (FNRAW1 capture).", "FILE"};
+  QCommandLineOption encoding{"encoding", "auto, binary or text.", "ENC", "auto"};
+  QCommandLineOption reconnect{
+      "reconnect-timeout",
+      "After a hang-up, wait S seconds for the port to come back, then exit 4.", "S", "5"};
+  QCommandLineOption startRate{
+      "start-rate", "Send the FNB1 start command at HZ on connect (stop at the end).", "HZ"};
+  QCommandLineOption info{"request-info", "Send the FNB1 device-info request on connect."};
+  QCommandLineOption speed{
+      "replay-speed", "Replaying a capture: speed factor (0 = as fast as possible).", "X", "0"};
+
+  void addTo(QCommandLineParser& p) const;
+  /// Fills `o`; returns a message for a bad or missing value, empty when all is well.
+  [[nodiscard]] QString read(const QCommandLineParser& p, CaptureOptions& o) const;
+};
+
+/// cli.md exit status 4: the port could not be opened, or hung up for good.
+[[nodiscard]] bool captureFailedOnDevice(const CaptureResult& r);
+[[nodiscard]] const char* captureEndText(CaptureEnd e);
+/// "stopped: ... after N s; bytes, samples" and the counters line, on stderr.
+void printCaptureSummary(const QString& command, const CaptureResult& r);
+
+}  // namespace footnav::link
