@@ -405,7 +405,12 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
   mapHeader(header, name, map);
   const RowParser parser(map);
 
-  const auto expected = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  // One sample a line, but never more than the shortest possible rows could hold
+  // (a file of blank lines must not reserve gigabytes).
+  constexpr std::size_t kShortestRow = 14;  // "0,0,0,0,0,0,0\n"
+  const auto expected =
+      std::min(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1,
+               text.size() / kShortestRow + 1);
   log.samples.reserve(expected);
   std::vector<std::size_t> sampleLines;
   sampleLines.reserve(expected);
@@ -448,6 +453,7 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
     log.samples.push_back(s);
     sampleLines.push_back(lines.lineNumber());
   }
+  if (log.samples.capacity() > 2 * log.samples.size() + 1024) log.samples.shrink_to_fit();
   summarise(log, name, firstDup, firstNonInc);
   log.hasMag = std::any_of(log.samples.begin(), log.samples.end(),
                            [](const ImuSample& x) { return x.hasMag(); });

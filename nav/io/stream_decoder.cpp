@@ -33,6 +33,7 @@ constexpr double kMaxAcc = 2000.0;  // m/s^2, serial-protocol.md section 1 (reje
 constexpr double kMaxGyr = 100.0;   // rad/s
 constexpr std::size_t kMaxTextLine = 1024;
 constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
+constexpr int kGoodUnitsToDecide = 8;
 
 [[nodiscard]] std::uint32_t readU32(const std::uint8_t* p) {
   return std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) | (std::uint32_t(p[2]) << 16) |
@@ -89,11 +90,18 @@ struct SubDecoder {
   std::vector<ImuSample> pending;
   std::uint64_t decidedAt = kNever;  ///< end offset of the 2nd consecutive good unit
   int consecutive = 0;
+  int goodUnits = 0;
 
+  /// Two consecutive good units decide (serial-protocol.md section 3); so
+  /// does the kGoodUnitsToDecide-th good unit, so that a stream too damaged
+  /// ever to show two in a row is not held back until the end.
   void noteGood(std::uint64_t start, std::uint64_t end, std::uint64_t& lastEnd) {
     consecutive = (lastEnd == start) ? consecutive + 1 : 1;
     lastEnd = end;
-    if (consecutive >= 2 && decidedAt == kNever) decidedAt = end;
+    ++goodUnits;
+    if ((consecutive >= 2 || goodUnits >= kGoodUnitsToDecide) && decidedAt == kNever) {
+      decidedAt = end;
+    }
   }
   void skip(std::uint64_t n) {
     counters.bytesSkipped += n;

@@ -276,6 +276,25 @@ TEST(StreamDecoder, BadCrcNeverDropsFollowingGoodFrame) {
   EXPECT_EQ(d.counters.bytesOutsideGoodFrames, broken.size() + falseSync.size() + 300);
 }
 
+TEST(StreamDecoder, DamagedStreamIsNotHeldBackUntilTheEnd) {
+  // Every good frame is followed by a corrupted one: never two good in a row.
+  std::vector<std::uint8_t> stream;
+  for (std::uint32_t i = 0; i < 20; ++i) {
+    auto good = encodeSampleFrame(2 * i, 10000 * 2 * i, makeSample(1, false));
+    auto bad = encodeSampleFrame(2 * i + 1, 10000 * (2 * i + 1), makeSample(1, false));
+    bad[12] ^= 0x40;
+    stream.insert(stream.end(), good.begin(), good.end());
+    stream.insert(stream.end(), bad.begin(), bad.end());
+  }
+  StreamDecoder dec;
+  std::vector<ImuSample> out;
+  dec.feed(stream, out);
+  EXPECT_EQ(dec.encoding(), Encoding::Binary);  // decided by the 8th good frame
+  EXPECT_EQ(out.size(), 20u);
+  EXPECT_EQ(dec.counters().lostSamples, 19u);
+  EXPECT_EQ(dec.counters().crcErrors, 20u);
+}
+
 TEST(StreamDecoder, TruncatedFrameAtEndIsCounted) {
   auto f = encodeSampleFrame(1, 0, makeSample(1, true));
   auto g = encodeSampleFrame(2, 10000, makeSample(2, true));
