@@ -88,8 +88,13 @@ struct OekfConfig {
   double rMax = 0.02 * 0.02;    ///< (m/s)^2, upper clamp (tight near sigma_zv, 8.1)
   int skipFirstUpdates = 3;     ///< updates at the start of a stance not used for R (8.1)
   bool outlierTest = true;      ///< innovation orthogonality test + activation weight (6)
-  double kappa = 3.0;           ///< gate in sigmas: epsilon_i = (kappa^2 - 1) G_i
-  bool divergenceTest = true;   ///< covariance matching + strong tracking (7)
+  /// How the activation weight f_i acts (6.4): false = on the gain, K~ = K F
+  /// (the innovation clipped to the gate, a Huber limiter); true = R_ii / f_i^2
+  /// with the optimal gain, which lets a wrong zero-velocity measurement
+  /// (a skidding foot) pull the state less the further off it is.
+  bool inflateNoise = true;
+  double kappa = 3.0;          ///< gate in sigmas: epsilon_i = (kappa^2 - 1) G_i
+  bool divergenceTest = true;  ///< covariance matching + strong tracking (7)
   /// Reserve coefficient of the divergence test (7.1). With clipping at kappa
   /// the weighted innovation obeys v~^T v~ <= kappa^2 tr(S), so lambda must lie
   /// in ((kappa^2 + m - 1)/m, kappa^2) = (3.67, 9) for m = 3 for the test to

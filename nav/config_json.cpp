@@ -26,7 +26,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(InitialUncertainty, position, ve
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(KfConfig, noise, initial, sigmaZupt, positionHold,
                                                 sigmaPositionHold, zaru, sigmaZaru, innovationClip)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(OekfConfig, sageHusa, b, rMin, rMax,
-                                                skipFirstUpdates, outlierTest, kappa,
+                                                skipFirstUpdates, outlierTest, inflateNoise, kappa,
                                                 divergenceTest, lambda, rho, beta, muMax,
                                                 fadeVelocityOnly, trustOnDivergence)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MagAidingConfig, enabled, sigmaDeg, fieldTolerance,

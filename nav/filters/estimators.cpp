@@ -179,8 +179,16 @@ void OekfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& ctx) {
     if (m_oekf.trustOnDivergence) f = Vec3::Ones();
   }
   m_info.nis = nis3(v, s);
-  const Mat3 rUsed = m_r;
-  const Vec15 dx = m_core.update<3>(v, kVel, rUsed, f);  // 12-14, 16
+  // 12-14, 16. The weight acts on the gain (K~ = K F, 6.4) or, as the
+  // alternative of 6.4, inflates R_ii by 1/f_i^2 with the optimal gain.
+  const Mat3 rPrev = m_r;  // R_{k-1}
+  Mat3 rUsed = m_r;
+  Vec3 gainWeights = f;
+  if (m_oekf.inflateNoise) {
+    for (int i = 0; i < 3; ++i) rUsed(i, i) /= f(i) * f(i);
+    gainWeights = Vec3::Ones();
+  }
+  const Vec15 dx = m_core.update<3>(v, kVel, rUsed, gainWeights);
   // 15: simplified Sage-Husa, residual form (5.2) [I-6], frozen on faults and
   // at the first updates of a stance (8.1).
   if (m_oekf.sageHusa && !diverged && !outlier &&
@@ -198,7 +206,7 @@ void OekfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& ctx) {
   m_info.innovation = v;
   m_info.weights = f;
   m_info.fading = mu;
-  m_info.rDiag = rUsed.diagonal();
+  m_info.rDiag = rPrev.diagonal();
   m_info.outlier = outlier;
   m_info.diverged = diverged;
 }

@@ -11,8 +11,9 @@
 namespace footnav::sim {
 namespace {
 
-constexpr std::array<std::string_view, 9> kKeys{
-    "spikes", "slips", "lost", "jitter", "mag", "spike_acc", "spike_gyr", "slip_speed", "mag_ut"};
+constexpr std::array<std::string_view, 11> kKeys{"spikes",     "slips",  "skids",     "lost",
+                                                 "jitter",     "mag",    "spike_acc", "spike_gyr",
+                                                 "slip_speed", "skid_m", "mag_ut"};
 constexpr int kMaxCount = 1000000;
 
 std::string_view trim(std::string_view s) {
@@ -71,6 +72,8 @@ bool assign(FaultConfig& f, std::string_view key, std::string_view value) {
   bool ok = false;
   if (key == "spikes") f.spikes = parseCount(value, ok);
   if (key == "slips") f.slips = parseCount(value, ok);
+  if (key == "skids") f.skids = parseCount(value, ok);
+  if (key == "skid_m") f.skidDistance = parseAmount(value, ok);
   if (key == "lost") f.lostSamples = parseCount(value, ok);
   if (key == "mag") f.magDisturbances = parseCount(value, ok);
   if (key == "jitter") f.jitterUs = parseAmount(value, ok);
@@ -82,7 +85,7 @@ bool assign(FaultConfig& f, std::string_view key, std::string_view value) {
 }
 
 bool isCountKey(std::string_view key) {
-  return key == "spikes" || key == "slips" || key == "lost" || key == "mag";
+  return key == "spikes" || key == "slips" || key == "skids" || key == "lost" || key == "mag";
 }
 
 }  // namespace
@@ -121,7 +124,8 @@ FaultConfig FaultConfig::parse(const std::string& spec) {
 }
 
 bool FaultConfig::any() const {
-  return spikes > 0 || slips > 0 || lostSamples > 0 || jitterUs > 0.0 || magDisturbances > 0;
+  return spikes > 0 || slips > 0 || skids > 0 || lostSamples > 0 || jitterUs > 0.0 ||
+         magDisturbances > 0;
 }
 
 std::string FaultConfig::toString() const {
@@ -133,12 +137,14 @@ std::string FaultConfig::toString() const {
   };
   if (spikes > 0) add("spikes=" + std::to_string(spikes));
   if (slips > 0) add("slips=" + std::to_string(slips));
+  if (skids > 0) add("skids=" + std::to_string(skids));
   if (lostSamples > 0) add("lost=" + std::to_string(lostSamples));
   if (jitterUs > 0.0) add("jitter=" + number(jitterUs));
   if (magDisturbances > 0) add("mag=" + std::to_string(magDisturbances));
   if (spikeAcc != d.spikeAcc) add("spike_acc=" + number(spikeAcc));
   if (spikeGyr != d.spikeGyr) add("spike_gyr=" + number(spikeGyr));
   if (slipSpeed != d.slipSpeed) add("slip_speed=" + number(slipSpeed));
+  if (skidDistance != d.skidDistance) add("skid_m=" + number(skidDistance));
   if (magDisturbanceUt != d.magDisturbanceUt) add("mag_ut=" + number(magDisturbanceUt));
   return s.empty() ? "none" : s;
 }

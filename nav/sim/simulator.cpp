@@ -30,6 +30,7 @@ enum Stream : std::uint64_t {
   kLostStream,
   kJitterStream,
   kMagFieldStream,
+  kSkidStream,
 };
 
 constexpr double kSlipMaxAcc = 0.45;        ///< m/s^2, peak slide acceleration
@@ -72,9 +73,11 @@ void validateNoise(const NoiseModel& n) {
 }
 
 void validateFaults(const FaultConfig& f) {
-  require(f.spikes >= 0 && f.slips >= 0 && f.lostSamples >= 0 && f.magDisturbances >= 0,
-          "fault counts must be >= 0");
-  for (double x : {f.spikeAcc, f.spikeGyr, f.slipSpeed, f.jitterUs, f.magDisturbanceUt}) {
+  require(
+      f.spikes >= 0 && f.slips >= 0 && f.skids >= 0 && f.lostSamples >= 0 && f.magDisturbances >= 0,
+      "fault counts must be >= 0");
+  for (double x :
+       {f.spikeAcc, f.spikeGyr, f.slipSpeed, f.skidDistance, f.jitterUs, f.magDisturbanceUt}) {
     require(finiteNonNeg(x), "fault amplitudes must be finite and >= 0");
   }
 }
@@ -169,6 +172,31 @@ void applySlips(std::vector<Phase>& phases, const FaultConfig& f, std::uint64_t 
     ph.dp = Vec3(std::cos(dir), std::sin(dir), 0.0) * d;
     ph.slideT0 = ph.t0 + 0.1 * dur;
     ph.slideT1 = ph.t1 - 0.1 * dur;
+    rec.slips.push_back({ph.slideT0, ph.slideT1, ph.dp});
+  }
+  chainPositions(phases);
+}
+
+/// Skids: a quick slide just after heel strike along the walking direction
+/// (FaultConfig::skids), in stances that do not already slip.
+void applySkids(std::vector<Phase>& phases, const FaultConfig& f, std::uint64_t seed,
+                FaultRecord& rec) {
+  if (f.skids <= 0) return;
+  constexpr double kSkidSeconds = 0.2;
+  constexpr double kSkidDelay = 0.05;  ///< s after heel strike
+  Rng rng(seed, kSkidStream);
+  std::vector<std::size_t> free;
+  for (std::size_t i : innerStances(phases)) {
+    const Phase& ph = phases[i];
+    if (ph.dp.isZero(0.0) && ph.t1 - ph.t0 > kSkidSeconds + 2.0 * kSkidDelay) free.push_back(i);
+  }
+  for (std::size_t i : pick(free, static_cast<std::size_t>(f.skids), rng)) {
+    Phase& ph = phases[i];
+    const double d = f.skidDistance * rng.uniform(0.7, 1.0);
+    const double dir = ph.yaw0 + rng.uniform(-0.35, 0.35);
+    ph.dp = Vec3(std::cos(dir), std::sin(dir), 0.0) * d;
+    ph.slideT0 = ph.t0 + kSkidDelay;
+    ph.slideT1 = ph.slideT0 + kSkidSeconds;
     rec.slips.push_back({ph.slideT0, ph.slideT1, ph.dp});
   }
   chainPositions(phases);
@@ -405,6 +433,7 @@ SimResult simulate(const SimConfig& cfg) {
   std::vector<Phase> phases =
       planPhases(planFootfalls(res.route, cfg.gait), cfg.gait, cfg.stillSeconds);
   applySlips(phases, cfg.faults, cfg.seed, res.faults);
+  applySkids(phases, cfg.faults, cfg.seed, res.faults);
   // The final still period ends on a sample instant, so the last sample is the walk's end.
   phases.back().t1 = std::ceil(phases.back().t1 * cfg.rateHz - 1e-6) / cfg.rateHz;
   for (const Phase& ph : phases) {

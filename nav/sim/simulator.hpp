@@ -77,7 +77,14 @@ struct FaultConfig {
   /// below 0.45 m/s^2 so a zero-velocity detector still sees stance; with the
   /// default gait that limit sets the slide to about 4 cm.
   double slipSpeed = 0.3;
-  int lostSamples = 0;  ///< samples removed from the log (runs of 1-5; seq shows the gaps)
+  /// Stances in which the foot skids just after heel strike: a quick slide of
+  /// about skidDistance along the walking direction over 0.2 s (peak speed
+  /// ~0.3 m/s, peak acceleration ~4 m/s^2), fast for a ZUPT yet gentle enough
+  /// that the detector still declares stance: the wrong zero-velocity
+  /// measurement the OEKF's outlier weight exists for (algorithms.md 8.1).
+  int skids = 0;
+  double skidDistance = 0.03;  ///< m
+  int lostSamples = 0;         ///< samples removed from the log (runs of 1-5; seq shows the gaps)
   /// Timestamp jitter std, microseconds, in the log's t only (clipped at 0.45
   /// sample periods so t keeps increasing).
   double jitterUs = 0.0;

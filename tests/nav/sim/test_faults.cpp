@@ -59,7 +59,7 @@ TEST(SimFaults, ParsesTheCliSpec) {
 TEST(SimFaults, BadSpecsSayWhatIsWrong) {
   EXPECT_NE(parseError("spikes=5,bogus=1").find("item 2 \"bogus=1\": unknown key \"bogus\""),
             std::string::npos);
-  EXPECT_NE(parseError("bogus=1").find("known: spikes, slips, lost, jitter, mag"),
+  EXPECT_NE(parseError("bogus=1").find("known: spikes, slips, skids, lost, jitter, mag"),
             std::string::npos);
   EXPECT_NE(parseError("spikes").find("expected key=value"), std::string::npos);
   EXPECT_NE(parseError("spikes=-1").find("whole number"), std::string::npos);
