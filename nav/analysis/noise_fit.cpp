@@ -74,10 +74,11 @@ struct Region {
   std::size_t count = 0;
 };
 
-/// Longest run of points whose slope is within tol of `target`.
-Region longestRun(const std::vector<double>& slope, double target, double tol) {
+/// Longest run of points in [from, to) whose slope is within tol of `target`.
+Region longestRun(const std::vector<double>& slope, double target, double tol, std::size_t from,
+                  std::size_t to) {
   Region best, cur;
-  for (std::size_t i = 0; i < slope.size(); ++i) {
+  for (std::size_t i = from; i < to; ++i) {
     if (std::abs(slope[i] - target) <= tol) {
       if (cur.count == 0) cur.first = i;
       ++cur.count;
@@ -118,11 +119,20 @@ NoiseTerms fitNoiseTerms(const AllanCurve& curve, const NoiseFitOptions& opt) {
   if (tau.size() < opt.minPoints) return out;
   const std::vector<double> slope = localSlopes(lt, ls, opt.slopeWindow);
 
+  // Candidate regions in the order the terms can appear along tau (Q < N < B < K):
+  // a -1 slope after the white noise, or a floor after the random walk, is scatter of
+  // the long-tau estimates, not a term.
+  const std::size_t n = slope.size();
+  const double tol = opt.slopeTolerance;
   Region region[kTerms];
-  for (int w = 0; w < kTerms; ++w) {
-    const double tol = w == kB ? opt.flatTolerance : opt.slopeTolerance;
-    region[w] = longestRun(slope, kSlope[w], tol);
-  }
+  region[kN] = longestRun(slope, kSlope[kN], tol, 0, n);
+  const bool haveN = region[kN].count >= opt.minPoints;
+  const std::size_t afterN = haveN ? region[kN].first + region[kN].count : 0;
+  region[kQ] = longestRun(slope, kSlope[kQ], tol, 0, haveN ? region[kN].first : n);
+  region[kK] = longestRun(slope, kSlope[kK], tol, afterN, n);
+  const bool haveK = region[kK].count >= opt.minPoints;
+  region[kB] =
+      longestRun(slope, kSlope[kB], opt.flatTolerance, afterN, haveK ? region[kK].first : n);
   double coef[kTerms] = {};
   bool have[kTerms] = {};
   std::size_t used[kTerms] = {};

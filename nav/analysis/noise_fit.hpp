@@ -45,6 +45,8 @@ struct NoiseFitOptions {
 };
 
 /// Fixed-slope line fits in the regions where each term dominates (algorithms.md 9.1):
+/// regions are searched in the order the terms appear along tau (Q, N, then K, then B
+/// between N and K);
 /// the candidate region of a term is the longest run of points whose local slope is
 /// within the tolerance of the term's slope; the line (least squares in log-log, slope
 /// fixed) is fitted there to the curve with the other fitted terms' variance removed,

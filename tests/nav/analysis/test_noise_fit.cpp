@@ -159,3 +159,20 @@ TEST(NoiseFit, ModelAdevAddsTheResolvedTerms) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(NoiseFit, PureWhiteNoiseResolvesOnlyWhiteNoise) {
+  // A -1 slope in the scatter of the last points is no quantization: terms are searched
+  // in their order along tau (Q before N), so it cannot take the white noise's place.
+  for (int seed = 1; seed <= 5; ++seed) {
+    const auto t = fitOf({.white = 5e-3}, kHour, 200 + seed);
+    ASSERT_TRUE(t.whiteNoise.resolved()) << seed;
+    EXPECT_NEAR(*t.whiteNoise.value / 5e-3, 1.0, 0.05) << seed;
+    EXPECT_FALSE(t.quantization.resolved()) << seed;
+    EXPECT_FALSE(t.biasInstability.resolved()) << seed;
+    EXPECT_FALSE(t.randomWalk.resolved()) << seed;
+  }
+}
+
+}  // namespace
