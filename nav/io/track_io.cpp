@@ -63,7 +63,10 @@ void writeTrackFile(const std::string& path, const std::vector<TrackRow>& rows,
 }
 
 std::vector<TrackRow> readTrack(const std::string& path) {
-  const std::string text = detail::readWholeFile(path);
+  return parseTrack(detail::readWholeFile(path), path);
+}
+
+std::vector<TrackRow> parseTrack(std::string_view text, const std::string& path) {
   detail::LineReader lines(text);
   std::vector<std::string_view> cells;
   std::array<int, 11> col{};

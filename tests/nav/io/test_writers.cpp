@@ -112,6 +112,16 @@ TEST(Tracks, WriteAndReadBack) {
   std::filesystem::remove(path);
 }
 
+TEST(Tracks, ParseFromMemoryAnyColumnOrder) {
+  const auto rows = parseTrack(
+      "# c: d\nzupt,t,x,y,z,vx,vy,vz,roll,pitch,yaw,extra\n1,0.5,1,2,3,4,5,6,7,8,9,x\n", "mem.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_TRUE(rows[0].zupt);
+  EXPECT_DOUBLE_EQ(rows[0].t, 0.5);
+  EXPECT_EQ(rows[0].rpyDeg, Vec3(7, 8, 9));
+  EXPECT_THROW((void)parseTrack("t,x,y\n", "mem.csv"), InputError);
+}
+
 TEST(Tracks, BadTrackNamesLine) {
   const std::string path = tempPath("bad_track.csv");
   {
