@@ -131,10 +131,10 @@ class BinaryClock {
       ++c.duplicateSamples;
       return Verdict::Duplicate;
     }
-    if (dSeq >= 0x80000000u) {  // the module restarted: continue one step later
+    if (dSeq >= 0x80000000u) {  // the module restarted: continue one period later
       ++c.seqResets;
       m_seq64 += 1;
-      m_t64 += m_lastDt;
+      m_t64 += m_period == kNever ? 1 : m_period;
     } else {
       c.lostSamples += dSeq - 1;
       m_seq64 += dSeq;
@@ -144,7 +144,7 @@ class BinaryClock {
         return Verdict::NotIncreasing;
       }
       m_t64 += dT;
-      m_lastDt = std::max<std::uint64_t>(1, dT / dSeq);
+      m_period = std::min(m_period, std::max<std::uint64_t>(1, dT / dSeq));
     }
     m_lastSeq = seq;
     m_lastT = tUs;
@@ -159,7 +159,7 @@ class BinaryClock {
   std::uint32_t m_lastT = 0;
   std::uint64_t m_seq64 = 0;
   std::uint64_t m_t64 = 0;
-  std::uint64_t m_lastDt = 1;
+  std::uint64_t m_period = kNever;  ///< smallest clock step per sample seen, us
 };
 
 class BinaryDecoder : public SubDecoder {

@@ -23,6 +23,9 @@ enum class Encoding { Auto, Binary, Text };
 [[nodiscard]] std::uint16_t crc16CcittFalse(std::span<const std::uint8_t> bytes);
 
 /// Counters every receiver keeps (names as hostile.json where they overlap).
+/// In text mode bytesSkipped and bytesOutsideGoodFrames count the bytes of
+/// lines that did not parse (with their line ends); while still hunting, the
+/// binary view of the bytes is reported, with the text line counts.
 struct DecoderCounters {
   std::uint64_t bytes = 0;                   ///< bytes fed
   std::uint64_t framesOk = 0;                ///< frames whose CRC checks, any type

@@ -295,6 +295,33 @@ TEST(StreamDecoder, DamagedStreamIsNotHeldBackUntilTheEnd) {
   EXPECT_EQ(dec.counters().crcErrors, 20u);
 }
 
+TEST(StreamDecoder, RepeatedSeqStalledClockAndModuleRestart) {
+  std::vector<std::uint8_t> stream;
+  auto add = [&](std::uint32_t seq, std::uint32_t tUs) {
+    const auto f = encodeSampleFrame(seq, tUs, makeSample(1, false));
+    stream.insert(stream.end(), f.begin(), f.end());
+  };
+  add(100, 1000000);
+  add(101, 1010000);
+  add(101, 1010000);  // repeated frame: dropped
+  add(102, 1010000);  // clock did not advance: dropped, seq seen
+  add(103, 1030000);
+  add(0, 500);  // module restarted: continues one period later
+  add(1, 10500);
+  const Decoded d = decodeAll(stream);
+  ASSERT_EQ(d.samples.size(), 5u);
+  EXPECT_EQ(d.counters.duplicateSamples, 1u);
+  EXPECT_EQ(d.counters.nonIncreasingTime, 1u);
+  EXPECT_EQ(d.counters.seqResets, 1u);
+  EXPECT_EQ(d.counters.lostSamples, 0u);
+  EXPECT_NEAR(d.samples[2].t, 0.03, 1e-12);
+  EXPECT_NEAR(d.samples[3].t, 0.04, 1e-12);
+  EXPECT_NEAR(d.samples[4].t, 0.05, 1e-12);
+  for (std::size_t i = 1; i < d.samples.size(); ++i) {
+    EXPECT_GT(d.samples[i].seq, d.samples[i - 1].seq);
+  }
+}
+
 TEST(StreamDecoder, TruncatedFrameAtEndIsCounted) {
   auto f = encodeSampleFrame(1, 0, makeSample(1, true));
   auto g = encodeSampleFrame(2, 10000, makeSample(2, true));
