@@ -100,6 +100,10 @@ int run(const QStringList& args) {
   try {
     io::WalkLog log = io::readLog(in);
     fa::denoiseSamples(log.samples, cfg, channels);
+    std::string what = cfg.wavelet + " " + cfg.threshold + (cfg.soft ? " soft " : " hard ") +
+                       cfg.scaling + " level " + std::to_string(cfg.level) + " on";
+    for (auto c : channels) what += std::string(" ") + kColumnNames[static_cast<int>(c)];
+    log.meta.emplace_back("denoised", what);  // the log says what was done to it
     io::writeLogFile(p.value(out).toStdString(), log);
   } catch (const io::InputError& e) {
     return inputError(cmd, e.what());
