@@ -88,6 +88,7 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
   QObject::connect(&quitter, &QuitOnSignal::signalled, [&](int) { end(CaptureEnd::Signal); });
   QTimer duration;
   duration.setSingleShot(true);
+  duration.setTimerType(Qt::PreciseTimer);  // a coarse timer may fire 5 % early
   QObject::connect(&duration, &QTimer::timeout, [&] { end(CaptureEnd::Duration); });
 
   RecorderConfig rc;

@@ -109,10 +109,10 @@ void Recorder::stop() {
   m_flushTimer.stop();
   if (!m_headerWritten && m_log.isOpen()) writeLogHeader({}, 0.0, false, false);
   flush(true);
-  m_counters.logBytesDropped = m_log.bytesDropped();
-  m_counters.rawBytesDropped = m_raw.bytesDropped();
   m_log.close();
   m_raw.close();
+  m_counters.logBytesDropped = m_log.bytesDropped();  // close() counts what it could not write
+  m_counters.rawBytesDropped = m_raw.bytesDropped();
   reportErrors();
   m_running = false;
 }

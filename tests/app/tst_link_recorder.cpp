@@ -1,0 +1,275 @@
+// The recorder: both files readable up to the last flush (also after a real
+// kill -9 of `footnav-cli record`), a cut-short file says how far it goes,
+// disk full and an unwritable folder are said in words while streaming goes on,
+// and a raw capture replays through the decoder to the same samples.
+#include "app/link/raw_capture.hpp"
+#include "app/link/raw_replay_source.hpp"
+#include "app/link/recorder.hpp"
+#include "app/link/virtual_module.hpp"
+#include "nav/io/stream_decoder.hpp"
+
+#include <QFile>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+using namespace footnav;
+using namespace footnav::link;
+
+namespace {
+
+std::vector<ImuSample> someSamples(int n) {
+  std::vector<ImuSample> out;
+  for (int i = 0; i < n; ++i) {
+    ImuSample s;
+    s.t = i * 0.01;
+    s.acc = Vec3(0.125 * i, -0.5, 9.8125);
+    s.gyr = Vec3(0.001 * i, 0.25, -0.0625);
+    s.mag = Vec3(20.5, -5.25, -44.5);
+    s.seq = static_cast<std::uint64_t>(i);
+    s.hasSeq = true;
+    out.push_back(s);
+  }
+  return out;
+}
+
+void chop(const QString& path, qint64 bytes) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::ReadWrite));
+  QVERIFY(f.resize(f.size() - bytes));
+}
+
+QByteArray bytesOf(const std::string& s) { return QByteArray(s.data(), qsizetype(s.size())); }
+
+std::vector<ImuSample> decode(const QByteArray& bytes) {
+  io::StreamDecoder dec;
+  std::vector<ImuSample> out;
+  dec.feed(std::span(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                     std::size_t(bytes.size())),
+           out);
+  dec.finish(out);
+  return out;
+}
+
+}  // namespace
+
+class TstLinkRecorder : public QObject {
+  Q_OBJECT
+ private slots:
+  void filesAreReadableAtEveryFlush();
+  void cutShortFilesSayHowFarTheyGo();
+  void killDashNineLosesAtMostTheLastSecond();
+  void diskFullIsSaidAndStreamingContinues();
+  void unwritableFolderIsSaidAtOnce();
+  void rawCaptureReplaysToTheSameSamples();
+};
+
+void TstLinkRecorder::filesAreReadableAtEveryFlush() {
+  QTemporaryDir dir;
+  Recorder rec;
+  RecorderConfig cfg;
+  cfg.logPath = dir.filePath("walk.csv");
+  cfg.rawPath = dir.filePath("walk.raw");
+  cfg.sourceName = "test";
+  cfg.flushIntervalMs = 50;
+  QSignalSpy errors(&rec, &Recorder::errorOccurred);
+  QVERIFY(rec.start(cfg));
+  const auto samples = someSamples(300);
+  const Metadata info{{"model", "FM9"}, {"fw", "1.4.2"}};
+  for (int i = 0; i < 30; ++i) {
+    rec.appendRaw(QByteArray(100, char(i)), 1000 + i);
+    rec.appendSamples(std::span(samples).subspan(std::size_t(i) * 10, 10), info, 100.0);
+  }
+  QTest::qWait(200);  // the timer flushed; nothing is closed: as after a crash
+  const LogRecovery log = recoverLog(cfg.logPath);
+  QCOMPARE(log.log.samples.size(), std::size_t(300));
+  QVERIFY(!log.truncatedLastLine);
+  QCOMPARE(metaValue(log.log.meta, "device"), std::string("model=FM9;fw=1.4.2"));
+  QCOMPARE(log.log.rateHz, 100.0);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    QCOMPARE(log.log.samples[i].acc, samples[i].acc);
+    QCOMPARE(log.log.samples[i].mag, samples[i].mag);
+  }
+  const RawCapture cap = readRawCapture(cfg.rawPath);
+  QVERIFY2(cap.error.isEmpty(), qPrintable(cap.error));
+  QCOMPARE(cap.records.size(), std::size_t(30));
+  QVERIFY(!cap.truncated);
+  QCOMPARE(cap.records[7].hostTimeUs, qint64(1007));
+  QCOMPARE(cap.records[7].data, QByteArray(100, char(7)));
+  QCOMPARE(metaValue(cap.header, "source"), std::string("test"));
+  rec.stop();
+  QCOMPARE(errors.count(), 0);
+  QCOMPARE(rec.counters().samples, std::uint64_t(300));
+}
+
+void TstLinkRecorder::cutShortFilesSayHowFarTheyGo() {
+  QTemporaryDir dir;
+  Recorder rec;
+  RecorderConfig cfg;
+  cfg.logPath = dir.filePath("walk.csv");
+  cfg.rawPath = dir.filePath("walk.raw");
+  QVERIFY(rec.start(cfg));
+  const auto samples = someSamples(50);
+  for (int i = 0; i < 10; ++i) rec.appendRaw(QByteArray(64, 'x'), i);
+  rec.appendSamples(samples, {}, 100.0);
+  rec.stop();
+
+  chop(cfg.rawPath, 5);  // the last record loses its tail
+  RawCaptureReader reader;
+  QVERIFY(reader.open(cfg.rawPath));
+  int n = 0;
+  while (reader.next()) ++n;
+  QCOMPARE(n, 9);
+  QVERIFY(reader.truncated());
+  QCOMPARE(reader.fileBytes() - reader.goodBytes(), qint64(12 + 64 - 5));
+  QVERIFY2(reader.summary().contains("truncated"), qPrintable(reader.summary()));
+
+  chop(cfg.logPath, 7);  // the last row loses its end (and its newline)
+  const LogRecovery log = recoverLog(cfg.logPath);
+  QVERIFY(log.truncatedLastLine);
+  QCOMPARE(log.log.samples.size(), std::size_t(49));
+  QVERIFY2(log.summary.contains("cut short"), qPrintable(log.summary));
+
+  QFile junk(dir.filePath("junk.raw"));
+  QVERIFY(junk.open(QIODevice::WriteOnly));
+  junk.write("not a capture");
+  junk.close();
+  RawCaptureReader bad;
+  QVERIFY(!bad.open(junk.fileName()));
+  QVERIFY(bad.error().contains("FNRAW1"));
+}
+
+void TstLinkRecorder::killDashNineLosesAtMostTheLastSecond() {
+  QTemporaryDir dir;
+  PtyServer pty;
+  std::string err;
+  QVERIFY2(pty.open(&err), err.c_str());
+  VirtualModuleConfig vcfg;
+  VirtualModule module(VirtualModule::simulatedWalk("paper", 100.0, 3), vcfg);
+  QProcess rec;
+  rec.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+  rec.start(qEnvironmentVariable("FOOTNAV_CLI", FOOTNAV_CLI),
+            {"record", "--port", QString::fromStdString(pty.slavePath()), "--out",
+             dir.filePath("k.csv"), "--raw", dir.filePath("k.raw")});
+  QVERIFY(rec.waitForStarted());
+  QTRY_VERIFY_WITH_TIMEOUT(pty.readerConnected(), 5000);
+  std::string out;
+  module.connectionStarted(out);
+  module.produce(5.0, out);  // 500 samples
+  while (!out.empty()) {
+    QVERIFY(pty.writeSome(out));
+    QTest::qWait(2);
+  }
+  QTest::qWait(1500);  // more than a flush interval and a sync
+  rec.kill();          // SIGKILL: no chance to close anything
+  QVERIFY(rec.waitForFinished());
+  const LogRecovery log = recoverLog(dir.filePath("k.csv"));
+  QCOMPARE(log.log.samples.size(), std::size_t(500));
+  const RawCapture cap = readRawCapture(dir.filePath("k.raw"));
+  QVERIFY2(cap.error.isEmpty(), qPrintable(cap.error));
+  QVERIFY(!cap.truncated);
+  QCOMPARE(decode(cap.bytes()).size(), std::size_t(500));
+}
+
+void TstLinkRecorder::diskFullIsSaidAndStreamingContinues() {
+  QTemporaryDir dir;
+  Recorder rec;
+  RecorderConfig cfg;
+  cfg.logPath = "/dev/full";  // every write: ENOSPC
+  cfg.rawPath = dir.filePath("ok.raw");
+  cfg.flushIntervalMs = 20;
+  QSignalSpy errors(&rec, &Recorder::errorOccurred);
+  QVERIFY(rec.start(cfg));
+  const auto samples = someSamples(100);
+  rec.appendSamples(samples, {}, 100.0);
+  rec.appendRaw("abc", 1);
+  QTRY_COMPARE_WITH_TIMEOUT(errors.count(), 1, 1000);
+  QVERIFY2(errors.at(0).at(0).toString().contains("disk is full"),
+           qPrintable(errors.at(0).at(0).toString()));
+  for (int i = 0; i < 5; ++i) {  // streaming goes on; the error is not repeated
+    rec.appendSamples(samples, {}, 100.0);
+    rec.appendRaw("def", 2 + i);
+    QTest::qWait(30);
+  }
+  QCOMPARE(errors.count(), 1);
+  QCOMPARE(rec.counters().samples, std::uint64_t(600));
+  rec.stop();
+  QVERIFY(rec.counters().logBytesDropped > 0);
+  QCOMPARE(readRawCapture(cfg.rawPath).records.size(), std::size_t(6));
+}
+
+void TstLinkRecorder::unwritableFolderIsSaidAtOnce() {
+  QTemporaryDir dir;
+  QFile plain(dir.filePath("plain"));
+  QVERIFY(plain.open(QIODevice::WriteOnly));
+  plain.close();
+  Recorder rec;
+  RecorderConfig cfg;
+  cfg.logPath = dir.filePath("plain/sub/walk.csv");  // a folder that cannot exist
+  cfg.rawPath = dir.filePath("walk.raw");
+  QSignalSpy errors(&rec, &Recorder::errorOccurred);
+  QVERIFY(!rec.start(cfg));
+  QCOMPARE(errors.count(), 1);
+  QVERIFY2(errors.at(0).at(0).toString().contains("Streaming continues"),
+           qPrintable(errors.at(0).at(0).toString()));
+  rec.appendRaw("still here", 5);
+  rec.appendSamples(someSamples(3), {}, 100.0);
+  rec.stop();
+  QCOMPARE(readRawCapture(cfg.rawPath).records.size(), std::size_t(1));
+
+  if (::geteuid() != 0) {  // root writes anywhere
+    QVERIFY(QDir(dir.path()).mkdir("ro"));
+    QVERIFY(::chmod(qPrintable(dir.filePath("ro")), 0555) == 0);
+    Recorder ro;
+    QSignalSpy roErrors(&ro, &Recorder::errorOccurred);
+    RecorderConfig c2;
+    c2.logPath = dir.filePath("ro/walk.csv");
+    QVERIFY(!ro.start(c2));
+    QVERIFY(roErrors.at(0).at(0).toString().contains("not writable"));
+  }
+}
+
+void TstLinkRecorder::rawCaptureReplaysToTheSameSamples() {
+  QTemporaryDir dir;
+  VirtualModuleConfig vcfg;
+  vcfg.faults = VirtualFaults::parse("garbage=0.02,badcrc=0.02");
+  VirtualModule module(VirtualModule::simulatedWalk("paper", 100.0, 5), vcfg);
+  std::string bytes;
+  module.connectionStarted(bytes);
+  module.produce(3.0, bytes);
+  Recorder rec;
+  RecorderConfig cfg;
+  cfg.rawPath = dir.filePath("r.raw");
+  QVERIFY(rec.start(cfg));
+  const QByteArray all = bytesOf(bytes);
+  for (qsizetype at = 0, i = 0; at < all.size(); at += 333, ++i)
+    rec.appendRaw(all.mid(at, 333), i * 20000);
+  rec.stop();
+  const auto expected = decode(all);
+
+  RawReplaySource replay(cfg.rawPath, 0.0);
+  QByteArray got;
+  connect(&replay, &ByteSource::bytesArrived, [&](const QByteArray& d, qint64) { got += d; });
+  QSignalSpy done(&replay, &ByteSource::finished);
+  QVERIFY(replay.open());
+  QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 5000);
+  QCOMPARE(got, all);
+  const auto replayed = decode(got);
+  QCOMPARE(replayed.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) QCOMPARE(replayed[i].acc, expected[i].acc);
+
+  RawReplaySource paced(cfg.rawPath, 4.0);  // recorded span 0.9 s: about 0.23 s at 4x
+  QSignalSpy pacedDone(&paced, &ByteSource::finished);
+  QElapsedTimer clock;
+  clock.start();
+  QVERIFY(paced.open());
+  QTRY_COMPARE_WITH_TIMEOUT(pacedDone.count(), 1, 5000);
+  QVERIFY2(clock.elapsed() >= 180, "a paced replay keeps the recorded pace");
+}
+
+QTEST_GUILESS_MAIN(TstLinkRecorder)
+#include "tst_link_recorder.moc"
