@@ -249,3 +249,33 @@ TEST(Wavelet, ConstantSignalIsKeptExactly) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Wavelet, OtherFamilyMembersMatchPywt) {
+  // tests/nav/analysis/data/pywt_wavedec_families.json: PyWavelets 1.1.1 wavedec of a
+  // 301-sample (odd) random walk for dbN and symN. PyWavelets' symN tables carry ~1e-12
+  // rounding (ours are the 80-digit values), still far inside 1e-9.
+  std::ifstream in(std::string(FOOTNAV_TEST_DATA) +
+                   "/../nav/analysis/data/pywt_wavedec_families.json");
+  ASSERT_TRUE(in.good());
+  const auto j = nlohmann::json::parse(in);
+  const auto x = j.at("x").get<std::vector<double>>();
+  int checked = 0;
+  for (const auto& c : j.at("cases")) {
+    const auto name = c.at("wavelet").get<std::string>();
+    const auto w = fa::waveletByName(name);
+    const auto dec = fa::wavedec(x, w, c.at("level").get<int>());
+    const auto& ref = c.at("coeffs");
+    ASSERT_EQ(dec.coeffs.size(), ref.size()) << name;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      const auto want = ref[i].get<std::vector<double>>();
+      expectClose(dec.coeffs[i], want, rmsOf(want), name + " coeffs[" + std::to_string(i) + "]");
+    }
+    expectClose(fa::waverec(dec, w), x, rmsOf(x), name + " waverec");
+    ++checked;
+  }
+  EXPECT_EQ(checked, 12);
+}
+
+}  // namespace
