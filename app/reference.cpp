@@ -1,0 +1,256 @@
+#include "app/reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace footnav::app {
+
+std::optional<Vec3> TruthInterpolator::at(double t) {
+  const auto& tr = *m_truth;
+  if (m_period > 0 && !tr.empty() && t > tr.back().t) {
+    t = tr.front().t + std::fmod(t - tr.front().t, m_period);
+    if (t > tr.back().t) return tr.back().p;  // between the last truth row and the next pass
+  }
+  if (tr.empty() || t < tr.front().t || t > tr.back().t) return std::nullopt;
+  if (m_index >= tr.size() || tr[m_index].t > t) m_index = 0;
+  while (m_index + 1 < tr.size() && tr[m_index + 1].t < t) ++m_index;
+  if (m_index + 1 >= tr.size()) return tr.back().p;
+  const TruthPoint& a = tr[m_index];
+  const TruthPoint& b = tr[m_index + 1];
+  const double span = b.t - a.t;
+  const double u = span > 0 ? (t - a.t) / span : 0.0;
+  return a.p + u * (b.p - a.p);
+}
+
+bool needsHeadingAlignment(const Walk& walk) {
+  if (walk.truth.size() < 2 || walk.hasMag || walk.start.headingDeg) return false;
+  return !std::isfinite(walk.truth.front().yawDeg);
+}
+
+HeadingAligner::HeadingAligner(bool enabled, const std::vector<TruthPoint>* truth)
+    : m_enabled(enabled), m_truth(truth), m_ready(!enabled) {}
+
+namespace {
+constexpr double kAlignDistance = 1.0;  // m, cli.md "heading@1m"
+
+double horizontalDistance(const std::array<float, 3>& a, const std::array<float, 3>& b) {
+  return std::hypot(double(a[0]) - b[0], double(a[1]) - b[1]);
+}
+
+double wrapDeg(double a) {
+  while (a > 180.0) a -= 360.0;
+  while (a <= -180.0) a += 360.0;
+  return a;
+}
+}  // namespace
+
+void HeadingAligner::push(const EpochRec& e, std::vector<EpochRec>& out) {
+  if (m_ready) {
+    EpochRec r = e;
+    if (m_enabled) apply(r);
+    out.push_back(r);
+    return;
+  }
+  m_held.push_back(e);
+  const EpochRec& first = m_held.front();
+  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
+    if (horizontalDistance(e.est[i].p, first.est[i].p) < kAlignDistance) return;
+  }
+  decide();
+  if (!m_ready) return;
+  for (EpochRec& h : m_held) {
+    apply(h);
+    out.push_back(h);
+  }
+  m_held.clear();
+}
+
+void HeadingAligner::decide() {
+  // Direction of the truth's first metre.
+  const auto& tr = *m_truth;
+  std::optional<Vec3> dir;
+  for (const TruthPoint& p : tr) {
+    const Vec3 d = p.p - tr.front().p;
+    if (std::hypot(d.x(), d.y()) >= kAlignDistance) {
+      dir = d;
+      break;
+    }
+  }
+  if (!dir) return;
+  const double truthHeading = std::atan2(dir->y(), dir->x());
+  const EpochRec& first = m_held.front();
+  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
+    for (const EpochRec& h : m_held) {
+      if (horizontalDistance(h.est[i].p, first.est[i].p) >= kAlignDistance) {
+        const double heading = std::atan2(double(h.est[i].p[1]) - first.est[i].p[1],
+                                          double(h.est[i].p[0]) - first.est[i].p[0]);
+        m_delta[i] = truthHeading - heading;
+        break;
+      }
+    }
+  }
+  m_start = first;
+  m_ready = true;
+}
+
+void HeadingAligner::apply(EpochRec& e) const {
+  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
+    const double c = std::cos(m_delta[i]);
+    const double s = std::sin(m_delta[i]);
+    EstRec& r = e.est[i];
+    const double x0 = m_start.est[i].p[0];
+    const double y0 = m_start.est[i].p[1];
+    const double dx = r.p[0] - x0;
+    const double dy = r.p[1] - y0;
+    r.p[0] = static_cast<float>(x0 + c * dx - s * dy);
+    r.p[1] = static_cast<float>(y0 + s * dx + c * dy);
+    const double vx = r.v[0];
+    const double vy = r.v[1];
+    r.v[0] = static_cast<float>(c * vx - s * vy);
+    r.v[1] = static_cast<float>(s * vx + c * vy);
+    r.rpyDeg[2] = static_cast<float>(wrapDeg(r.rpyDeg[2] + m_delta[i] * kRadToDeg));
+  }
+}
+
+void HeadingAligner::finish(std::vector<EpochRec>& out) {
+  if (!m_ready && !m_held.empty()) decide();
+  for (EpochRec& h : m_held) {
+    if (m_ready && m_enabled) apply(h);
+    out.push_back(h);
+  }
+  m_held.clear();
+}
+
+std::optional<ErrorRec> errorAt(const EpochRec& e, TruthInterpolator& truth) {
+  const auto ref = truth.at(e.t);
+  if (!ref) return std::nullopt;
+  ErrorRec r;
+  r.t = e.t;
+  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
+    r.en[i][0] = static_cast<float>(e.est[i].p[0] - ref->x());
+    r.en[i][1] = static_cast<float>(e.est[i].p[1] - ref->y());
+  }
+  return r;
+}
+
+double truthLength(const std::vector<TruthPoint>& truth) {
+  double d = 0.0;
+  for (std::size_t k = 1; k < truth.size(); ++k) {
+    d += std::hypot(truth[k].p.x() - truth[k - 1].p.x(), truth[k].p.y() - truth[k - 1].p.y());
+  }
+  return d;
+}
+
+namespace {
+
+struct AxisAccumulator {
+  double n = 0, sumE2 = 0, sumRef = 0, sumRef2 = 0;
+  double minE = std::numeric_limits<double>::infinity();
+  double maxE = -std::numeric_limits<double>::infinity();
+  void add(double e, double ref) {
+    n += 1;
+    sumE2 += e * e;
+    sumRef += ref;
+    sumRef2 += ref * ref;
+    minE = std::min(minE, e);
+    maxE = std::max(maxE, e);
+  }
+  [[nodiscard]] AxisMetrics result() const {
+    AxisMetrics m;
+    if (n == 0) return m;
+    m.minM = minE;
+    m.maxM = maxE;
+    m.rmseM = std::sqrt(sumE2 / n);
+    // NRMSE of algorithms.md 11.1 [I-15]: sqrt(sum e^2) / sqrt(sum (p - mean)^2).
+    const double spread = sumRef2 - sumRef * sumRef / n;
+    m.residualPct = spread > 0 ? 100.0 * std::sqrt(sumE2) / std::sqrt(spread) : 0.0;
+    m.confidencePct = 100.0 - m.residualPct;
+    return m;
+  }
+};
+
+double percentile(std::vector<double>& v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k =
+      static_cast<std::size_t>(std::clamp(q * double(v.size() - 1), 0.0, double(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+void summarizeTrack(const Run& run, std::size_t n, std::size_t i, EstimatorMetrics& m) {
+  double d = 0.0;
+  for (std::size_t k = 1; k < n; ++k)
+    d += horizontalDistance(run.epochs[k].est[i].p, run.epochs[k - 1].est[i].p);
+  m.distanceM = d;
+}
+
+void summarizeTruth(const Walk& walk, const Run& run, std::size_t i, EstimatorMetrics& m) {
+  const std::size_t ne = run.errors.size();
+  if (ne == 0) return;
+  AxisAccumulator east, north;
+  std::vector<double> radial;
+  radial.reserve(ne);
+  TruthInterpolator truth(&walk.truth, walk.truthPeriod);
+  double sumR2 = 0.0;
+  for (std::size_t k = 0; k < ne; ++k) {
+    const ErrorRec& r = run.errors[k];
+    const auto ref = truth.at(r.t);
+    const double ex = r.en[i][0];
+    const double ey = r.en[i][1];
+    east.add(ex, ref ? ref->x() : 0.0);
+    north.add(ey, ref ? ref->y() : 0.0);
+    const double rr = std::hypot(ex, ey);
+    radial.push_back(rr);
+    sumR2 += rr * rr;
+    m.max2dM = std::max(m.max2dM, rr);
+  }
+  m.east = east.result();
+  m.north = north.result();
+  m.rmse2dM = std::sqrt(sumR2 / double(ne));
+  m.finalM = radial.back();
+  const double length = truthLength(walk.truth);
+  m.finalPctDistance = length > 0 ? 100.0 * m.finalM / length : 0.0;
+  m.cep50M = percentile(radial, 0.50);
+  m.cep95M = percentile(radial, 0.95);
+  m.valid = true;
+}
+
+void summarizeCheckpoints(const Walk& walk, const Run& run, std::size_t n, std::size_t i,
+                          EstimatorMetrics& m) {
+  const auto& cps = walk.checkpoints;
+  m.checkpointDistM.assign(cps.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& p = run.epochs[k].est[i].p;
+    for (std::size_t c = 0; c < cps.size(); ++c) {
+      const double d = std::hypot(p[0] - cps[c].x, p[1] - cps[c].y);
+      m.checkpointDistM[c] = std::min(m.checkpointDistM[c], d);
+    }
+  }
+  if (!m.valid && n > 0 && !cps.empty()) {
+    const auto& p = run.epochs[n - 1].est[i].p;
+    m.finalM = std::hypot(p[0] - cps.back().x, p[1] - cps.back().y);
+    m.finalPctDistance = m.distanceM > 0 ? 100.0 * m.finalM / m.distanceM : 0.0;
+    m.valid = true;
+  }
+}
+
+}  // namespace
+
+RunSummary summarize(const Walk& walk, const Run& run, bool aligned) {
+  RunSummary s;
+  const std::size_t n = run.epochs.size();
+  const bool haveTruth = !walk.truth.empty();
+  s.reference = haveTruth ? QStringLiteral("truth")
+                          : (walk.checkpoints.empty() ? QString() : QStringLiteral("checkpoints"));
+  if (aligned) s.aligned = QStringLiteral("heading@1m");
+  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
+    EstimatorMetrics& m = s.est[i];
+    summarizeTrack(run, n, i, m);
+    if (haveTruth) summarizeTruth(walk, run, i, m);
+    if (!walk.checkpoints.empty()) summarizeCheckpoints(walk, run, n, i, m);
+  }
+  return s;
+}
+
+}  // namespace footnav::app

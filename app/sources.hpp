@@ -1,0 +1,44 @@
+// Which live source the worker opens, and the glue that makes it: the serial
+// port (or pseudo-terminal) and the built-in virtual foot module of the demo
+// (app/link). The port list is an injectable function so tests run without
+// hardware (as QGroundControl's SerialPortManager).
+#pragma once
+
+#include "app/link/byte_source.hpp"
+#include "app/link/serial_source.hpp"
+#include "nav/io/stream_decoder.hpp"
+#include "nav/sim/simulator.hpp"
+
+#include <QList>
+#include <QString>
+
+#include <functional>
+#include <memory>
+
+namespace footnav::app {
+
+struct SourceSpec {
+  enum class Kind { Demo, Serial };
+  Kind kind = Kind::Demo;
+  QString port;  ///< device path or port name (Serial)
+  qint32 baud = 921600;
+  io::Encoding encoding = io::Encoding::Auto;
+  double demoRateHz = 100.0;  ///< virtual module's rate (Demo)
+  bool demoLoop = true;       ///< walk the route again and again (Demo)
+  double demoSpeed = 1.0;     ///< real time = 1 (Demo)
+};
+
+/// The simulator configuration of the demo: the paper's route at `rateHz`.
+[[nodiscard]] sim::SimConfig demoSimConfig(double rateHz);
+
+/// Makes the byte source for a spec (in the calling thread).
+using SourceFactory = std::function<std::unique_ptr<link::ByteSource>(const SourceSpec&)>;
+[[nodiscard]] SourceFactory defaultSourceFactory();
+
+/// The serial ports now present (link::systemPorts, described by USB identity).
+using PortEnumerator = link::PortEnumerator;
+
+/// Standard baud rates offered in the toolbar (serial-protocol.md: 115200 text, 921600 binary).
+[[nodiscard]] QList<qint32> standardBauds();
+
+}  // namespace footnav::app

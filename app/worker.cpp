@@ -1,0 +1,765 @@
+#include "app/worker.hpp"
+
+#include "app/link/raw_capture.hpp"
+#include "app/reference.hpp"
+
+#include <QDateTime>
+#include <QFile>
+#include <QFileInfo>
+#include <QMetaObject>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+namespace footnav::app {
+
+namespace {
+constexpr int kStatusIntervalMs = 33;                 // ~30 Hz (architecture.md "Worker")
+constexpr int kSummaryIntervalMs = 1000;              // Table 4 summary during a live walk
+constexpr double kStanceWindowS = 10.0;               // stance fraction of the last 10 s
+constexpr double kLowStanceFraction = 0.02;           // "near zero"
+constexpr double kLowStanceSeconds = kStanceWindowS;  // for this long before warning
+constexpr std::size_t kRateProbeSamples = 50;
+
+qint64 steadyUs() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+double medianRate(const std::vector<ImuSample>& s) {
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < s.size(); ++i) dt.push_back(s[i].t - s[i - 1].t);
+  if (dt.empty()) return 0.0;
+  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
+  const double m = dt[dt.size() / 2];
+  return m > 0 ? 1.0 / m : 0.0;
+}
+
+bool looksLikeRawCapture(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return false;
+  const QByteArray head = f.read(4096);
+  if (head.startsWith(QByteArray(link::kRawMagic, 8))) return true;
+  return head.contains('\0') || head.contains("\xA5\x5A");
+}
+
+ReceiverCounters toCounters(const io::DecoderCounters& c) {
+  ReceiverCounters r;
+  r.bytes = c.bytes;
+  r.framesOk = c.framesOk;
+  r.crcErrors = c.crcErrors;
+  r.lostSamples = c.lostSamples;
+  r.rejectedSamples = c.rejectedSamples;
+  r.badTextLines = c.badTextLines;
+  r.bytesSkipped = c.bytesSkipped;
+  return r;
+}
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Processor: one run's pipeline and everything that turns its epochs into
+// records (heading@1m alignment, errors, stance intervals).
+
+class Worker::Processor {
+ public:
+  Processor(const Walk& walk, std::shared_ptr<Run> run, double rateHz)
+      : m_walk(walk),
+        m_run(std::move(run)),
+        m_pipeline(m_run->config(), walk.start, rateHz),
+        m_aligner(needsHeadingAlignment(walk), &walk.truth),
+        m_truth(&walk.truth, walk.truthPeriod) {}
+
+  void push(const ImuSample& s) {
+    m_out.clear();
+    m_pipeline.push(s, m_out);
+    consume();
+  }
+
+  void finish() {
+    m_out.clear();
+    m_pipeline.finish(m_out);
+    consume();
+    m_final.clear();
+    m_aligner.finish(m_final);
+    store();
+    if (m_inStance) closeStance(m_run->epochs.size() - 1);
+    m_run->setAlignment(m_pipeline.alignment());
+    m_run->setSummary(summarize(m_walk, *m_run, m_aligner.applied()));
+    m_run->complete.store(true);
+  }
+
+  void updateSummary() {
+    m_run->setAlignment(m_pipeline.alignment());
+    m_run->setSummary(summarize(m_walk, *m_run, m_aligner.applied()));
+  }
+
+ private:
+  void consume() {
+    m_final.clear();
+    for (const NavEpoch& e : m_out) m_aligner.push(toRecord(e), m_final);
+    store();
+  }
+
+  void store() {
+    for (const EpochRec& r : m_final) {
+      if (!m_run->epochs.append(r)) return;
+      const std::size_t index = m_run->epochs.size() - 1;
+      if (!m_walk.truth.empty()) {
+        if (const auto err = errorAt(r, m_truth)) m_run->errors.append(*err);
+      }
+      trackStance(r, index);
+    }
+  }
+
+  void trackStance(const EpochRec& r, std::size_t index) {
+    const bool stance = r.has(kFlagStance);
+    if (stance && !m_inStance) {
+      m_inStance = true;
+      m_stanceStart = index;
+    } else if (!stance && m_inStance) {
+      closeStance(index - 1);
+    }
+  }
+
+  void closeStance(std::size_t last) {
+    m_inStance = false;
+    StanceRec s;
+    s.first = static_cast<std::uint32_t>(m_stanceStart);
+    s.last = static_cast<std::uint32_t>(last);
+    s.t0 = m_run->epochs[m_stanceStart].t;
+    s.t1 = m_run->epochs[last].t;
+    m_run->stances.append(s);
+  }
+
+  const Walk& m_walk;
+  std::shared_ptr<Run> m_run;
+  Pipeline m_pipeline;
+  HeadingAligner m_aligner;
+  TruthInterpolator m_truth;
+  std::vector<NavEpoch> m_out;
+  std::vector<EpochRec> m_final;
+  bool m_inStance = false;
+  std::size_t m_stanceStart = 0;
+};
+
+// ---------------------------------------------------------------------------
+
+Worker::Worker(SourceFactory factory, QObject* parent)
+    : QObject(parent), m_factory(std::move(factory)), m_statusTimer(this) {
+  registerWorkerTypes();
+  m_hostClock.start();
+  m_statusTimer.setInterval(kStatusIntervalMs);
+  m_statusTimer.setTimerType(Qt::PreciseTimer);
+  connect(&m_statusTimer, &QTimer::timeout, this, &Worker::publishStatus);
+}
+
+Worker::~Worker() { shutdown(); }
+
+void Worker::shutdown() {
+  m_statusTimer.stop();
+  stopRecording();
+  closeSource();
+}
+
+void Worker::setConfig(const PipelineConfig& cfg) { m_config = cfg; }
+
+void Worker::closeSource() {
+  if (!m_source) return;
+  m_source->disconnect(this);
+  m_source->close();
+  m_source.reset();
+}
+
+void Worker::startRun(const PipelineConfig& cfg) {
+  m_run = std::make_shared<Run>(cfg);
+  m_walk->setRun(m_run);
+  m_processor.reset();
+  emit runStarted(m_run);
+}
+
+// ----- Files ---------------------------------------------------------------
+
+void Worker::publishLoadProgress(double fraction, const QString& stage, bool force) {
+  if (!force && m_progressClock.isValid() && m_progressClock.elapsed() < kStatusIntervalMs) return;
+  m_progressClock.restart();
+  m_status.mode = WorkerStatus::Mode::Loading;
+  m_status.loadFraction = fraction;
+  m_status.loadStage = stage;
+  m_status.samples = m_walk ? m_walk->samples.size() : 0;
+  m_status.epochs = m_run ? m_run->epochs.size() : 0;
+  emit statusChanged(m_status);
+}
+
+void Worker::loadSamples(const LoadRequest& req, io::WalkLog& log, QString& name) {
+  name = QFileInfo(req.path).fileName();
+  if (looksLikeRawCapture(req.path)) {
+    const link::RawCapture cap = link::readRawCapture(req.path);
+    if (!cap.error.isEmpty()) throw std::runtime_error(cap.error.toStdString());
+    io::StreamDecoder decoder;
+    const QByteArray bytes = cap.bytes();
+    decoder.feed({reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                  static_cast<std::size_t>(bytes.size())},
+                 log.samples);
+    decoder.finish(log.samples);
+    log.meta = decoder.deviceInfo();
+    log.rateHz =
+        decoder.announcedRateHz() > 0 ? decoder.announcedRateHz() : medianRate(log.samples);
+    log.hasMag = std::any_of(log.samples.begin(), log.samples.end(),
+                             [](const ImuSample& s) { return s.hasMag(); });
+    log.stats.lostSamples = decoder.counters().lostSamples;
+    if (cap.truncated) {
+      emit notice(
+          {Notice::Level::Warning, Notice::Kind::Load,
+           tr("%1 ends in a cut-off record; every complete record before it was read.").arg(name)});
+    }
+    return;
+  }
+  io::ReadOptions opts;
+  opts.format = req.format;
+  opts.skipBadRows = true;  // skipped rows are counted and reported below, never silent
+  log = io::readLog(req.path.toStdString(), opts);
+}
+
+void Worker::loadReference(const LoadRequest& req, Walk& walk) {
+  const QFileInfo info(req.path);
+  const QString dir = info.absolutePath();
+  const QString stem = info.completeBaseName();
+  QString truthPath = req.truthPath;
+  std::optional<io::Foot> foot = req.foot;
+  if (truthPath.isEmpty()) {
+    const QString lower = info.fileName().toLower();
+    if (lower.startsWith(QLatin1String("imumeas"))) {  // the UCR layout
+      truthPath = dir + QStringLiteral("/positionGt.csv");
+      if (!foot) foot = lower.contains(QLatin1String("right")) ? io::Foot::Right : io::Foot::Left;
+    } else {
+      for (const QString& c :
+           {dir + '/' + stem + QStringLiteral("_truth.csv"),
+            dir + '/' + stem + QStringLiteral(".truth.csv"), dir + QStringLiteral("/truth.csv")}) {
+        if (QFileInfo::exists(c) && c != info.absoluteFilePath()) {
+          truthPath = c;
+          break;
+        }
+      }
+    }
+  }
+  QString cpPath = req.checkpointsPath;
+  if (cpPath.isEmpty()) {
+    for (const QString& c : {dir + '/' + stem + QStringLiteral("_checkpoints.csv"),
+                             dir + QStringLiteral("/checkpoints.csv")}) {
+      if (QFileInfo::exists(c)) {
+        cpPath = c;
+        break;
+      }
+    }
+  }
+  try {
+    if (!truthPath.isEmpty() && QFileInfo::exists(truthPath)) {
+      walk.truth = io::readTruth(truthPath.toStdString(), foot.value_or(io::Foot::Left));
+    }
+  } catch (const std::exception& e) {
+    emit notice({Notice::Level::Warning, Notice::Kind::Load,
+                 tr("The truth file was not used: %1").arg(QString::fromStdString(e.what()))});
+  }
+  try {
+    if (!cpPath.isEmpty()) walk.checkpoints = io::readCheckpoints(cpPath.toStdString());
+  } catch (const std::exception& e) {
+    emit notice({Notice::Level::Warning, Notice::Kind::Load,
+                 tr("The checkpoint file was not used: %1").arg(QString::fromStdString(e.what()))});
+  }
+}
+
+void setStartPose(Walk& walk) {
+  // cli.md "process": start at the first truth row, else the first checkpoint,
+  // else the origin; heading from the magnetometer, else the truth's yaw.
+  if (!walk.truth.empty()) {
+    walk.start.position = walk.truth.front().p;
+    if (!walk.hasMag && std::isfinite(walk.truth.front().yawDeg)) {
+      walk.start.headingDeg = walk.truth.front().yawDeg;
+    }
+  } else if (!walk.checkpoints.empty()) {
+    walk.start.position = Vec3(walk.checkpoints.front().x, walk.checkpoints.front().y, 0.0);
+  }
+}
+
+void Worker::openFile(const LoadRequest& req) {
+  m_cancel.store(false);
+  stopRecording();
+  closeSource();
+  m_statusTimer.stop();
+  m_progressClock.invalidate();
+  m_status = WorkerStatus{};
+  m_status.sourceName = QFileInfo(req.path).fileName();
+  m_walk.reset();
+  m_run.reset();
+  publishLoadProgress(0.0, tr("Reading"), true);
+
+  io::WalkLog log;
+  QString name;
+  try {
+    loadSamples(req, log, name);
+  } catch (const std::exception& e) {
+    m_status.mode = WorkerStatus::Mode::Idle;
+    emit statusChanged(m_status);
+    const QString msg = tr("Could not open %1: %2").arg(req.path, QString::fromStdString(e.what()));
+    emit notice({Notice::Level::Error, Notice::Kind::Load, msg});
+    emit loadFinished(false, msg);
+    return;
+  }
+  if (log.samples.empty()) {
+    m_status.mode = WorkerStatus::Mode::Idle;
+    emit statusChanged(m_status);
+    const QString msg = tr("%1 holds no samples.").arg(req.path);
+    emit notice({Notice::Level::Error, Notice::Kind::Load, msg});
+    emit loadFinished(false, msg);
+    return;
+  }
+
+  auto walk = std::make_shared<Walk>(Walk::Origin::File, name);
+  walk->meta = log.meta;
+  walk->rateHz = log.rateHz > 0 ? log.rateHz : medianRate(log.samples);
+  walk->hasMag = log.hasMag;
+  loadReference(req, *walk);
+  setStartPose(*walk);
+  ReceiverCounters counters;
+  counters.lostSamples = log.stats.lostSamples;
+  counters.badTextLines = log.stats.badRows;
+  walk->setCounters(counters);
+  // Samples go compact first, then the reader's copy is freed (memory budget).
+  for (const ImuSample& s : log.samples) walk->samples.append(toRecord(s));
+  const io::LogStats stats = log.stats;
+  log = io::WalkLog{};
+  if (stats.skippedRows > 0) {
+    emit notice({Notice::Level::Warning, Notice::Kind::BadData,
+                 tr("%1: %n row(s) skipped (%2 unparsable, %3 with non-increasing time).", "",
+                    static_cast<int>(stats.skippedRows))
+                     .arg(name)
+                     .arg(stats.badRows)
+                     .arg(stats.nonIncreasingRows)});
+  }
+  m_walk = walk;
+  emit walkStarted(m_walk);
+  startRun(m_config);
+  const bool ok = processStored(m_walk->samples.size(), 0.05, 1.0, tr("Processing"));
+  const double t0 = m_walk->samples[0].t;
+  const double t1 = m_walk->samples[m_walk->samples.size() - 1].t;
+  m_replay.reset(t0, t1);
+  m_status.mode = WorkerStatus::Mode::Replay;
+  m_status.loadFraction = 1.0;
+  publishStatus();
+  m_statusTimer.start();
+  const QString msg =
+      ok ? tr("%1: %2 samples, %3 s").arg(name).arg(m_walk->samples.size()).arg(t1 - t0, 0, 'f', 1)
+         : tr("%1: processing cancelled").arg(name);
+  emit loadFinished(ok, msg);
+}
+
+bool Worker::processStored(std::size_t count, double from, double to, const QString& stage) {
+  const double rate = m_walk->rateHz > 0 ? m_walk->rateHz : 100.0;
+  m_processor = std::make_unique<Processor>(*m_walk, m_run, rate);
+  for (std::size_t i = 0; i < count; ++i) {
+    m_processor->push(toSample(m_walk->samples[i]));
+    if ((i & 1023) == 0) {
+      if (m_cancel.load()) return false;
+      publishLoadProgress(from + (to - from) * double(i) / double(count), stage);
+    }
+  }
+  if (m_walk->origin() == Walk::Origin::File) m_processor->finish();
+  return true;
+}
+
+void Worker::rerun(const PipelineConfig& cfg) {
+  m_config = cfg;
+  if (!m_walk || m_walk->samples.empty()) {
+    emit rerunFinished(false, tr("There is no walk to re-run."));
+    return;
+  }
+  m_cancel.store(false);
+  const WorkerStatus::Mode mode = m_status.mode;
+  const bool wasLive = mode == WorkerStatus::Mode::Live;
+  startRun(cfg);
+  const bool ok = processStored(m_walk->samples.size(), 0.0, 1.0, tr("Re-running"));
+  if (wasLive && m_walk->origin() == Walk::Origin::Live && !m_source) m_processor->finish();
+  m_status.mode = mode;
+  publishStatus();
+  emit rerunFinished(ok, ok ? tr("Re-run done.") : tr("Re-run cancelled."));
+}
+
+// ----- Live ----------------------------------------------------------------
+
+void Worker::startLive(const SourceSpec& spec) {
+  stopRecording();
+  closeSource();
+  m_spec = spec;
+  m_status = WorkerStatus{};
+  m_rateWindow.clear();
+  m_lastBad = 0;
+  m_lastBadCheckMs = 0;
+  m_lastBadNoticeMs = -1;
+  m_decoder = std::make_unique<io::StreamDecoder>(spec.encoding);
+  m_decoded.clear();
+  m_run.reset();
+  m_processor.reset();
+  try {
+    m_source = m_factory(spec);
+  } catch (const std::exception& e) {
+    m_source.reset();
+    emit notice({Notice::Level::Error, Notice::Kind::General, QString::fromStdString(e.what())});
+  }
+  if (!m_source) {
+    m_status.mode = WorkerStatus::Mode::Idle;
+    emit statusChanged(m_status);
+    return;
+  }
+  auto walk = std::make_shared<Walk>(Walk::Origin::Live, m_source->description());
+  if (spec.kind == SourceSpec::Kind::Demo) {
+    // The virtual module walks the paper's route: its truth is the simulator's.
+    const sim::SimResult sim = sim::simulate(demoSimConfig(spec.demoRateHz));
+    walk->truth = sim.truth;
+    walk->checkpoints = sim.route;
+    walk->hasMag = sim.log.hasMag;
+    const std::size_t n = sim.log.samples.size();
+    if (spec.demoLoop && n > 1) {
+      // One pass lasts its samples' span plus one period (VirtualModule: sample n of
+      // loop k is due at t_n + k * duration).
+      walk->truthPeriod = sim.log.samples[n - 1].t - sim.log.samples[0].t + 1.0 / sim.log.rateHz;
+    }
+    setStartPose(*walk);
+  }
+  m_walk = walk;
+  m_status.mode = WorkerStatus::Mode::Live;
+  m_status.sourceName = m_source->description();
+  connect(m_source.get(), &link::ByteSource::bytesArrived, this, &Worker::onBytes);
+  connect(m_source.get(), &link::ByteSource::connectionChanged, this, &Worker::onConnection);
+  connect(m_source.get(), &link::ByteSource::errorOccurred, this, &Worker::onSourceError);
+  emit walkStarted(m_walk);
+  m_statusTimer.start();
+  if (!m_source->open()) {
+    m_status.connected = false;
+  } else {
+    m_status.connected = m_source->isOpen();
+  }
+  publishStatus();
+}
+
+void Worker::reconnect() {
+  if (!m_source) {
+    if (m_walk && m_walk->origin() == Walk::Origin::Live) startLive(m_spec);
+    return;
+  }
+  if (!m_source->isOpen()) m_source->open();
+  m_status.connected = m_source->isOpen();
+  publishStatus();
+}
+
+void Worker::stopLive() {
+  if (!m_source) return;
+  closeSource();
+  finishLiveWalk();
+}
+
+void Worker::finishLiveWalk() {
+  if (!m_walk || m_walk->origin() != Walk::Origin::Live) return;
+  m_decoded.clear();
+  if (m_decoder) m_decoder->finish(m_decoded);
+  for (const ImuSample& s : m_decoded) m_walk->samples.append(toRecord(s));
+  if (m_processor) {
+    for (const ImuSample& s : m_decoded) m_processor->push(s);
+    m_processor->finish();
+    m_processor.reset();
+  }
+  m_status.connected = false;
+  const std::size_t n = m_walk->samples.size();
+  if (n > 0) {
+    m_replay.reset(m_walk->samples[0].t, m_walk->samples[n - 1].t);
+    m_status.mode = WorkerStatus::Mode::Replay;
+  } else {
+    m_status.mode = WorkerStatus::Mode::Idle;
+  }
+  publishStatus();
+}
+
+void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
+  if (!m_walk || !m_decoder) return;
+  writeRecording(data, hostTimeUs, false);
+  m_decoded.clear();
+  m_decoder->feed({reinterpret_cast<const std::uint8_t*>(data.constData()),
+                   static_cast<std::size_t>(data.size())},
+                  m_decoded);
+  if (m_decoded.empty()) return;
+  if (m_recorder) {
+    m_recorder->appendSamples(m_decoded, m_decoder->deviceInfo(), m_decoder->announcedRateHz());
+  }
+  for (const ImuSample& s : m_decoded) m_walk->samples.append(toRecord(s));
+  m_walk->lastArrivalUs.store(hostTimeUs > 0 ? hostTimeUs : steadyUs());
+  if (!m_processor) {
+    // The pipeline needs the nominal rate: announced by the module, else measured.
+    double rate = m_decoder->announcedRateHz();
+    const std::size_t n = m_walk->samples.size();
+    if (rate <= 0 && n >= kRateProbeSamples) {
+      std::vector<ImuSample> probe;
+      for (std::size_t i = 0; i < n; ++i) probe.push_back(toSample(m_walk->samples[i]));
+      rate = medianRate(probe);
+    }
+    if (rate <= 0) return;
+    m_walk->rateHz = rate;
+    startRun(m_config);
+    m_processor = std::make_unique<Processor>(*m_walk, m_run, rate);
+    for (std::size_t i = 0; i < n; ++i) m_processor->push(toSample(m_walk->samples[i]));
+    return;
+  }
+  for (const ImuSample& s : m_decoded) m_processor->push(s);
+}
+
+void Worker::onConnection(bool connected, const QString& message) {
+  m_status.connected = connected;
+  writeRecording(message.toUtf8(), steadyUs(), true);
+  if (connected) {
+    emit notice({Notice::Level::Info, Notice::Kind::Reconnected, message});
+  } else {
+    emit notice({Notice::Level::Error, Notice::Kind::Disconnected, message});
+  }
+  publishStatus();
+}
+
+void Worker::onSourceError(const QString& message) {
+  emit notice({Notice::Level::Error, Notice::Kind::General, message});
+}
+
+// ----- Replay --------------------------------------------------------------
+
+void Worker::play() {
+  if (m_status.mode != WorkerStatus::Mode::Replay) return;
+  m_replay.play();
+  publishStatus();
+}
+
+void Worker::pause() {
+  m_replay.pause();
+  publishStatus();
+}
+
+void Worker::setSpeed(double speed) {
+  m_replay.setSpeed(speed);
+  publishStatus();
+}
+
+void Worker::seek(double t, quint64 generation) {
+  m_replay.seek(t);
+  m_status.seekGeneration = generation;
+  publishStatus();
+}
+
+// ----- Recording -----------------------------------------------------------
+
+void Worker::startRecording(const QString& basePath) {
+  stopRecording();
+  link::RecorderConfig cfg;
+  QString base = basePath;
+  if (base.endsWith(QLatin1String(".csv"))) base.chop(4);
+  cfg.logPath = base + QStringLiteral(".csv");
+  cfg.rawPath = base + QStringLiteral(".fnraw");
+  cfg.sourceName = m_source ? m_source->description() : QString();
+  m_recorder = std::make_unique<link::Recorder>();
+  connect(m_recorder.get(), &link::Recorder::errorOccurred, this, [this](const QString& text) {
+    emit notice({Notice::Level::Error, Notice::Kind::Recording, text});
+  });
+  m_recorder->start(cfg);  // a file that fails is said by errorOccurred; the other carries on
+  m_recordingClock.start();
+  m_status.recordingPath = cfg.logPath;
+  publishStatus();
+}
+
+void Worker::stopRecording() {
+  if (!m_recorder) return;
+  m_recorder->stop();
+  m_recorder.reset();
+  m_status.recording = false;
+}
+
+void Worker::writeRecording(const QByteArray& data, qint64 hostTimeUs, bool event) {
+  if (!m_recorder) return;
+  if (event) {
+    m_recorder->appendEvent(QString::fromUtf8(data), hostTimeUs);
+  } else {
+    m_recorder->appendRaw(data, hostTimeUs);
+  }
+}
+
+// ----- Status --------------------------------------------------------------
+
+void Worker::updateLiveStats() {
+  const qint64 now = m_hostClock.elapsed();
+  const quint64 n = m_walk ? m_walk->samples.size() : 0;
+  m_rateWindow.emplace_back(now, n);
+  while (m_rateWindow.size() > 2 && now - m_rateWindow.front().first > 1000) {
+    m_rateWindow.pop_front();
+  }
+  const auto& [t0, n0] = m_rateWindow.front();
+  m_status.rateHz = now > t0 ? 1000.0 * double(n - n0) / double(now - t0) : 0.0;
+  if (m_decoder) {
+    const auto& c = m_decoder->counters();
+    m_walk->setCounters(toCounters(c));
+    // Bad data: one banner when errors keep coming, at most every 10 s.
+    const quint64 bad = c.crcErrors + c.badTextLines + c.rejectedSamples;
+    if (bad > m_lastBad + 10 && (m_lastBadNoticeMs < 0 || now - m_lastBadNoticeMs > 10000)) {
+      m_lastBadNoticeMs = now;
+      emit notice({Notice::Level::Warning, Notice::Kind::BadData,
+                   tr("Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected "
+                      "samples so far. Check the baud rate and the encoding.")
+                       .arg(c.crcErrors)
+                       .arg(c.badTextLines)
+                       .arg(c.rejectedSamples)});
+    }
+    if (now - m_lastBadCheckMs >= 1000) {
+      m_lastBad = bad;
+      m_lastBadCheckMs = now;
+    }
+  }
+  if (m_processor && now - m_lastSummaryMs > kSummaryIntervalMs) {
+    m_lastSummaryMs = now;
+    m_processor->updateSummary();
+  }
+}
+
+namespace {
+/// Stance fraction of the epochs in [tEnd - window, tEnd] (window <= 0: all).
+double stanceFraction(const Run& run, std::size_t n, double window) {
+  if (n == 0) return 0.0;
+  const double tEnd = run.epochs[n - 1].t;
+  const std::size_t i0 =
+      window > 0 ? run.epochs.lowerBound(n, tEnd - window, [](const EpochRec& e) { return e.t; })
+                 : 0;
+  std::size_t stance = 0;
+  for (std::size_t i = i0; i < n; ++i) stance += run.epochs[i].has(kFlagStance) ? 1 : 0;
+  return n > i0 ? double(stance) / double(n - i0) : 0.0;
+}
+}  // namespace
+
+void Worker::publishStatus() {
+  const bool live = m_status.mode == WorkerStatus::Mode::Live;
+  if (live) updateLiveStats();
+  m_status.samples = m_walk ? m_walk->samples.size() : 0;
+  m_status.counters = m_walk ? m_walk->counters() : ReceiverCounters{};
+  const std::size_t ne = m_run ? m_run->epochs.size() : 0;
+  m_status.epochs = ne;
+  if (m_run && ne > 0) {
+    m_status.stanceFraction = stanceFraction(*m_run, ne, live ? kStanceWindowS : 0.0);
+    const double tEnd = m_run->epochs[ne - 1].t;
+    const double tStart = m_run->epochs[0].t;
+    // The window is kLowStanceSeconds long, so a low fraction means "for that long".
+    m_status.stanceWarning =
+        m_status.stanceFraction < kLowStanceFraction && tEnd - tStart > kLowStanceSeconds;
+  }
+  if (m_walk && !m_walk->samples.empty()) {
+    const std::size_t n = m_walk->samples.size();
+    m_status.walkStart = m_walk->samples[0].t;
+    m_status.walkEnd = m_walk->samples[n - 1].t;
+  }
+  if (m_status.mode == WorkerStatus::Mode::Replay) {
+    m_status.playhead = m_replay.position();
+    m_status.playing = m_replay.playing();
+    m_status.speed = m_replay.speed();
+    m_status.rateHz = m_walk ? m_walk->rateHz : 0.0;
+  } else {
+    m_status.playhead = m_status.walkEnd;
+    m_status.playing = live;
+  }
+  m_status.recording = m_recorder != nullptr;
+  if (m_recorder) {
+    m_status.recordingMs = m_recordingClock.elapsed();
+    const auto& cfg = m_recorder->config();
+    m_status.recordingBytes = QFileInfo(cfg.logPath).size() + QFileInfo(cfg.rawPath).size();
+  }
+  emit statusChanged(m_status);
+}
+
+// ---------------------------------------------------------------------------
+
+void registerWorkerTypes() {
+  qRegisterMetaType<LoadRequest>();
+  qRegisterMetaType<SourceSpec>();
+  qRegisterMetaType<Notice>();
+  qRegisterMetaType<WorkerStatus>();
+  qRegisterMetaType<PipelineConfig>();
+  qRegisterMetaType<std::shared_ptr<Walk>>();
+  qRegisterMetaType<std::shared_ptr<Run>>();
+}
+
+WorkerHost::WorkerHost(SourceFactory factory, QObject* parent)
+    : QObject(parent), m_worker(new Worker(std::move(factory))) {
+  registerWorkerTypes();
+  m_thread.setObjectName(QStringLiteral("footnav-worker"));
+  m_worker->moveToThread(&m_thread);
+  connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+  m_thread.start();
+}
+
+WorkerHost::~WorkerHost() {
+  m_worker->requestCancel();
+  QMetaObject::invokeMethod(m_worker, &Worker::shutdown, Qt::BlockingQueuedConnection);
+  m_thread.quit();
+  m_thread.wait(5000);
+}
+
+void WorkerHost::openFile(const LoadRequest& request) {
+  m_worker->requestCancel();  // a running load gives way to the new one
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, request] { w->openFile(request); }, Qt::QueuedConnection);
+}
+
+void WorkerHost::startLive(const SourceSpec& spec) {
+  m_worker->requestCancel();
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, spec] { w->startLive(spec); }, Qt::QueuedConnection);
+}
+
+void WorkerHost::reconnect() {
+  QMetaObject::invokeMethod(m_worker, &Worker::reconnect, Qt::QueuedConnection);
+}
+
+void WorkerHost::stopLive() {
+  QMetaObject::invokeMethod(m_worker, &Worker::stopLive, Qt::QueuedConnection);
+}
+
+void WorkerHost::rerun(const PipelineConfig& cfg) {
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, cfg] { w->rerun(cfg); }, Qt::QueuedConnection);
+}
+
+void WorkerHost::setConfig(const PipelineConfig& cfg) {
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, cfg] { w->setConfig(cfg); }, Qt::QueuedConnection);
+}
+
+void WorkerHost::play() {
+  QMetaObject::invokeMethod(m_worker, &Worker::play, Qt::QueuedConnection);
+}
+
+void WorkerHost::pause() {
+  QMetaObject::invokeMethod(m_worker, &Worker::pause, Qt::QueuedConnection);
+}
+
+void WorkerHost::setSpeed(double speed) {
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, speed] { w->setSpeed(speed); }, Qt::QueuedConnection);
+}
+
+quint64 WorkerHost::seek(double t) {
+  const quint64 g = ++m_seekGeneration;
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, t, g] { w->seek(t, g); }, Qt::QueuedConnection);
+  return g;
+}
+
+void WorkerHost::startRecording(const QString& path) {
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, path] { w->startRecording(path); }, Qt::QueuedConnection);
+}
+
+void WorkerHost::stopRecording() {
+  QMetaObject::invokeMethod(m_worker, &Worker::stopRecording, Qt::QueuedConnection);
+}
+
+}  // namespace footnav::app

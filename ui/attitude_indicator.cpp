@@ -1,0 +1,147 @@
+#include "ui/attitude_indicator.hpp"
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include <cmath>
+
+namespace footnav::ui {
+
+AttitudeIndicator::AttitudeIndicator(QWidget* parent) : QWidget(parent) {
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+}
+
+void AttitudeIndicator::setAttitude(double rollDeg, double pitchDeg, double yawDeg, bool valid) {
+  if (rollDeg == m_roll && pitchDeg == m_pitch && yawDeg == m_yaw && valid == m_valid) return;
+  m_roll = rollDeg;
+  m_pitch = pitchDeg;
+  m_yaw = yawDeg;
+  m_valid = valid;
+  update();
+}
+
+void AttitudeIndicator::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  const double side = std::min(height() - 22.0, width() / 2.0 - 12.0);
+  const double top = 4.0;
+  const double gap = (width() - 2 * side) / 3.0;
+  paintHorizon(p, QRectF(gap, top, side, side));
+  paintHeading(p, QRectF(2 * gap + side, top, side, side));
+  p.setPen(palette().color(QPalette::WindowText));
+  QFont f = font();
+  f.setPointSizeF(f.pointSizeF() - 1);
+  p.setFont(f);
+  const QString att = m_valid
+                          ? tr("roll %1°  pitch %2°").arg(m_roll, 0, 'f', 1).arg(m_pitch, 0, 'f', 1)
+                          : tr("no attitude yet");
+  double heading = std::fmod(90.0 - m_yaw + 720.0, 360.0);
+  const QString hdg =
+      m_valid ? tr("heading %1°  (yaw %2°)").arg(heading, 0, 'f', 1).arg(m_yaw, 0, 'f', 1)
+              : QString();
+  p.drawText(QRectF(gap - 20, top + side + 2, side + 40, 16), Qt::AlignCenter, att);
+  p.drawText(QRectF(2 * gap + side - 30, top + side + 2, side + 60, 16), Qt::AlignCenter, hdg);
+}
+
+void AttitudeIndicator::paintHorizon(QPainter& p, const QRectF& r) const {
+  const QPointF c = r.center();
+  const double rad = r.width() / 2.0;
+  QPainterPath clip;
+  clip.addEllipse(r);
+  p.save();
+  p.setClipPath(clip);
+  const double pxPerDeg = rad / 45.0;
+  p.translate(c);
+  p.rotate(-m_roll);
+  p.translate(0, m_pitch * pxPerDeg);
+  const double big = rad * 4;
+  p.fillRect(QRectF(-big, -big, 2 * big, big), QColor(0x3D, 0x8B, 0xD6));
+  p.fillRect(QRectF(-big, 0, 2 * big, big), QColor(0x8B, 0x5A, 0x2B));
+  p.setPen(QPen(Qt::white, 1.5));
+  p.drawLine(QPointF(-big, 0), QPointF(big, 0));
+  QFont f;
+  f.setPointSizeF(6.5);
+  p.setFont(f);
+  for (int deg = -60; deg <= 60; deg += 10) {
+    if (deg == 0) continue;
+    const double y = -deg * pxPerDeg;
+    const double w = (deg % 20 == 0 ? 0.35 : 0.2) * rad;
+    p.setPen(QPen(Qt::white, 1.0));
+    p.drawLine(QPointF(-w, y), QPointF(w, y));
+    if (deg % 20 == 0) p.drawText(QPointF(w + 3, y + 3), QString::number(deg));
+  }
+  p.restore();
+  // Roll scale and the fixed reference symbol.
+  p.save();
+  p.translate(c);
+  p.setPen(QPen(Qt::white, 1.2));
+  for (int deg : {-60, -45, -30, -20, -10, 0, 10, 20, 30, 45, 60}) {
+    p.save();
+    p.rotate(deg);
+    p.drawLine(QPointF(0, -rad), QPointF(0, -rad + (deg % 30 == 0 ? 8 : 5)));
+    p.restore();
+  }
+  p.save();
+  p.rotate(-m_roll);
+  p.setBrush(Qt::white);
+  p.setPen(Qt::NoPen);
+  const QPointF tri[3] = {{0, -rad + 9}, {-5, -rad + 17}, {5, -rad + 17}};
+  p.drawPolygon(tri, 3);
+  p.restore();
+  p.setPen(QPen(QColor(0xFF, 0xC1, 0x07), 3.0, Qt::SolidLine, Qt::RoundCap));
+  p.drawLine(QPointF(-rad * 0.55, 0), QPointF(-rad * 0.18, 0));
+  p.drawLine(QPointF(rad * 0.18, 0), QPointF(rad * 0.55, 0));
+  p.drawPoint(QPointF(0, 0));
+  p.restore();
+  p.setPen(QPen(QColor(0x30, 0x33, 0x38), 2.0));
+  p.setBrush(Qt::NoBrush);
+  p.drawEllipse(r);
+}
+
+void AttitudeIndicator::paintHeading(QPainter& p, const QRectF& r) const {
+  const QPointF c = r.center();
+  const double rad = r.width() / 2.0;
+  p.save();
+  p.setPen(QPen(QColor(0x30, 0x33, 0x38), 2.0));
+  p.setBrush(QColor(0x22, 0x25, 0x2A));
+  p.drawEllipse(r);
+  const double heading = 90.0 - m_yaw;  // clockwise from north
+  p.translate(c);
+  p.rotate(-heading);
+  QFont f;
+  f.setPointSizeF(7.0);
+  f.setBold(true);
+  p.setFont(f);
+  for (int deg = 0; deg < 360; deg += 10) {
+    p.save();
+    p.rotate(deg);
+    const bool major = deg % 30 == 0;
+    p.setPen(QPen(Qt::white, major ? 1.5 : 0.8));
+    p.drawLine(QPointF(0, -rad + 2), QPointF(0, -rad + (major ? 9 : 5)));
+    if (deg % 90 == 0) {
+      static const char* kCardinal[] = {"N", "E", "S", "W"};
+      p.setPen(deg == 0 ? QColor(0xFF, 0x6B, 0x6B) : QColor(Qt::white));
+      p.drawText(QRectF(-10, -rad + 10, 20, 14), Qt::AlignCenter,
+                 QString::fromLatin1(kCardinal[deg / 90]));
+    }
+    p.restore();
+  }
+  p.restore();
+  // Fixed lubber line and a foot-shaped pointer (toes up).
+  p.save();
+  p.translate(c);
+  p.setPen(Qt::NoPen);
+  p.setBrush(m_valid ? QColor(0xFF, 0xC1, 0x07) : QColor(0x80, 0x80, 0x80));
+  QPainterPath foot;
+  foot.moveTo(0, -rad * 0.55);
+  foot.lineTo(rad * 0.16, rad * 0.3);
+  foot.lineTo(0, rad * 0.18);
+  foot.lineTo(-rad * 0.16, rad * 0.3);
+  foot.closeSubpath();
+  p.drawPath(foot);
+  p.setPen(QPen(QColor(0xFF, 0xC1, 0x07), 2));
+  p.drawLine(QPointF(0, -rad - 1), QPointF(0, -rad + 6));
+  p.restore();
+}
+
+}  // namespace footnav::ui

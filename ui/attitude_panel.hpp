@@ -1,0 +1,33 @@
+// Dock 2, attitude: roll, pitch and yaw over time of the fusion output or of
+// an estimator (chosen), and the attitude indicator at the cursor instant.
+#pragma once
+
+#include "ui/attitude_indicator.hpp"
+#include "ui/panel.hpp"
+
+#include <QComboBox>
+
+namespace footnav::ui {
+
+class AttitudePanel : public Panel {
+  Q_OBJECT
+ public:
+  explicit AttitudePanel(QWidget* parent = nullptr);
+  void refresh(const ViewState& state) override;
+  void setCursorTime(double t) override;
+  [[nodiscard]] AttitudeIndicator* indicator() const { return m_indicator; }
+  [[nodiscard]] TimeChart* chart() const { return m_chart; }
+
+ private:
+  /// -1 = fusion, else the estimator index.
+  [[nodiscard]] int source() const { return m_source->currentData().toInt(); }
+  [[nodiscard]] const std::array<float, 3>& rpy(const app::EpochRec& e) const;
+
+  ViewState m_state;
+  RefreshKey m_key;
+  QComboBox* m_source;
+  TimeChart* m_chart;
+  AttitudeIndicator* m_indicator;
+};
+
+}  // namespace footnav::ui

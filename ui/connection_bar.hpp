@@ -1,0 +1,51 @@
+// The connection toolbar: source (the demo's virtual module or a serial
+// port, refreshed on hot-plug), baud, encoding, connect/disconnect, and the
+// recording button with elapsed time and size.
+#pragma once
+
+#include "app/sources.hpp"
+#include "app/worker.hpp"
+
+#include <QComboBox>
+#include <QLabel>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+
+namespace footnav::ui {
+
+class ConnectionBar : public QToolBar {
+  Q_OBJECT
+ public:
+  explicit ConnectionBar(app::PortEnumerator ports = link::systemPorts, QWidget* parent = nullptr);
+
+  /// The spec the controls describe now.
+  [[nodiscard]] app::SourceSpec spec() const;
+  /// Selects a port by path or name (adds it when the enumerator does not list it, e.g. a pty).
+  void selectPort(const QString& port);
+  void selectDemo();
+  void setStatus(const app::WorkerStatus& status);
+  void refreshPorts();
+  [[nodiscard]] QComboBox* sourceBox() const { return m_source; }
+  [[nodiscard]] QToolButton* connectButton() const { return m_connect; }
+  [[nodiscard]] QToolButton* recordButton() const { return m_record; }
+  [[nodiscard]] QLabel* recordingLabel() const { return m_recording; }
+
+ signals:
+  void connectRequested(const footnav::app::SourceSpec& spec);
+  void disconnectRequested();
+  void recordRequested(bool on);
+
+ private:
+  app::PortEnumerator m_ports;
+  QComboBox* m_source;
+  QComboBox* m_baud;
+  QComboBox* m_encoding;
+  QToolButton* m_connect;
+  QToolButton* m_record;
+  QLabel* m_recording;
+  QTimer m_hotplug;
+  bool m_live = false;
+};
+
+}  // namespace footnav::ui

@@ -1,0 +1,91 @@
+#include "ui/floor_plan_panel.hpp"
+
+#include "ui/theme.hpp"
+
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+namespace footnav::ui {
+
+namespace {
+QString swatchStyle(const QColor& c) {
+  return QStringLiteral("QCheckBox{color:%1;font-weight:bold;}").arg(c.darker(110).name());
+}
+}  // namespace
+
+FloorPlanPanel::FloorPlanPanel(QWidget* parent) : Panel(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 2, 4, 2);
+  layout->setSpacing(2);
+  auto* bar = new QHBoxLayout;
+  bar->setSpacing(10);
+  m_view = new FloorPlanView;
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    auto* box = new QCheckBox(theme::estimatorLabel(e));
+    box->setChecked(true);
+    box->setStyleSheet(swatchStyle(theme::estimatorColor(e)));
+    box->setToolTip(tr("Show the %1 track").arg(theme::estimatorLabel(e)));
+    connect(box, &QCheckBox::toggled, this, [this, e](bool on) { m_view->setTrackVisible(e, on); });
+    m_tracks[e] = box;
+    bar->addWidget(box);
+  }
+  m_truth = new QCheckBox(tr("Truth"));
+  m_truth->setChecked(true);
+  m_truth->setStyleSheet(swatchStyle(theme::truthColor()));
+  connect(m_truth, &QCheckBox::toggled, m_view, &FloorPlanView::setTruthVisible);
+  m_footfalls = new QCheckBox(tr("Footfalls"));
+  m_footfalls->setChecked(true);
+  connect(m_footfalls, &QCheckBox::toggled, m_view, &FloorPlanView::setFootfallsVisible);
+  m_image = new QCheckBox(tr("Plan"));
+  m_image->setChecked(true);
+  m_image->setToolTip(tr("Show the floor-plan image"));
+  connect(m_image, &QCheckBox::toggled, m_view, &FloorPlanView::setImageVisible);
+  for (QWidget* w : {static_cast<QWidget*>(m_truth), static_cast<QWidget*>(m_footfalls),
+                     static_cast<QWidget*>(m_image)}) {
+    bar->addWidget(w);
+  }
+  bar->addStretch(1);
+  m_position = new QLabel;
+  m_position->setStyleSheet(QStringLiteral("color:#555; font-family:monospace;"));
+  bar->addWidget(m_position);
+  m_follow = new QToolButton;
+  m_follow->setText(tr("Follow"));
+  m_follow->setCheckable(true);
+  m_follow->setToolTip(tr("Keep the current position in the centre"));
+  connect(m_follow, &QToolButton::toggled, m_view, &FloorPlanView::setFollow);
+  connect(m_view, &FloorPlanView::followChanged, m_follow, &QToolButton::setChecked);
+  auto* fit = new QToolButton;
+  fit->setText(tr("Fit"));
+  fit->setToolTip(tr("Show the whole walk (double-click the plan does the same)"));
+  connect(fit, &QToolButton::clicked, m_view, [this] {
+    m_view->setFollow(false);
+    m_view->fitAll();
+  });
+  bar->addWidget(m_follow);
+  bar->addWidget(fit);
+  layout->addLayout(bar);
+  layout->addWidget(m_view, 1);
+  connect(m_view, &FloorPlanView::cursorRequested, this, &Panel::cursorRequested);
+}
+
+void FloorPlanPanel::refresh(const ViewState& state) {
+  m_state = state;
+  m_view->setState(state);
+  setCursorTime(state.cursor);
+}
+
+void FloorPlanPanel::setCursorTime(double t) {
+  m_view->setCursorTime(t);
+  if (!m_state.run || m_state.epochs == 0) {
+    m_position->clear();
+    return;
+  }
+  const app::EpochRec& e = m_state.run->epochs[m_state.epochAt(t)];
+  const auto& o = e.est[2];
+  m_position->setText(tr("OEKF  x %1  y %2 m  yaw %3°")
+                          .arg(o.p[0], 0, 'f', 2)
+                          .arg(o.p[1], 0, 'f', 2)
+                          .arg(o.rpyDeg[2], 0, 'f', 0));
+}
+
+}  // namespace footnav::ui

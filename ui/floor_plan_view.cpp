@@ -1,0 +1,483 @@
+#include "ui/floor_plan_view.hpp"
+
+#include "ui/theme.hpp"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace footnav::ui {
+
+namespace {
+constexpr double kMinScale = 2.0;  // px per m
+constexpr double kMaxScale = 4000.0;
+constexpr double kTolerancePx = 0.6;  // decimation of tracks, in screen pixels at build scale
+
+double niceStep(double raw) {
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * mag >= raw) return m * mag;
+  }
+  return 10.0 * mag;
+}
+
+QPointF worldPos(const app::EstRec& r) { return {r.p[0], r.p[1]}; }
+}  // namespace
+
+FloorPlanView::FloorPlanView(QWidget* parent) : QWidget(parent) {
+  setMouseTracking(true);
+  setMinimumSize(240, 200);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setCursor(Qt::OpenHandCursor);
+  setToolTip(
+      tr("Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor"));
+}
+
+QTransform FloorPlanView::transform() const {
+  // World ENU (y up) to screen (y down), m_center at the widget's centre.
+  QTransform t;
+  t.translate(width() / 2.0, height() / 2.0);
+  t.scale(m_scale, -m_scale);
+  t.translate(-m_center.x(), -m_center.y());
+  return t;
+}
+
+QPointF FloorPlanView::worldToScreen(QPointF w) const { return transform().map(w); }
+QPointF FloorPlanView::screenToWorld(QPointF s) const { return transform().inverted().map(s); }
+
+void FloorPlanView::resetTracks() {
+  for (Track& t : m_tracks) t = Track{};
+  m_tolerance = kTolerancePx / m_scale;
+}
+
+void FloorPlanView::extendTracks() {
+  if (!m_state.run) return;
+  const auto& ep = m_state.run->epochs;
+  const std::size_t n = m_state.epochs;
+  const double tol2 = m_tolerance * m_tolerance;
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    Track& tr = m_tracks[e];
+    for (std::size_t i = tr.consumed; i < n; ++i) {
+      const QPointF p = worldPos(ep[i].est[e]);
+      if (!tr.world.isEmpty()) {
+        const QPointF d = p - tr.world.back();
+        if (d.x() * d.x() + d.y() * d.y() < tol2) continue;
+      }
+      tr.world.append(p);
+      tr.index.push_back(static_cast<std::uint32_t>(i));
+    }
+    tr.consumed = n;
+  }
+}
+
+void FloorPlanView::setState(const ViewState& state) {
+  const bool newRun = state.run.get() != m_run;
+  const bool newWalk = state.walk.get() != m_state.walk.get();
+  m_state = state;
+  if (newRun || newWalk) {
+    m_run = state.run.get();
+    resetTracks();
+    if (newWalk) m_userView = false;
+  }
+  extendTracks();
+  if (!m_userView && !m_follow) fitAll();
+  if (m_follow) followCursor();
+  update();
+}
+
+void FloorPlanView::setCursorTime(double t) {
+  if (t == m_cursor) return;
+  m_cursor = t;
+  if (m_follow) followCursor();
+  update();
+}
+
+void FloorPlanView::followCursor() {
+  if (!m_state.run || m_state.epochs == 0) return;
+  m_center = worldPos(m_state.run->epochs[m_state.epochAt(m_cursor)].est[2]);
+}
+
+void FloorPlanView::setTrackVisible(std::size_t e, bool visible) {
+  m_visible.at(e) = visible;
+  update();
+}
+void FloorPlanView::setTruthVisible(bool v) {
+  m_truthVisible = v;
+  update();
+}
+void FloorPlanView::setFootfallsVisible(bool v) {
+  m_footfalls = v;
+  update();
+}
+void FloorPlanView::setImageVisible(bool v) {
+  m_imageVisible = v;
+  update();
+}
+
+void FloorPlanView::setFollow(bool follow) {
+  if (follow == m_follow) return;
+  m_follow = follow;
+  if (follow) followCursor();
+  emit followChanged(follow);
+  update();
+}
+
+bool FloorPlanView::setPlanImage(const QString& path, const QRectF& world) {
+  m_svg.reset();
+  m_raster = QImage();
+  if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
+    auto svg = std::make_unique<QSvgRenderer>(path);
+    if (!svg->isValid()) return false;
+    m_svg = std::move(svg);
+  } else {
+    m_raster = QImage(path);
+    if (m_raster.isNull()) return false;
+  }
+  m_imageWorld = world;
+  update();
+  return true;
+}
+
+void FloorPlanView::clearPlanImage() {
+  m_svg.reset();
+  m_raster = QImage();
+  update();
+}
+
+QRectF FloorPlanView::dataBounds() const {
+  QRectF b;
+  auto add = [&b](QPointF p) {
+    b = b.isNull() ? QRectF(p, QSizeF(1e-3, 1e-3)) : b.united(QRectF(p, QSizeF(1e-3, 1e-3)));
+  };
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    if (!m_visible[e]) continue;
+    const QRectF r = m_tracks[e].world.boundingRect();
+    if (!m_tracks[e].world.isEmpty()) {
+      add(r.topLeft());
+      add(r.bottomRight());
+    }
+  }
+  if (m_state.walk) {
+    for (const TruthPoint& t : m_state.walk->truth) add({t.p.x(), t.p.y()});
+    for (const Checkpoint& c : m_state.walk->checkpoints) add({c.x, c.y});
+  }
+  if ((m_svg || !m_raster.isNull()) && m_imageVisible) {
+    b = b.isNull() ? m_imageWorld : b.united(m_imageWorld);
+  }
+  return b;
+}
+
+void FloorPlanView::fitAll() {
+  QRectF b = dataBounds();
+  if (b.isNull() || b.width() + b.height() <= 0) b = QRectF(-2, -2, 4, 4);
+  const double margin = 0.08;
+  const double w = std::max(b.width(), 1.0) * (1 + 2 * margin);
+  const double h = std::max(b.height(), 1.0) * (1 + 2 * margin);
+  const double s = std::clamp(std::min(width() / w, height() / h), kMinScale, kMaxScale);
+  m_center = b.center();
+  if (std::abs(s - m_scale) / m_scale > 0.02) {
+    m_scale = s;
+    if (m_tolerance > 2 * kTolerancePx / m_scale || m_tolerance < 0.25 * kTolerancePx / m_scale) {
+      resetTracks();
+      extendTracks();
+    }
+  }
+  update();
+}
+
+int FloorPlanView::trackPoints(std::size_t e) const {
+  return static_cast<int>(m_tracks.at(e).world.size());
+}
+
+std::size_t FloorPlanView::headIndex() const { return m_state.epochAt(m_state.head); }
+
+QPointF FloorPlanView::markerPosition(std::size_t e) const {
+  if (!m_state.run || m_state.epochs == 0) return {};
+  return worldPos(m_state.run->epochs[m_state.epochAt(m_cursor)].est[e]);
+}
+
+// ----- Painting --------------------------------------------------------------
+
+void FloorPlanView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(0xFA, 0xFA, 0xF8));
+  p.setRenderHint(QPainter::Antialiasing, true);
+  paintBackground(p);
+  paintGrid(p);
+  paintReference(p);
+  paintTracks(p);
+  if (m_footfalls) paintFootfalls(p);
+  paintMarkers(p);
+  paintOverlay(p);
+}
+
+void FloorPlanView::paintBackground(QPainter& p) const {
+  if (!m_imageVisible || (!m_svg && m_raster.isNull())) return;
+  const QRectF screen = transform().mapRect(m_imageWorld);
+  if (m_svg) {
+    m_svg->render(&p, screen);
+  } else {
+    p.drawImage(screen, m_raster);
+  }
+}
+
+void FloorPlanView::paintGrid(QPainter& p) const {
+  const QPointF a = screenToWorld(QPointF(0, height()));
+  const QPointF b = screenToWorld(QPointF(width(), 0));
+  const double step = std::max(niceStep(40.0 / m_scale), 0.1);
+  const bool strongMetres = step < 1.0;
+  QPen minor(QColor(0, 0, 0, 22), 1.0);
+  QPen major(QColor(0, 0, 0, 45), 1.0);
+  QFont f = font();
+  f.setPointSizeF(f.pointSizeF() - 2);
+  p.setFont(f);
+  for (double x = std::ceil(a.x() / step) * step; x <= b.x(); x += step) {
+    const bool isMajor = strongMetres && std::abs(x - std::round(x)) < 1e-6;
+    p.setPen(isMajor || !strongMetres ? major : minor);
+    const double sx = worldToScreen({x, 0}).x();
+    p.drawLine(QPointF(sx, 0), QPointF(sx, height()));
+    p.setPen(QColor(0x70, 0x74, 0x7A));
+    p.drawText(QPointF(sx + 2, height() - 3), QString::number(x, 'g', 4));
+  }
+  for (double y = std::ceil(a.y() / step) * step; y <= b.y(); y += step) {
+    const bool isMajor = strongMetres && std::abs(y - std::round(y)) < 1e-6;
+    p.setPen(isMajor || !strongMetres ? major : minor);
+    const double sy = worldToScreen({0, y}).y();
+    p.drawLine(QPointF(0, sy), QPointF(width(), sy));
+    p.setPen(QColor(0x70, 0x74, 0x7A));
+    p.drawText(QPointF(3, sy - 2), QString::number(y, 'g', 4));
+  }
+}
+
+void FloorPlanView::paintReference(QPainter& p) const {
+  if (!m_state.walk) return;
+  const auto& truth = m_state.walk->truth;
+  if (m_truthVisible && truth.size() > 1) {
+    QPolygonF poly;
+    QPointF last(1e300, 1e300);
+    const double tol = 0.5 / m_scale;
+    for (const TruthPoint& t : truth) {
+      const QPointF w(t.p.x(), t.p.y());
+      if (std::abs(w.x() - last.x()) + std::abs(w.y() - last.y()) < tol) continue;
+      poly.append(w);
+      last = w;
+    }
+    QPen pen(theme::truthColor(), 1.6, Qt::DashLine);
+    pen.setCosmetic(true);
+    p.save();
+    p.setTransform(transform(), true);
+    p.setPen(pen);
+    p.drawPolyline(poly);
+    p.restore();
+  }
+  const auto& cps = m_state.walk->checkpoints;
+  QFont f = font();
+  f.setPointSizeF(f.pointSizeF() - 1);
+  f.setBold(true);
+  p.setFont(f);
+  for (std::size_t i = 0; i < cps.size(); ++i) {
+    const QPointF s = worldToScreen({cps[i].x, cps[i].y});
+    p.setPen(QPen(theme::truthColor(), 1.5));
+    p.setBrush(QColor(255, 255, 255, 220));
+    p.drawRect(QRectF(s.x() - 5, s.y() - 5, 10, 10));
+    p.drawLine(s + QPointF(-3, 0), s + QPointF(3, 0));
+    p.drawLine(s + QPointF(0, -3), s + QPointF(0, 3));
+    const QString label = cps[i].label.empty() ? QStringLiteral("P%1").arg(i + 1)
+                                               : QString::fromStdString(cps[i].label);
+    p.drawText(s + QPointF(8, -6), label);
+  }
+}
+
+void FloorPlanView::paintTracks(QPainter& p) const {
+  if (!m_state.run) return;
+  const std::size_t head = headIndex();
+  p.save();
+  p.setTransform(transform(), true);
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    if (!m_visible[e] || m_tracks[e].world.size() < 2) continue;
+    const Track& tr = m_tracks[e];
+    // Points up to the head are drawn solid; the rest of a replayed walk faint.
+    const auto it =
+        std::upper_bound(tr.index.begin(), tr.index.end(), static_cast<std::uint32_t>(head));
+    const auto solid = static_cast<qsizetype>(it - tr.index.begin());
+    QColor faint = theme::estimatorColor(e);
+    faint.setAlpha(60);
+    QPen pen(faint, 1.6);
+    pen.setCosmetic(true);
+    pen.setJoinStyle(Qt::RoundJoin);
+    if (solid < tr.world.size()) {
+      p.setPen(pen);
+      p.drawPolyline(tr.world.constData() + std::max<qsizetype>(0, solid - 1),
+                     static_cast<int>(tr.world.size() - std::max<qsizetype>(0, solid - 1)));
+    }
+    pen.setColor(theme::estimatorColor(e));
+    pen.setWidthF(e == 2 ? 2.4 : 1.8);
+    p.setPen(pen);
+    if (solid > 1) p.drawPolyline(tr.world.constData(), static_cast<int>(solid));
+  }
+  p.restore();
+}
+
+void FloorPlanView::paintFootfalls(QPainter& p) const {
+  if (!m_state.run) return;
+  const auto& st = m_state.run->stances;
+  const std::size_t n = st.size();
+  if (n == 0 || n > 20000) return;
+  const double head = m_state.head;
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    if (!m_visible[e]) continue;
+    QColor c = theme::estimatorColor(e);
+    p.setPen(QPen(c.darker(130), 1.0));
+    c.setAlpha(170);
+    p.setBrush(c);
+    const double r = e == 2 ? 3.2 : 2.4;
+    for (std::size_t k = 0; k < n; ++k) {
+      const app::StanceRec& s = st[k];
+      if (s.t0 > head || s.last >= m_state.epochs) break;
+      const std::size_t mid = (static_cast<std::size_t>(s.first) + s.last) / 2;
+      p.drawEllipse(worldToScreen(worldPos(m_state.run->epochs[mid].est[e])), r, r);
+    }
+  }
+}
+
+void FloorPlanView::paintMarkers(QPainter& p) const {
+  if (!m_state.run || m_state.epochs == 0) return;
+  const app::EpochRec& ep = m_state.run->epochs[m_state.epochAt(m_cursor)];
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    if (!m_visible[e]) continue;
+    const QPointF s = worldToScreen(worldPos(ep.est[e]));
+    const double yaw = ep.est[e].rpyDeg[2] * kDegToRad;
+    const QPointF dir(std::cos(yaw), -std::sin(yaw));  // screen y is down
+    const double len = e == 2 ? 26.0 : 18.0;
+    const QColor c = theme::estimatorColor(e);
+    p.setPen(QPen(c.darker(140), 2.0, Qt::SolidLine, Qt::RoundCap));
+    const QPointF tip = s + dir * len;
+    p.drawLine(s, tip);
+    const QPointF side(-dir.y(), dir.x());
+    const QPointF head[3] = {tip + dir * 4, tip - dir * 5 + side * 4.5, tip - dir * 5 - side * 4.5};
+    p.setBrush(c.darker(140));
+    p.drawPolygon(head, 3);
+    p.setPen(QPen(Qt::white, 2.0));
+    p.setBrush(c);
+    const double r = e == 2 ? 7.0 : 5.0;
+    p.drawEllipse(s, r, r);
+  }
+}
+
+void FloorPlanView::paintOverlay(QPainter& p) const {
+  // Scale bar, bottom right.
+  const double target = 120.0 / m_scale;
+  const double len = niceStep(target) > target * 1.6 ? niceStep(target) / 2 : niceStep(target);
+  const double px = len * m_scale;
+  const QPointF o(width() - px - 16, height() - 22);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(255, 255, 255, 210));
+  p.drawRoundedRect(QRectF(o.x() - 8, o.y() - 16, px + 16, 28), 3, 3);
+  p.setPen(QPen(QColor(0x20, 0x20, 0x24), 2.0));
+  p.drawLine(o, o + QPointF(px, 0));
+  p.drawLine(o + QPointF(0, -4), o + QPointF(0, 4));
+  p.drawLine(o + QPointF(px, -4), o + QPointF(px, 4));
+  QFont f = font();
+  f.setPointSizeF(f.pointSizeF() - 1);
+  p.setFont(f);
+  p.drawText(QRectF(o.x(), o.y() - 16, px, 12), Qt::AlignCenter,
+             len >= 1 ? tr("%1 m").arg(len) : tr("%1 cm").arg(len * 100));
+  // North arrow, top right.
+  const QPointF n(width() - 22, 30);
+  p.setPen(QPen(QColor(0x30, 0x30, 0x34), 1.5));
+  p.setBrush(QColor(0x30, 0x30, 0x34));
+  const QPointF arrow[3] = {n + QPointF(0, -14), n + QPointF(-6, 4), n + QPointF(6, 4)};
+  p.drawPolygon(arrow, 3);
+  p.drawText(QRectF(n.x() - 10, n.y() + 5, 20, 14), Qt::AlignCenter, tr("N"));
+  // Mouse position.
+  if (m_mouseInside) {
+    p.setPen(QColor(0x50, 0x54, 0x5A));
+    p.drawText(
+        QPointF(8, 16),
+        tr("x %1 m   y %2 m").arg(m_mouseWorld.x(), 0, 'f', 2).arg(m_mouseWorld.y(), 0, 'f', 2));
+  }
+  if (!m_state.run || m_state.epochs == 0) {
+    p.setPen(QColor(0x90, 0x94, 0x9A));
+    p.drawText(
+        rect(), Qt::AlignCenter,
+        m_state.walk ? tr("waiting for the first epochs…") : tr("no walk: open a file or connect"));
+  }
+}
+
+// ----- Interaction -----------------------------------------------------------
+
+void FloorPlanView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return;
+  m_dragging = true;
+  m_dragMoved = false;
+  m_dragStart = event->position().toPoint();
+  m_centerAtDrag = m_center;
+  setCursor(Qt::ClosedHandCursor);
+}
+
+void FloorPlanView::mouseMoveEvent(QMouseEvent* event) {
+  m_mouseWorld = screenToWorld(event->position());
+  m_mouseInside = true;
+  if (m_dragging) {
+    const QPoint d = event->position().toPoint() - m_dragStart;
+    if (d.manhattanLength() > 3) m_dragMoved = true;
+    if (m_dragMoved) {
+      m_center = m_centerAtDrag + QPointF(-d.x() / m_scale, d.y() / m_scale);
+      m_userView = true;
+      setFollow(false);
+    }
+  }
+  update();
+}
+
+void FloorPlanView::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return;
+  m_dragging = false;
+  setCursor(Qt::OpenHandCursor);
+  if (m_dragMoved || !m_state.run) return;
+  // A click near a track moves the time cursor to the nearest epoch there.
+  double best = 12.0;
+  std::size_t bestIndex = SIZE_MAX;
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    if (!m_visible[e]) continue;
+    const Track& tr = m_tracks[e];
+    for (qsizetype i = 0; i < tr.world.size(); ++i) {
+      const QPointF d = worldToScreen(tr.world[i]) - event->position();
+      const double dist = std::hypot(d.x(), d.y());
+      if (dist < best) {
+        best = dist;
+        bestIndex = tr.index[static_cast<std::size_t>(i)];
+      }
+    }
+  }
+  if (bestIndex != SIZE_MAX && bestIndex < m_state.epochs) {
+    emit cursorRequested(m_state.run->epochs[bestIndex].t);
+  }
+}
+
+void FloorPlanView::mouseDoubleClickEvent(QMouseEvent*) {
+  m_userView = false;
+  setFollow(false);
+  fitAll();
+}
+
+void FloorPlanView::wheelEvent(QWheelEvent* event) {
+  const double factor = std::pow(1.0015, event->angleDelta().y());
+  const QPointF before = screenToWorld(event->position());
+  m_scale = std::clamp(m_scale * factor, kMinScale, kMaxScale);
+  if (!m_follow) {
+    const QPointF after = screenToWorld(event->position());
+    m_center += before - after;
+  }
+  m_userView = true;
+  if (m_tolerance > 2 * kTolerancePx / m_scale || m_tolerance < 0.25 * kTolerancePx / m_scale) {
+    resetTracks();
+    extendTracks();
+  }
+  update();
+}
+
+}  // namespace footnav::ui

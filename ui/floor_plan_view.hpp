@@ -1,0 +1,104 @@
+// Dock 4's canvas: the floor plan. INS, KF and OEKF tracks in their colours
+// (each toggleable), footfalls at each stance, the position and heading at
+// the cursor, truth and checkpoints, a metre grid and scale bar, pan (drag),
+// zoom (wheel), follow mode, and a floor-plan image under it all.
+// Tracks are kept decimated in world coordinates (appended incrementally) and
+// painted through one world-to-screen transform, so panning and following
+// cost a repaint, not a rebuild.
+#pragma once
+
+#include "ui/panel.hpp"
+
+#include <QPixmap>
+#include <QPolygonF>
+#include <QSvgRenderer>
+
+#include <array>
+#include <memory>
+
+namespace footnav::ui {
+
+class FloorPlanView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit FloorPlanView(QWidget* parent = nullptr);
+
+  /// New frame (data may have grown).
+  void setState(const ViewState& state);
+  void setCursorTime(double t);
+  void setTrackVisible(std::size_t estimator, bool visible);
+  void setTruthVisible(bool visible);
+  void setFootfallsVisible(bool visible);
+  void setImageVisible(bool visible);
+  void setFollow(bool follow);
+  /// Floor-plan image (SVG or raster) spanning `world` (metres, ENU; y up).
+  bool setPlanImage(const QString& path, const QRectF& world);
+  void clearPlanImage();
+  /// Fits tracks, truth, checkpoints (and the plan image) into view.
+  void fitAll();
+
+  [[nodiscard]] bool follow() const { return m_follow; }
+  [[nodiscard]] double scale() const { return m_scale; }
+  [[nodiscard]] QPointF center() const { return m_center; }
+  /// Points of an estimator's decimated track (tests).
+  [[nodiscard]] int trackPoints(std::size_t estimator) const;
+  /// Where the marker of `estimator` is drawn (world, m).
+  [[nodiscard]] QPointF markerPosition(std::size_t estimator) const;
+  [[nodiscard]] QPointF worldToScreen(QPointF w) const;
+  [[nodiscard]] QPointF screenToWorld(QPointF s) const;
+
+ signals:
+  void followChanged(bool follow);
+  void cursorRequested(double t);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  struct Track {
+    QPolygonF world;                   // decimated positions (m)
+    std::vector<std::uint32_t> index;  // epoch index of each point
+    std::size_t consumed = 0;          // epochs looked at
+  };
+  void resetTracks();
+  void extendTracks();
+  void paintBackground(QPainter& p) const;
+  void paintGrid(QPainter& p) const;
+  void paintReference(QPainter& p) const;
+  void paintTracks(QPainter& p) const;
+  void paintFootfalls(QPainter& p) const;
+  void paintMarkers(QPainter& p) const;
+  void paintOverlay(QPainter& p) const;
+  [[nodiscard]] QTransform transform() const;
+  [[nodiscard]] QRectF dataBounds() const;
+  [[nodiscard]] std::size_t headIndex() const;
+  void followCursor();
+
+  ViewState m_state;
+  std::array<Track, kEstimatorCount> m_tracks;
+  const void* m_run = nullptr;
+  double m_tolerance = 0.01;  // m between kept points
+  std::array<bool, kEstimatorCount> m_visible{true, true, true};
+  bool m_truthVisible = true, m_footfalls = true, m_imageVisible = true;
+  bool m_follow = false;
+  bool m_userView = false;  // the user panned or zoomed: stop auto-fitting
+  double m_cursor = 0.0;
+  QPointF m_center{0, 0};
+  double m_scale = 60.0;  // px per metre
+  std::unique_ptr<QSvgRenderer> m_svg;
+  QImage m_raster;
+  QRectF m_imageWorld;
+  bool m_dragging = false;
+  bool m_dragMoved = false;
+  QPoint m_dragStart;
+  QPointF m_centerAtDrag;
+  QPointF m_mouseWorld;
+  bool m_mouseInside = false;
+};
+
+}  // namespace footnav::ui

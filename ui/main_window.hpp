@@ -1,0 +1,142 @@
+// The ground-station window (issue 5): five dock panels over one Walk, a
+// connection toolbar, a timeline, a status bar and a banner. The worker
+// thread does all the work; this window reads the Walk on one ~30 Hz timer
+// and moves one shared time cursor across every plot and the floor plan.
+#pragma once
+
+#include "app/settings.hpp"
+#include "app/sources.hpp"
+#include "app/worker.hpp"
+#include "ui/panel.hpp"
+
+#include <QLabel>
+#include <QMainWindow>
+#include <QProgressBar>
+#include <QTimer>
+#include <QToolButton>
+
+#include <array>
+#include <memory>
+
+class QDockWidget;
+
+namespace footnav::ui {
+
+class AttitudePanel;
+class Banner;
+class ConnectionBar;
+class ErrorsPanel;
+class FloorPlanPanel;
+class RawPanel;
+class TimelineBar;
+class ZuptPanel;
+
+/// Where the demo's floor plan sits in the world (metres, ENU).
+[[nodiscard]] QRectF demoPlanWorldRect();
+inline const QString kDemoPlanPath = QStringLiteral(":/footnav/floorplan_demo.svg");
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(app::SourceFactory factory = app::defaultSourceFactory(),
+                      app::PortEnumerator ports = link::systemPorts, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  void openFile(const QString& path);
+  void openRequest(const app::LoadRequest& request);
+  void startDemo(double rateHz = 100.0, double speed = 1.0);
+  void connectPort(const QString& port, qint32 baud = 921600,
+                   io::Encoding encoding = io::Encoding::Auto);
+  void startLive(const app::SourceSpec& spec);
+  void disconnectSource();
+  /// Restores the last session's geometry and dock layout (main.cpp calls it).
+  void restoreLayout();
+  void resetLayout();
+  /// Moves the shared cursor as a click on a plot does.
+  void setCursorTime(double t);
+  /// One refresh now (the timer does this at ~30 Hz).
+  void refreshNow();
+
+  [[nodiscard]] app::WorkerHost* host() const { return m_host.get(); }
+  [[nodiscard]] std::shared_ptr<app::Walk> walk() const { return m_walk; }
+  [[nodiscard]] std::shared_ptr<app::Run> run() const { return m_run; }
+  [[nodiscard]] const app::WorkerStatus& status() const { return m_status; }
+  [[nodiscard]] double cursorTime() const { return m_cursor; }
+  [[nodiscard]] const ViewState& viewState() const { return m_view; }
+  [[nodiscard]] RawPanel* rawPanel() const { return m_raw; }
+  [[nodiscard]] AttitudePanel* attitudePanel() const { return m_attitude; }
+  [[nodiscard]] ZuptPanel* zuptPanel() const { return m_zupt; }
+  [[nodiscard]] FloorPlanPanel* floorPlanPanel() const { return m_floor; }
+  [[nodiscard]] ErrorsPanel* errorsPanel() const { return m_errors; }
+  [[nodiscard]] Banner* banner() const { return m_banner; }
+  [[nodiscard]] ConnectionBar* connectionBar() const { return m_connection; }
+  [[nodiscard]] TimelineBar* timeline() const { return m_timeline; }
+  [[nodiscard]] const std::array<QDockWidget*, 5>& docks() const { return m_docks; }
+  /// Host arrival time (us, steady clock) of the newest sample the last refresh drew.
+  [[nodiscard]] qint64 lastRefreshArrivalUs() const { return m_lastArrivalUs; }
+
+ signals:
+  void loadFinished(bool ok, const QString& message);
+  void refreshed();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void buildDocks();
+  void buildMenus();
+  void buildStatusBar();
+  void defaultLayout();
+  void updateRecentMenu();
+  void onStatus(const app::WorkerStatus& status);
+  void onNotice(const app::Notice& notice);
+  void onWalkStarted(std::shared_ptr<app::Walk> walk);
+  void onRunStarted(std::shared_ptr<app::Run> run);
+  void onLoadFinished(bool ok, const QString& message);
+  void onCursorRequested(double t);
+  void onRecordRequested(bool on);
+  void updateStatusBar();
+  void showOpenDialog();
+  void updateTitle();
+
+  std::unique_ptr<app::WorkerHost> m_host;
+  app::AppSettings m_settings;
+  std::shared_ptr<app::Walk> m_walk;
+  std::shared_ptr<app::Run> m_run;
+  app::WorkerStatus m_status;
+  ViewState m_view;
+  QTimer m_refreshTimer;
+  double m_cursor = 0.0;
+  bool m_cursorPinned = false;  // live: the user put the cursor somewhere
+  quint64 m_pendingSeek = 0;    // replay: ignore playheads older than this seek
+  qint64 m_lastArrivalUs = 0;
+  QString m_currentFile;
+  bool m_demo = false;
+
+  RawPanel* m_raw = nullptr;
+  AttitudePanel* m_attitude = nullptr;
+  ZuptPanel* m_zupt = nullptr;
+  FloorPlanPanel* m_floor = nullptr;
+  ErrorsPanel* m_errors = nullptr;
+  std::array<Panel*, 5> m_panels{};
+  std::array<QDockWidget*, 5> m_docks{};
+  Banner* m_banner = nullptr;
+  QToolBar* m_bannerBar = nullptr;
+  ConnectionBar* m_connection = nullptr;
+  TimelineBar* m_timeline = nullptr;
+  QMenu* m_recentMenu = nullptr;
+  QByteArray m_defaultState;
+
+  QLabel* m_sbSource = nullptr;
+  QLabel* m_sbRate = nullptr;
+  QLabel* m_sbSamples = nullptr;
+  QLabel* m_sbLost = nullptr;
+  QLabel* m_sbCrc = nullptr;
+  QLabel* m_sbStance = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QToolButton* m_cancel = nullptr;
+};
+
+}  // namespace footnav::ui

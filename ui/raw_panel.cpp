@@ -1,0 +1,81 @@
+#include "ui/raw_panel.hpp"
+
+#include "ui/theme.hpp"
+
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+namespace footnav::ui {
+
+RawPanel::RawPanel(QWidget* parent) : Panel(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 2, 4, 2);
+  layout->setSpacing(2);
+  auto* header = new QHBoxLayout;
+  header->addWidget(new QLabel(tr("Live window:")));
+  m_window = new QComboBox;
+  for (int s : {5, 10, 30, 60}) m_window->addItem(tr("%1 s").arg(s), s);
+  m_window->setCurrentIndex(1);
+  m_window->setToolTip(tr("How much of the live stream the time plots show"));
+  header->addWidget(m_window);
+  header->addStretch(1);
+  m_readout = new QLabel;
+  m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  m_readout->setStyleSheet(QStringLiteral("color:#555; font-family:monospace;"));
+  header->addWidget(m_readout);
+  layout->addLayout(header);
+  connect(m_window, &QComboBox::currentIndexChanged, this,
+          [this] { emit windowChanged(windowSeconds()); });
+
+  const std::array<QString, 3> titles = {tr("Accelerometer"), tr("Gyroscope"), tr("Magnetometer")};
+  const std::array<QString, 3> units = {tr("m/s²"), tr("rad/s"), tr("µT")};
+  for (int c = 0; c < 3; ++c) {
+    auto* chart = new TimeChart(titles[c], units[c]);
+    chart->setLegendVisible(c == 0);
+    for (int axis = 0; axis < 3; ++axis) {
+      const int line = chart->addLine(QStringLiteral("xyz").mid(axis, 1), theme::axisColor(axis));
+      chart->setFiller(line, sampleFiller(&m_state, [c, axis](const app::SampleRec& s) -> double {
+                         const auto& v = c == 0 ? s.acc : (c == 1 ? s.gyr : s.mag);
+                         return v[static_cast<std::size_t>(axis)];
+                       }));
+    }
+    chart->setMinSpan(c == 0 ? 2.0 : (c == 1 ? 0.5 : 10.0));
+    if (c == 2) chart->setEmptyText(tr("no magnetometer in this walk"));
+    connect(chart, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
+    m_charts[static_cast<std::size_t>(c)] = chart;
+    layout->addWidget(chart, 1);
+  }
+}
+
+double RawPanel::windowSeconds() const { return m_window->currentData().toDouble(); }
+
+void RawPanel::refresh(const ViewState& state) {
+  m_state = state;
+  const RefreshKey key = refreshKey(state, width() + height());
+  if (key == m_key) return;
+  m_key = key;
+  for (TimeChart* c : m_charts) c->refresh(state.t0, state.t1);
+  setCursorTime(state.cursor);
+}
+
+void RawPanel::setCursorTime(double t) {
+  for (TimeChart* c : m_charts) c->setCursorTime(t);
+  if (!m_state.walk || m_state.samples == 0) {
+    m_readout->clear();
+    return;
+  }
+  const auto& store = m_state.walk->samples;
+  std::size_t i = store.lowerBound(m_state.samples, t, sampleTime);
+  if (i >= m_state.samples) i = m_state.samples - 1;
+  const app::SampleRec& s = store[i];
+  m_readout->setText(tr("t %1 s  a %2 %3 %4  ω %5 %6 %7")
+                         .arg(s.t, 0, 'f', 2)
+                         .arg(s.acc[0], 6, 'f', 2)
+                         .arg(s.acc[1], 6, 'f', 2)
+                         .arg(s.acc[2], 6, 'f', 2)
+                         .arg(s.gyr[0], 6, 'f', 2)
+                         .arg(s.gyr[1], 6, 'f', 2)
+                         .arg(s.gyr[2], 6, 'f', 2));
+}
+
+}  // namespace footnav::ui

@@ -1,0 +1,50 @@
+// Colours and sizes shared by every panel, so INS, KF and OEKF look the same
+// everywhere (floor plan, error curves, attitude, legends).
+#pragma once
+
+#include "nav/pipeline.hpp"
+
+#include <QColor>
+#include <QString>
+
+namespace footnav::ui::theme {
+
+[[nodiscard]] inline QColor estimatorColor(std::size_t i) {
+  switch (i) {
+    case 0:
+      return QColor(0xE0, 0x6C, 0x1F);  // INS: orange
+    case 1:
+      return QColor(0x2F, 0x7E, 0xD8);  // KF: blue
+    default:
+      return QColor(0x1E, 0xA0, 0x5A);  // OEKF: green
+  }
+}
+[[nodiscard]] inline QColor truthColor() { return QColor(0x50, 0x50, 0x58); }
+[[nodiscard]] inline QColor fusionColor() { return QColor(0x8E, 0x44, 0xAD); }
+[[nodiscard]] inline QColor cursorColor() { return QColor(0xD6, 0x28, 0x28); }
+[[nodiscard]] inline QColor stanceColor() { return QColor(0x1E, 0xA0, 0x5A, 48); }
+[[nodiscard]] inline QColor thresholdColor() { return QColor(0xC0, 0x39, 0x2B); }
+/// x, y, z (and the same for roll, pitch, yaw).
+[[nodiscard]] inline QColor axisColor(int axis) {
+  switch (axis) {
+    case 0:
+      return QColor(0xD6, 0x27, 0x28);
+    case 1:
+      return QColor(0x2C, 0xA0, 0x2C);
+    default:
+      return QColor(0x1F, 0x77, 0xB4);
+  }
+}
+/// "INS", "KF", "OEKF" (display names; the seed paper's Table 4 spelling).
+[[nodiscard]] inline QString estimatorLabel(std::size_t i) {
+  switch (i) {
+    case 0:
+      return QStringLiteral("INS");
+    case 1:
+      return QStringLiteral("KF");
+    default:
+      return QStringLiteral("OEKF");
+  }
+}
+
+}  // namespace footnav::ui::theme

@@ -1,0 +1,252 @@
+#include "ui/time_chart.hpp"
+
+#include "ui/decimate.hpp"
+#include "ui/theme.hpp"
+
+#include <QGraphicsLayout>
+#include <QGraphicsScene>
+#include <QLegendMarker>
+#include <QMouseEvent>
+#include <QPainter>
+
+namespace footnav::ui {
+
+namespace {
+QFont smallFont(int delta = 0, bool bold = false) {
+  QFont f;
+  f.setPointSizeF(std::max(6.0, f.pointSizeF() - 1.5 + delta));
+  f.setBold(bold);
+  return f;
+}
+}  // namespace
+
+TimeChart::TimeChart(const QString& title, const QString& yLabel, QWidget* parent)
+    : QChartView(parent), m_axisX(new QValueAxis), m_axisY(new QValueAxis) {
+  auto* c = new QChart;
+  c->setTitle(title);
+  c->setTitleFont(smallFont(0, true));
+  c->setMargins(QMargins(2, 0, 2, 0));
+  c->layout()->setContentsMargins(0, 0, 0, 0);
+  c->setBackgroundRoundness(0);
+  c->setBackgroundVisible(false);  // drawBackground paints the plot and the bands
+  c->setAnimationOptions(QChart::NoAnimation);
+  c->legend()->setAlignment(Qt::AlignTop);
+  c->legend()->setFont(smallFont(-1));
+  c->legend()->setMarkerShape(QLegend::MarkerShapeRectangle);
+  for (QValueAxis* a : {m_axisX, m_axisY}) {
+    a->setLabelsFont(smallFont(-1));
+    a->setTitleFont(smallFont(-1));
+    a->setGridLineColor(QColor(0xE2, 0xE4, 0xE8));
+    a->setMinorGridLineColor(QColor(0xF0, 0xF1, 0xF3));
+    a->setLinePenColor(QColor(0xB0, 0xB4, 0xBA));
+  }
+  m_axisX->setLabelFormat(QStringLiteral("%.1f"));
+  m_axisY->setLabelFormat(QStringLiteral("%.3g"));
+  m_axisX->setTickCount(7);
+  m_axisY->setTickCount(5);
+  m_axisY->setTitleText(yLabel);
+  c->addAxis(m_axisX, Qt::AlignBottom);
+  c->addAxis(m_axisY, Qt::AlignLeft);
+  setChart(c);
+  setRenderHint(QPainter::Antialiasing, true);
+  setRubberBand(QChartView::NoRubberBand);
+  setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
+  setFrameShape(QFrame::NoFrame);
+  setMinimumHeight(110);
+  setCursor(Qt::CrossCursor);
+
+  m_cursorItem = new QGraphicsLineItem;
+  QPen pen(theme::cursorColor());
+  pen.setWidthF(1.2);
+  m_cursorItem->setPen(pen);
+  m_cursorItem->setZValue(1000);
+  scene()->addItem(m_cursorItem);
+  m_emptyItem = new QGraphicsSimpleTextItem;
+  m_emptyItem->setBrush(QColor(0x90, 0x94, 0x9A));
+  m_emptyItem->setZValue(1001);
+  scene()->addItem(m_emptyItem);
+}
+
+int TimeChart::addLine(const QString& name, const QColor& color, bool secondary, qreal width) {
+  auto* s = new QLineSeries;
+  s->setName(name);
+  QPen pen(color);
+  pen.setWidthF(width);
+  pen.setCosmetic(true);
+  s->setPen(pen);
+  chart()->addSeries(s);
+  s->attachAxis(m_axisX);
+  s->attachAxis(secondary && m_axisY2 ? m_axisY2 : m_axisY);
+  m_lines.push_back(Line{s, {}, secondary, true});
+  return static_cast<int>(m_lines.size()) - 1;
+}
+
+void TimeChart::setFiller(int line, Filler filler) { m_lines.at(line).filler = std::move(filler); }
+
+void TimeChart::setLineVisible(int line, bool visible) {
+  Line& l = m_lines.at(line);
+  l.visible = visible;
+  l.series->setVisible(visible);
+  // Keep the legend entry so the user can see what is hidden.
+  for (QLegendMarker* m : chart()->legend()->markers(l.series)) m->setVisible(true);
+}
+
+void TimeChart::setSecondaryAxis(const QString& label) {
+  if (m_axisY2) return;
+  m_axisY2 = new QValueAxis;
+  m_axisY2->setLabelsFont(smallFont(-1));
+  m_axisY2->setTitleFont(smallFont(-1));
+  m_axisY2->setTitleText(label);
+  m_axisY2->setGridLineVisible(false);
+  m_axisY2->setLabelFormat(QStringLiteral("%.3g"));
+  m_axisY2->setTickCount(5);
+  chart()->addAxis(m_axisY2, Qt::AlignRight);
+}
+
+void TimeChart::setFixedRange(double lo, double hi, bool secondary) {
+  const int k = secondary ? 1 : 0;
+  m_fixed[k] = true;
+  m_fixedLo[k] = lo;
+  m_fixedHi[k] = hi;
+  (secondary ? m_axisY2 : m_axisY)->setRange(lo, hi);
+}
+
+void TimeChart::setMinSpan(double span, bool secondary) { m_minSpan[secondary ? 1 : 0] = span; }
+
+void TimeChart::setHLines(std::vector<HLine> lines) {
+  m_hlines = std::move(lines);
+  viewport()->update();
+}
+
+void TimeChart::setLegendVisible(bool visible) { chart()->legend()->setVisible(visible); }
+
+void TimeChart::setEmptyText(const QString& text) {
+  m_emptyItem->setText(text);
+  placeCursor();
+}
+
+int TimeChart::pointCount(int line) const {
+  return static_cast<int>(m_lines.at(line).series->count());
+}
+
+void TimeChart::applyRange(QValueAxis* axis, bool secondary, const QList<QList<QPointF>>& pts) {
+  const int k = secondary ? 1 : 0;
+  if (m_fixed[k]) return;
+  YRange r;
+  for (std::size_t i = 0; i < m_lines.size(); ++i) {
+    if (m_lines[i].secondary == secondary && m_lines[i].visible) r.add(pts[int(i)]);
+  }
+  for (const HLine& h : m_hlines) {
+    if (h.secondary == secondary) r.add(h.value);
+  }
+  const YRange n = niceRange(r, m_minSpan[k]);
+  if (axis->min() != n.lo || axis->max() != n.hi) axis->setRange(n.lo, n.hi);
+}
+
+void TimeChart::refresh(double t0, double t1) {
+  if (!(t1 > t0)) t1 = t0 + 1.0;
+  m_t0 = t0;
+  m_t1 = t1;
+  const int columns = std::max(16, static_cast<int>(chart()->plotArea().width()));
+  QList<QList<QPointF>> all;
+  all.reserve(static_cast<qsizetype>(m_lines.size()));
+  bool any = false;
+  for (Line& l : m_lines) {
+    QList<QPointF> pts;
+    if (l.filler && l.visible) l.filler(t0, t1, columns, pts);
+    any = any || !pts.isEmpty();
+    all.append(std::move(pts));
+  }
+  m_axisX->setRange(t0, t1);
+  applyRange(m_axisY, false, all);
+  if (m_axisY2) applyRange(m_axisY2, true, all);
+  for (std::size_t i = 0; i < m_lines.size(); ++i) m_lines[i].series->replace(all[int(i)]);
+  m_emptyItem->setVisible(!any && !m_emptyItem->text().isEmpty());
+  m_bandCache.clear();
+  if (m_bands) m_bands(t0, t1, m_bandCache);
+  placeCursor();
+  viewport()->update();
+}
+
+double TimeChart::xAt(double t) const {
+  const QRectF plot = chart()->plotArea();
+  return plot.left() + (t - m_t0) / (m_t1 - m_t0) * plot.width();
+}
+
+double TimeChart::timeAt(double sceneX) const {
+  const QRectF plot = chart()->plotArea();
+  if (plot.width() <= 0) return m_t0;
+  return m_t0 + (sceneX - plot.left()) / plot.width() * (m_t1 - m_t0);
+}
+
+void TimeChart::setCursorTime(double t) {
+  if (t == m_cursor) return;
+  m_cursor = t;
+  placeCursor();
+}
+
+void TimeChart::placeCursor() {
+  const QRectF plot = chart()->plotArea();
+  const double x = xAt(m_cursor);
+  const bool inside = m_cursor >= m_t0 && m_cursor <= m_t1 && plot.width() > 0;
+  m_cursorItem->setVisible(inside);
+  if (inside) m_cursorItem->setLine(x, plot.top(), x, plot.bottom());
+  const QRectF tr = m_emptyItem->boundingRect();
+  m_emptyItem->setPos(plot.center().x() - tr.width() / 2, plot.center().y() - tr.height() / 2);
+}
+
+void TimeChart::drawBackground(QPainter* painter, const QRectF& rect) {
+  painter->fillRect(rect, palette().base());
+  const QRectF plot = chart()->plotArea();
+  painter->fillRect(plot, QColor(0xFF, 0xFF, 0xFF));
+  painter->save();
+  painter->setClipRect(plot);
+  for (const Band& b : m_bandCache) {
+    const double x0 = std::max(plot.left(), xAt(b.t0));
+    const double x1 = std::min(plot.right(), xAt(b.t1));
+    if (x1 >= x0)
+      painter->fillRect(QRectF(x0, plot.top(), std::max(1.0, x1 - x0), plot.height()),
+                        theme::stanceColor());
+  }
+  painter->setFont(smallFont(-2));
+  for (const HLine& h : m_hlines) {
+    QValueAxis* a = h.secondary && m_axisY2 ? m_axisY2 : m_axisY;
+    if (h.value < a->min() || h.value > a->max()) continue;
+    const double y = plot.bottom() - (h.value - a->min()) / (a->max() - a->min()) * plot.height();
+    QPen pen(h.color, 1.0, Qt::DashLine);
+    painter->setPen(pen);
+    painter->drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
+    if (!h.label.isEmpty()) {
+      painter->drawText(QPointF(plot.left() + 4, y - 2), h.label);
+    }
+  }
+  painter->restore();
+}
+
+void TimeChart::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return QChartView::mousePressEvent(event);
+  const QPointF scenePos = mapToScene(event->position().toPoint());
+  if (!chart()->plotArea().adjusted(-4, -4, 4, 4).contains(scenePos)) {
+    return QChartView::mousePressEvent(event);
+  }
+  m_dragging = true;
+  emit cursorRequested(std::clamp(timeAt(scenePos.x()), m_t0, m_t1));
+}
+
+void TimeChart::mouseMoveEvent(QMouseEvent* event) {
+  if (!m_dragging) return QChartView::mouseMoveEvent(event);
+  const QPointF scenePos = mapToScene(event->position().toPoint());
+  emit cursorRequested(std::clamp(timeAt(scenePos.x()), m_t0, m_t1));
+}
+
+void TimeChart::mouseReleaseEvent(QMouseEvent* event) {
+  m_dragging = false;
+  QChartView::mouseReleaseEvent(event);
+}
+
+void TimeChart::resizeEvent(QResizeEvent* event) {
+  QChartView::resizeEvent(event);
+  placeCursor();
+}
+
+}  // namespace footnav::ui

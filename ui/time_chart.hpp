@@ -1,0 +1,98 @@
+// One time plot (QtCharts, software rendering): lines filled by decimating
+// callbacks (two points per pixel column at most), optional shaded bands
+// (stance intervals), horizontal threshold lines, and the shared time cursor
+// as a scene item so moving it repaints a sliver, not the chart.
+#pragma once
+
+#include <QChartView>
+#include <QGraphicsLineItem>
+#include <QLineSeries>
+#include <QPointF>
+#include <QValueAxis>
+
+#include <functional>
+#include <vector>
+
+namespace footnav::ui {
+
+class TimeChart : public QChartView {
+  Q_OBJECT
+ public:
+  /// Fills `out` with the decimated points of one line over [t0, t1].
+  using Filler = std::function<void(double t0, double t1, int columns, QList<QPointF>& out)>;
+  struct Band {
+    double t0 = 0.0;
+    double t1 = 0.0;
+  };
+  using BandFiller = std::function<void(double t0, double t1, std::vector<Band>& out)>;
+  struct HLine {
+    double value = 0.0;
+    QColor color;
+    QString label;
+    bool secondary = false;
+  };
+
+  TimeChart(const QString& title, const QString& yLabel, QWidget* parent = nullptr);
+
+  /// Adds a line; returns its index.
+  int addLine(const QString& name, const QColor& color, bool secondary = false, qreal width = 1.3);
+  void setFiller(int line, Filler filler);
+  void setLineVisible(int line, bool visible);
+  void setSecondaryAxis(const QString& label);
+  void setFixedRange(double lo, double hi, bool secondary = false);
+  void setMinSpan(double span, bool secondary = false);
+  void setHLines(std::vector<HLine> lines);
+  void setBands(BandFiller filler) { m_bands = std::move(filler); }
+  void setLegendVisible(bool visible);
+  void setEmptyText(const QString& text);
+
+  /// Re-decimates every line over [t0, t1] and rescales y.
+  void refresh(double t0, double t1);
+  /// Moves the cursor line (cheap: one scene item).
+  void setCursorTime(double t);
+  [[nodiscard]] double cursorTime() const { return m_cursor; }
+  [[nodiscard]] int lineCount() const { return static_cast<int>(m_lines.size()); }
+  [[nodiscard]] int pointCount(int line) const;
+  [[nodiscard]] QPointF timeRange() const { return {m_t0, m_t1}; }
+
+ signals:
+  /// The user clicked or dragged at time t.
+  void cursorRequested(double t);
+
+ protected:
+  void drawBackground(QPainter* painter, const QRectF& rect) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  struct Line {
+    QLineSeries* series = nullptr;
+    Filler filler;
+    bool secondary = false;
+    bool visible = true;
+  };
+  void placeCursor();
+  void applyRange(QValueAxis* axis, bool secondary, const QList<QList<QPointF>>& pts);
+  [[nodiscard]] double timeAt(double sceneX) const;
+  [[nodiscard]] double xAt(double t) const;
+
+  QValueAxis* m_axisX;
+  QValueAxis* m_axisY;
+  QValueAxis* m_axisY2 = nullptr;
+  std::vector<Line> m_lines;
+  std::vector<HLine> m_hlines;
+  BandFiller m_bands;
+  std::vector<Band> m_bandCache;
+  QGraphicsLineItem* m_cursorItem;
+  QGraphicsSimpleTextItem* m_emptyItem;
+  double m_t0 = 0.0, m_t1 = 1.0, m_cursor = 0.0;
+  bool m_fixed[2] = {false, false};
+  double m_fixedLo[2] = {0, 0}, m_fixedHi[2] = {1, 1};
+  double m_minSpan[2] = {1e-6, 1e-6};
+  bool m_dragging = false;
+  QList<QPointF> m_scratch;
+};
+
+}  // namespace footnav::ui

@@ -1,0 +1,96 @@
+#include "ui/timeline_bar.hpp"
+
+#include <QIcon>
+
+#include <cmath>
+
+namespace footnav::ui {
+
+namespace {
+constexpr int kSliderSteps = 10000;
+}
+
+TimelineBar::TimelineBar(QWidget* parent) : QToolBar(tr("Timeline"), parent) {
+  setObjectName(QStringLiteral("timelineBar"));
+  setMovable(false);
+  m_play = new QToolButton;
+  m_play->setIcon(QIcon(QStringLiteral(":/footnav/icons/play.svg")));
+  m_play->setToolTip(tr("Play / pause the replay (Space)"));
+  addWidget(m_play);
+  connect(m_play, &QToolButton::clicked, this, [this] {
+    if (m_playing) {
+      emit pauseRequested();
+    } else {
+      emit playRequested();
+    }
+  });
+  m_speed = new QComboBox;
+  for (double s : {0.25, 0.5, 1.0, 2.0, 4.0, 10.0, 100.0}) {
+    m_speed->addItem(tr("%1×").arg(s), s);
+  }
+  m_speed->addItem(tr("Max"), app::ReplaySource::kMaxSpeed);
+  m_speed->setCurrentIndex(2);
+  m_speed->setToolTip(tr("Replay speed; Max shows the whole walk at once"));
+  addWidget(m_speed);
+  connect(m_speed, &QComboBox::currentIndexChanged, this, [this] { emit speedChanged(speed()); });
+  m_slider = new QSlider(Qt::Horizontal);
+  m_slider->setRange(0, kSliderSteps);
+  m_slider->setMinimumWidth(300);
+  m_slider->setToolTip(tr("Scrub through the walk"));
+  addWidget(m_slider);
+  connect(m_slider, &QSlider::sliderMoved, this, [this](int v) { emit scrubbed(timeOf(v)); });
+  connect(m_slider, &QSlider::actionTriggered, this, [this](int action) {
+    if (action != QAbstractSlider::SliderMove && action != QAbstractSlider::SliderNoAction) {
+      emit scrubbed(timeOf(m_slider->sliderPosition()));
+    }
+  });
+  m_time = new QLabel;
+  m_time->setMinimumWidth(150);
+  m_time->setAlignment(Qt::AlignCenter);
+  m_time->setStyleSheet(QStringLiteral("font-family:monospace;"));
+  addWidget(m_time);
+  m_live = new QToolButton;
+  m_live->setText(tr("● Live"));
+  m_live->setCheckable(true);
+  m_live->setToolTip(tr("Follow the newest sample"));
+  addWidget(m_live);
+  connect(m_live, &QToolButton::clicked, this, [this] {
+    m_live->setChecked(true);
+    emit followLiveRequested();
+  });
+}
+
+double TimelineBar::speed() const { return m_speed->currentData().toDouble(); }
+
+double TimelineBar::timeOf(int value) const {
+  return m_start + (m_end - m_start) * double(value) / kSliderSteps;
+}
+
+void TimelineBar::setStatus(const app::WorkerStatus& st) {
+  m_replay = st.mode == app::WorkerStatus::Mode::Replay;
+  const bool live = st.mode == app::WorkerStatus::Mode::Live;
+  m_start = st.walkStart;
+  m_end = std::max(st.walkEnd, st.walkStart + 1e-3);
+  m_playing = m_replay && st.playing;
+  m_play->setEnabled(m_replay);
+  m_speed->setEnabled(m_replay);
+  m_slider->setEnabled(m_replay || live);
+  m_play->setIcon(QIcon(m_playing ? QStringLiteral(":/footnav/icons/pause.svg")
+                                  : QStringLiteral(":/footnav/icons/play.svg")));
+  m_live->setVisible(live);
+}
+
+void TimelineBar::setCursorTime(double t) {
+  m_cursor = t;
+  if (!m_slider->isSliderDown()) {
+    const int v = static_cast<int>(std::lround((t - m_start) / (m_end - m_start) * kSliderSteps));
+    m_slider->blockSignals(true);
+    m_slider->setValue(std::clamp(v, 0, kSliderSteps));
+    m_slider->blockSignals(false);
+  }
+  m_time->setText(tr("%1 / %2 s").arg(t, 0, 'f', 2).arg(m_end, 0, 'f', 1));
+}
+
+void TimelineBar::setLiveFollowing(bool following) { m_live->setChecked(following); }
+
+}  // namespace footnav::ui

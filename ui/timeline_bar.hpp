@@ -1,0 +1,48 @@
+// The timeline: play/pause, speed (0.25x to as fast as possible), a scrub
+// slider over the walk, the cursor time, and "Live" to follow the newest
+// sample again after the cursor was pinned.
+#pragma once
+
+#include "app/worker.hpp"
+
+#include <QComboBox>
+#include <QLabel>
+#include <QSlider>
+#include <QToolBar>
+#include <QToolButton>
+
+namespace footnav::ui {
+
+class TimelineBar : public QToolBar {
+  Q_OBJECT
+ public:
+  explicit TimelineBar(QWidget* parent = nullptr);
+  void setStatus(const app::WorkerStatus& status);
+  /// Shows the cursor (slider position and label) without emitting scrubbed.
+  void setCursorTime(double t);
+  void setLiveFollowing(bool following);
+  [[nodiscard]] QSlider* slider() const { return m_slider; }
+  [[nodiscard]] QToolButton* playButton() const { return m_play; }
+  [[nodiscard]] double speed() const;
+
+ signals:
+  void playRequested();
+  void pauseRequested();
+  void speedChanged(double speed);
+  void scrubbed(double t);
+  void followLiveRequested();
+
+ private:
+  [[nodiscard]] double timeOf(int value) const;
+
+  QToolButton* m_play;
+  QComboBox* m_speed;
+  QSlider* m_slider;
+  QLabel* m_time;
+  QToolButton* m_live;
+  double m_start = 0.0, m_end = 1.0, m_cursor = 0.0;
+  bool m_playing = false;
+  bool m_replay = false;
+};
+
+}  // namespace footnav::ui

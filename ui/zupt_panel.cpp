@@ -1,0 +1,171 @@
+#include "ui/zupt_panel.hpp"
+
+#include "ui/theme.hpp"
+
+#include <QHBoxLayout>
+#include <QPainter>
+#include <QVBoxLayout>
+
+namespace footnav::ui {
+
+namespace {
+constexpr int kLaneHeight = 13;
+struct Lane {
+  const char* name;
+  app::EpochFlag flag;
+};
+constexpr Lane kLanes[] = {{"C1 |a|", app::kFlagC1},
+                           {"C2 σa", app::kFlagC2},
+                           {"C3 |ω|", app::kFlagC3},
+                           {"raw", app::kFlagRaw},
+                           {"stance", app::kFlagStance}};
+}  // namespace
+
+LaneStrip::LaneStrip(QWidget* parent) : QWidget(parent) {
+  setMinimumHeight(5 * kLaneHeight + 4);
+  setMaximumHeight(5 * kLaneHeight + 4);
+}
+
+void LaneStrip::setData(const ViewState* state, double t0, double t1, double plotLeft,
+                        double plotWidth) {
+  m_state = state;
+  m_t0 = t0;
+  m_t1 = t1;
+  m_left = plotLeft;
+  m_width = plotWidth;
+  update();
+}
+
+void LaneStrip::setCursorTime(double t) {
+  m_cursor = t;
+  update();
+}
+
+void LaneStrip::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), palette().base());
+  QFont f = font();
+  f.setPointSizeF(f.pointSizeF() - 2);
+  p.setFont(f);
+  const int columns = std::max(1, static_cast<int>(m_width));
+  std::vector<std::uint8_t> bits(static_cast<std::size_t>(columns), 0);
+  if (m_state && m_state->run && m_state->epochs > 0 && m_t1 > m_t0) {
+    const auto& ep = m_state->run->epochs;
+    const auto [first, last] = visibleRange(ep, m_state->epochs, m_t0, m_t1, epochTime);
+    for (std::size_t i = first; i < last; ++i) {
+      const double x = (ep[i].t - m_t0) / (m_t1 - m_t0) * columns;
+      if (x < 0 || x >= columns) continue;
+      bits[static_cast<std::size_t>(x)] |= static_cast<std::uint8_t>(ep[i].flags & 0x1F);
+    }
+  }
+  for (int l = 0; l < 5; ++l) {
+    const double y = 2 + l * kLaneHeight;
+    p.setPen(palette().color(QPalette::WindowText));
+    p.drawText(QRectF(0, y, m_left - 4, kLaneHeight), Qt::AlignRight | Qt::AlignVCenter,
+               QString::fromUtf8(kLanes[l].name));
+    p.fillRect(QRectF(m_left, y + 1, m_width, kLaneHeight - 2), QColor(0xF3, 0xF4, 0xF6));
+    const QColor on = l == 4 ? theme::estimatorColor(2) : QColor(0x5A, 0x6B, 0x7D);
+    int run0 = -1;
+    for (int c = 0; c <= columns; ++c) {
+      const bool set = c < columns && (bits[static_cast<std::size_t>(c)] & kLanes[l].flag) != 0;
+      if (set && run0 < 0) run0 = c;
+      if (!set && run0 >= 0) {
+        p.fillRect(QRectF(m_left + run0, y + 2, c - run0, kLaneHeight - 4), on);
+        run0 = -1;
+      }
+    }
+  }
+  if (m_cursor >= m_t0 && m_cursor <= m_t1 && m_t1 > m_t0) {
+    const double x = m_left + (m_cursor - m_t0) / (m_t1 - m_t0) * m_width;
+    p.setPen(QPen(theme::cursorColor(), 1.2));
+    p.drawLine(QPointF(x, 0), QPointF(x, height()));
+  }
+}
+
+ZuptPanel::ZuptPanel(QWidget* parent) : Panel(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 2, 4, 2);
+  layout->setSpacing(2);
+  auto* header = new QHBoxLayout;
+  m_fraction = new QLabel(tr("Stance: –"));
+  header->addWidget(m_fraction);
+  header->addStretch(1);
+  m_warning =
+      new QLabel(tr("⚠ Almost no stance detected: is the module on the foot? "
+                    "Are the thresholds right?"));
+  m_warning->setStyleSheet(QStringLiteral(
+      "QLabel{background:#FFF3CD;color:#7A5A00;border:1px solid #E0C060;border-radius:3px;"
+      "padding:1px 6px;}"));
+  m_warning->hide();
+  header->addWidget(m_warning);
+  layout->addLayout(header);
+
+  m_acc = new TimeChart(tr("|a| specific force"), tr("m/s²"));
+  const int acc = m_acc->addLine(tr("|a|"), theme::axisColor(2));
+  m_acc->setFiller(
+      acc, epochFiller(&m_state, [](const app::EpochRec& e) -> double { return e.accNorm; }));
+  m_acc->setBands([this](double t0, double t1, std::vector<TimeChart::Band>& out) {
+    stanceBands(m_state, t0, t1, out);
+  });
+  m_acc->setMinSpan(4.0);
+  m_acc->setLegendVisible(false);
+
+  m_gyro = new TimeChart(tr("|ω| and variance of |a|"), tr("rad/s"));
+  const int gyro = m_gyro->addLine(tr("|ω|"), theme::axisColor(0));
+  m_gyro->setFiller(
+      gyro, epochFiller(&m_state, [](const app::EpochRec& e) -> double { return e.gyroNorm; }));
+  m_gyro->setSecondaryAxis(tr("(m/s²)²"));
+  const int var = m_gyro->addLine(tr("σ²|a|"), QColor(0x8E, 0x44, 0xAD), true);
+  m_gyro->setFiller(
+      var, epochFiller(&m_state, [](const app::EpochRec& e) -> double { return e.accVar; }));
+  m_gyro->setBands([this](double t0, double t1, std::vector<TimeChart::Band>& out) {
+    stanceBands(m_state, t0, t1, out);
+  });
+  m_gyro->setMinSpan(1.0);
+  m_gyro->setMinSpan(1.0, true);
+  for (TimeChart* c : {m_acc, m_gyro}) {
+    connect(c, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
+    layout->addWidget(c, 1);
+  }
+  m_lanes = new LaneStrip;
+  layout->addWidget(m_lanes);
+}
+
+void ZuptPanel::updateThresholds() {
+  if (!m_state.run || m_state.run.get() == m_thresholdRun) return;
+  m_thresholdRun = m_state.run.get();
+  const DetectorConfig& d = m_state.run->config().detector;
+  const QColor c = theme::thresholdColor();
+  m_acc->setHLines({{d.accMin, c, tr("T a,min %1").arg(d.accMin), false},
+                    {d.accMax, c, tr("T a,max %1").arg(d.accMax), false}});
+  m_gyro->setHLines(
+      {{d.gyroMax, c, tr("T ω %1").arg(d.gyroMax), false},
+       {d.accVarMax, QColor(0x8E, 0x44, 0xAD), tr("T σa %1").arg(d.accVarMax), true}});
+}
+
+void ZuptPanel::refresh(const ViewState& state) {
+  m_state = state;
+  updateThresholds();
+  const RefreshKey key = refreshKey(state, width() + height());
+  if (key == m_key) return;
+  m_key = key;
+  m_acc->refresh(state.t0, state.t1);
+  m_gyro->refresh(state.t0, state.t1);
+  const QRectF plot = m_acc->chart()->plotArea();
+  const QPoint origin = m_acc->mapTo(this, QPoint(0, 0)) - m_lanes->mapTo(this, QPoint(0, 0));
+  m_lanes->setData(&m_state, state.t0, state.t1, plot.left() + origin.x(), plot.width());
+  setCursorTime(state.cursor);
+}
+
+void ZuptPanel::setCursorTime(double t) {
+  m_acc->setCursorTime(t);
+  m_gyro->setCursorTime(t);
+  m_lanes->setCursorTime(t);
+}
+
+void ZuptPanel::setStance(double fraction, bool warning) {
+  m_fraction->setText(tr("Stance: %1 %").arg(100.0 * fraction, 0, 'f', 1));
+  m_warning->setVisible(warning);
+}
+
+}  // namespace footnav::ui

@@ -1,0 +1,54 @@
+// Dock 3, ZUPT: |a| and |w| with the detector's thresholds drawn, each
+// condition's track (C1, C2, C3 of algorithms.md 4.1, the raw decision and
+// the final stance), stance shaded, the stance fraction, and a warning when
+// the fraction stays near zero (module not on the foot, thresholds off).
+#pragma once
+
+#include "ui/panel.hpp"
+
+#include <QLabel>
+
+namespace footnav::ui {
+
+/// Logic-analyser lanes of the detector's binary decisions, x-aligned with a chart.
+class LaneStrip : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LaneStrip(QWidget* parent = nullptr);
+  void setData(const ViewState* state, double t0, double t1, double plotLeft, double plotWidth);
+  void setCursorTime(double t);
+  [[nodiscard]] QSize sizeHint() const override { return {300, 5 * 13 + 4}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  const ViewState* m_state = nullptr;
+  double m_t0 = 0, m_t1 = 1, m_left = 40, m_width = 200, m_cursor = 0;
+};
+
+class ZuptPanel : public Panel {
+  Q_OBJECT
+ public:
+  explicit ZuptPanel(QWidget* parent = nullptr);
+  void refresh(const ViewState& state) override;
+  void setCursorTime(double t) override;
+  /// Shows or hides the "near zero" warning (from the worker's status).
+  void setStance(double fraction, bool warning);
+  [[nodiscard]] bool warningShown() const { return !m_warning->isHidden(); }
+  [[nodiscard]] TimeChart* accChart() const { return m_acc; }
+
+ private:
+  void updateThresholds();
+
+  ViewState m_state;
+  RefreshKey m_key;
+  TimeChart* m_acc;
+  TimeChart* m_gyro;
+  LaneStrip* m_lanes;
+  QLabel* m_fraction;
+  QLabel* m_warning;
+  const void* m_thresholdRun = nullptr;
+};
+
+}  // namespace footnav::ui
