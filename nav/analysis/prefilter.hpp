@@ -54,7 +54,7 @@ class SlidingDenoiser {
  public:
   /// Throws std::invalid_argument for bad names or rate, InsufficientSamplesError when
   /// the window B is shorter than cfg.level needs (the message gives the block length).
-  SlidingDenoiser(const PrefilterConfig& cfg, double rateHz);
+  explicit SlidingDenoiser(const PrefilterConfig& cfg, double rateHz);
 
   [[nodiscard]] std::size_t delaySamples() const { return 3 * m_quarter - 1; }
   [[nodiscard]] std::size_t windowSamples() const { return 4 * m_quarter; }
