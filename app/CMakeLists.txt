@@ -15,11 +15,19 @@ target_include_directories(footnav_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(footnav_app PUBLIC footnav_link footnav_nav Qt6::Core Qt6::Gui Qt6::SerialPort Qt6::Concurrent
                       PRIVATE footnav_warnings)
 
+# footnav_plots: offscreen chart rendering footnav-cli needs (analyze --plot),
+# kept apart from the window's library so the CLI does not link the window.
+file(GLOB FOOTNAV_PLOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/allan_plot.cpp)
+add_library(footnav_plots STATIC ${FOOTNAV_PLOT_SOURCES} ${PROJECT_SOURCE_DIR}/ui/allan_plot.hpp)
+target_include_directories(footnav_plots PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(footnav_plots PUBLIC footnav_nav Qt6::Widgets Qt6::Charts Qt6::Svg
+                      PRIVATE footnav_warnings)
+
 # footnav-cli: a thin main; each subcommand registers itself (cli/command.hpp).
 file(GLOB FOOTNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.hpp)
 qt_add_executable(footnav-cli ${FOOTNAV_CLI_SOURCES})
-target_link_libraries(footnav-cli PRIVATE footnav_app footnav_ui footnav_warnings)
+target_link_libraries(footnav-cli PRIVATE footnav_app footnav_plots footnav_warnings)
 target_compile_definitions(footnav-cli PRIVATE FOOTNAV_VERSION="${PROJECT_VERSION}")
 set_target_properties(footnav-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 install(TARGETS footnav-cli RUNTIME DESTINATION bin)

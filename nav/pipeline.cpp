@@ -1,5 +1,6 @@
 #include "nav/pipeline.hpp"
 
+#include "nav/analysis/prefilter.hpp"
 #include "nav/attitude/alignment.hpp"
 #include "nav/attitude/fusion.hpp"
 #include "nav/filters/estimators.hpp"
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <optional>
 
 namespace footnav {
 
@@ -31,7 +33,38 @@ struct Pipeline::Impl {
         fusion(c.fusion, c.gravity),
         ins(c.gravity),
         kf(c.kf, c.magAiding, c.gravity),
-        oekf(c.kf, c.oekf, c.magAiding, c.gravity) {}
+        oekf(c.kf, c.oekf, c.magAiding, c.gravity) {
+    if (c.prefilter.enabled) denoiser.emplace(c.prefilter, rateHz);
+  }
+
+  /// The prefilter (live variant, fixed delay) feeds the detector; results
+  /// carry the delayed samples' own t, so nothing is mixed (issue: prefilter).
+  void feed(const ImuSample& s, std::vector<NavEpoch>& out) {
+    if (!denoiser) {
+      detectAndRun(s, out);
+      return;
+    }
+    filtered.clear();
+    denoiser->push(s, filtered);
+    for (const ImuSample& f : filtered) detectAndRun(f, out);
+  }
+
+  void detectAndRun(const ImuSample& s, std::vector<NavEpoch>& out) {
+    detector.push(s);
+    pending.push_back(s);
+    drain(out);
+  }
+
+  void finish(std::vector<NavEpoch>& out) {
+    if (denoiser) {
+      filtered.clear();
+      denoiser->finish(filtered);
+      for (const ImuSample& f : filtered) detectAndRun(f, out);
+    }
+    detector.finish();
+    drain(out);
+    if (!alignment.done) align(out);
+  }
 
   void drain(std::vector<NavEpoch>& out) {
     DetectorStats st;
@@ -124,6 +157,8 @@ struct Pipeline::Impl {
   KfEstimator kf;
   OekfEstimator oekf;
   Alignment alignment;
+  std::optional<analysis::SlidingDenoiser> denoiser;
+  std::vector<ImuSample> filtered;
   std::deque<ImuSample> pending;
   std::vector<std::pair<ImuSample, DetectorStats>> held;
   std::size_t stillCount = 0;
@@ -139,21 +174,15 @@ Pipeline::Pipeline(const PipelineConfig& cfg, const StartPose& start, double nom
 
 Pipeline::~Pipeline() = default;
 
-void Pipeline::push(const ImuSample& s, std::vector<NavEpoch>& out) {
-  m_impl->detector.push(s);
-  m_impl->pending.push_back(s);
-  m_impl->drain(out);
-}
+void Pipeline::push(const ImuSample& s, std::vector<NavEpoch>& out) { m_impl->feed(s, out); }
 
-void Pipeline::finish(std::vector<NavEpoch>& out) {
-  m_impl->detector.finish();
-  m_impl->drain(out);
-  if (!m_impl->alignment.done) m_impl->align(out);
-}
+void Pipeline::finish(std::vector<NavEpoch>& out) { m_impl->finish(out); }
 
 const PipelineConfig& Pipeline::config() const { return m_impl->cfg; }
 const Alignment& Pipeline::alignment() const { return m_impl->alignment; }
-std::size_t Pipeline::latencySamples() const { return m_impl->detector.latency(); }
+std::size_t Pipeline::latencySamples() const {
+  return m_impl->detector.latency() + (m_impl->denoiser ? m_impl->denoiser->delaySamples() : 0);
+}
 std::size_t Pipeline::clampedSteps() const { return m_impl->clamped; }
 
 }  // namespace footnav

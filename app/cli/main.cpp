@@ -1,9 +1,12 @@
 // footnav-cli: the ground station's work without a window (spec: cli.md).
 #include "app/cli/command.hpp"
 
+#include <QApplication>
 #include <QCoreApplication>
 
 #include <cstdio>
+#include <cstring>
+#include <memory>
 
 namespace footnav::cli {
 std::map<std::string, Command>& commands() {
@@ -25,7 +28,19 @@ void printUsage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
+  // Qt Charts (analyze --plot) needs a QApplication; everything else runs on a
+  // QCoreApplication so footnav-cli works on a headless box without a display.
+  bool gui = false;
+  if (argc > 1 && std::strcmp(argv[1], "analyze") == 0) {
+    for (int i = 2; i < argc; ++i) {
+      gui = gui || std::strcmp(argv[i], "--plot") == 0 || std::strncmp(argv[i], "--plot=", 7) == 0;
+    }
+  }
+  if (gui && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  const std::unique_ptr<QCoreApplication> app =
+      gui ? std::make_unique<QApplication>(argc, argv)
+          : std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("footnav-cli"));
   QCoreApplication::setOrganizationName(QStringLiteral("footnav"));
   QCoreApplication::setApplicationVersion(QStringLiteral(FOOTNAV_VERSION));

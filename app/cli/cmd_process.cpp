@@ -1,0 +1,164 @@
+// footnav-cli process: the whole pipeline over a walk log (cli.md).
+#include "app/cli/common.hpp"
+#include "app/cli/report.hpp"
+#include "nav/config_json.hpp"
+
+#include <cstdio>
+#include <string>
+
+namespace footnav::cli {
+namespace {
+
+void printTable(const nlohmann::json& m) {
+  const auto& log = m["log"];
+  std::printf("log: %lld samples, %.2f s at %.1f Hz, %lld lost, %lld rows skipped\n",
+              log["samples"].get<long long>(), log["duration_s"].get<double>(),
+              log["rate_hz"].get<double>(), log["lost_samples"].get<long long>(),
+              log["skipped_rows"].get<long long>());
+  std::printf("zupt: %lld stationary intervals, %.1f %% of samples stationary\n",
+              m["zupt"]["intervals"].get<long long>(),
+              100.0 * m["zupt"]["stationary_fraction"].get<double>());
+  std::printf("heading: %.2f deg from %s\n\n", m["alignment"]["heading_deg"].get<double>(),
+              m["alignment"]["heading_source"].get<std::string>().c_str());
+  std::printf("%-5s %10s %10s %10s %10s %10s %10s %9s %9s %9s\n", "", "E min", "E max", "E RMSE",
+              "N min", "N max", "N RMSE", "2D RMSE", "final", "dist");
+  for (const char* name : {"ins", "kf", "oekf"}) {
+    if (!m["filters"].contains(name)) continue;
+    const auto& f = m["filters"][name];
+    if (f.contains("error") && f["error"].contains("east")) {
+      const auto& e = f["error"];
+      std::printf("%-5s %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f %9.4f %9.4f %9.2f\n", name,
+                  e["east"]["min_m"].get<double>(), e["east"]["max_m"].get<double>(),
+                  e["east"]["rmse_m"].get<double>(), e["north"]["min_m"].get<double>(),
+                  e["north"]["max_m"].get<double>(), e["north"]["rmse_m"].get<double>(),
+                  e["rmse_2d_m"].get<double>(), e["final_m"].get<double>(),
+                  f["distance_m"].get<double>());
+    } else if (f.contains("error")) {
+      std::printf("%-5s final error %.4f m (%.2f %% of %.2f m)\n", name,
+                  f["error"]["final_m"].get<double>(),
+                  f["error"]["final_pct_distance"].get<double>(), f["distance_m"].get<double>());
+    } else {
+      const auto& p = f["final"];
+      std::printf("%-5s final position (%.3f, %.3f, %.3f) m after %.2f m\n", name,
+                  p[0].get<double>(), p[1].get<double>(), p[2].get<double>(),
+                  f["distance_m"].get<double>());
+    }
+  }
+  bool residual = false;
+  for (const char* name : {"ins", "kf", "oekf"}) {
+    if (!m["filters"].contains(name) || !m["filters"][name].contains("error") ||
+        !m["filters"][name]["error"].contains("east"))
+      continue;
+    if (!residual) {
+      std::printf("\n%-5s %14s %14s %14s %14s\n", "", "E residual %", "E confidence %",
+                  "N residual %", "N confidence %");
+      residual = true;
+    }
+    const auto& e = m["filters"][name]["error"];
+    std::printf(
+        "%-5s %14.4f %14.4f %14.4f %14.4f\n", name, e["east"]["residual_rate_pct"].get<double>(),
+        e["east"]["confidence_pct"].get<double>(), e["north"]["residual_rate_pct"].get<double>(),
+        e["north"]["confidence_pct"].get<double>());
+  }
+  std::printf("\nprocessed in %.3f s\n", m["processing"]["seconds"].get<double>());
+}
+
+int run(const QStringList& args) {
+  QCommandLineParser p;
+  const QCommandLineOption truth(
+      "truth", "Reference trajectory (footnav truth or UCR positionGt.csv).", "TRUTH");
+  const QCommandLineOption checkpoints("checkpoints", "Checkpoint file (x,y[,label]).", "CSV");
+  const QCommandLineOption out("out", "Write DIR/track_<filter>.csv and DIR/zupt.csv.", "DIR");
+  const QCommandLineOption config("config", "Parameters (the JSON the window's settings save).",
+                                  "JSON");
+  const QCommandLineOption filters("filters", "Filters to run: any of ins,kf,oekf.", "LIST",
+                                   "ins,kf,oekf");
+  const QCommandLineOption json("json", "Print the footnav-metrics/1 JSON object.");
+  const QCommandLineOption heading("heading", "Starting heading in degrees (overrides all).",
+                                   "DEG");
+  const QCommandLineOption format("format", "Force the log layout: footnav, xio, ucr.", "FMT",
+                                  "auto");
+  const QCommandLineOption foot("foot", "UCR truth columns: left or right.", "FOOT", "left");
+  const QCommandLineOption skipBad("skip-bad-rows",
+                                   "Skip (and count) unparsable rows instead of failing.");
+  p.addOptions({truth, checkpoints, out, config, filters, json, heading, format, foot, skipBad});
+  p.addPositionalArgument("LOG", "Walk log (footnav CSV v1, x-io NGIMU or UCR layout).");
+  if (auto rc = parseArgs(
+          p, args, "Run prefilter, attitude fusion, ZUPT, INS, KF and OEKF over a walk log."))
+    return *rc;
+  const QString cmd = QStringLiteral("process");
+  if (p.positionalArguments().size() != 1) return usageError(cmd, "expects exactly one LOG");
+
+  RunSetup setup;
+  setup.logName = p.positionalArguments().first().toStdString();
+  const QString fl = p.value(foot).toLower();
+  if (fl != "left" && fl != "right") return usageError(cmd, "--foot takes left or right");
+  const io::Foot whichFoot = fl == "right" ? io::Foot::Right : io::Foot::Left;
+  setup.filters = {false, false, false};
+  for (const QString& f : p.value(filters).split(',', Qt::SkipEmptyParts)) {
+    const QString n = f.trimmed().toLower();
+    if (n == "ins")
+      setup.filters[0] = true;
+    else if (n == "kf")
+      setup.filters[1] = true;
+    else if (n == "oekf")
+      setup.filters[2] = true;
+    else
+      return usageError(cmd, QString("unknown filter '%1' (use ins, kf, oekf)").arg(n));
+  }
+  if (p.isSet(heading)) {
+    bool ok = false;
+    const double h = p.value(heading).toDouble(&ok);
+    if (!ok || !std::isfinite(h)) return usageError(cmd, "--heading takes a number of degrees");
+    setup.headingDeg = h;
+  }
+  io::ReadOptions ro;
+  try {
+    ro.format = io::logFormatFromString(p.value(format).toStdString());
+  } catch (const std::invalid_argument& e) {
+    return usageError(cmd, e.what());
+  }
+  ro.skipBadRows = p.isSet(skipBad);
+
+  io::WalkLog log;
+  try {
+    if (p.isSet(config)) {
+      setup.config = loadConfigFile(p.value(config).toStdString());
+      setup.configSource = p.value(config).toStdString();
+    }
+    log = io::readLog(setup.logName, ro);
+    if (p.isSet(truth)) setup.truth = io::readTruth(p.value(truth).toStdString(), whichFoot);
+    if (p.isSet(checkpoints))
+      setup.checkpoints = io::readCheckpoints(p.value(checkpoints).toStdString());
+  } catch (const io::InputError& e) {
+    return inputError(cmd, e.what());
+  } catch (const std::exception& e) {
+    return inputError(cmd, e.what());
+  }
+  if (log.samples.empty()) return inputError(cmd, setup.logName + ": the log holds no samples");
+  for (const auto& w : log.stats.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+
+  RunStats stats;
+  RunCollector run = runLog(log, setup, stats);
+  const bool aligned = alignHeadingsIfNeeded(run, setup, log.hasMag);
+  const nlohmann::json metrics = metricsJson(run, setup, stats, aligned);
+  if (p.isSet(out)) {
+    try {
+      writeOutputs(p.value(out).toStdString(), run, setup, aligned);
+    } catch (const std::exception& e) {
+      return inputError(cmd, e.what());
+    }
+  }
+  if (p.isSet(json)) {
+    std::printf("%s\n", metrics.dump(2).c_str());
+  } else {
+    printTable(metrics);
+  }
+  return kExitOk;
+}
+
+const Registrar kRegistrar("process", "Run INS, KF and OEKF over a walk log; Table 4 metrics.",
+                           run);
+
+}  // namespace
+}  // namespace footnav::cli

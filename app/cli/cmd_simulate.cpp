@@ -1,0 +1,135 @@
+// footnav-cli simulate: a synthetic walk and its ground truth (cli.md).
+#include "app/cli/common.hpp"
+#include "nav/io/log_io.hpp"
+#include "nav/sim/simulator.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <QFileInfo>
+
+#include <cstdio>
+#include <fstream>
+
+namespace footnav::cli {
+namespace {
+
+/// --noise JSON: any NoiseModel field by name, the rest from the paper model.
+sim::NoiseModel noiseFromJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open the noise file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument(path + ": not valid JSON (" + e.what() + ")");
+  }
+  sim::NoiseModel n = sim::NoiseModel::paper();
+  const std::pair<const char*, double*> fields[] = {{"accNoiseDensity", &n.accNoiseDensity},
+                                                    {"gyrNoiseDensity", &n.gyrNoiseDensity},
+                                                    {"accBiasInstability", &n.accBiasInstability},
+                                                    {"gyrBiasInstability", &n.gyrBiasInstability},
+                                                    {"biasCorrelationTime", &n.biasCorrelationTime},
+                                                    {"accRandomWalk", &n.accRandomWalk},
+                                                    {"gyrRandomWalk", &n.gyrRandomWalk},
+                                                    {"accTurnOnBias", &n.accTurnOnBias},
+                                                    {"gyrTurnOnBias", &n.gyrTurnOnBias},
+                                                    {"accQuantum", &n.accQuantum},
+                                                    {"gyrQuantum", &n.gyrQuantum},
+                                                    {"accRange", &n.accRange},
+                                                    {"gyrRange", &n.gyrRange},
+                                                    {"magNoise", &n.magNoise}};
+  if (!j.is_object()) throw std::invalid_argument(path + ": the noise model must be a JSON object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool known = false;
+    for (const auto& [name, ptr] : fields) {
+      if (it.key() == name) {
+        if (!it.value().is_number())
+          throw std::invalid_argument(path + ": '" + name + "' must be a number");
+        *ptr = it.value().get<double>();
+        known = true;
+      }
+    }
+    if (!known) throw std::invalid_argument(path + ": unknown noise key '" + it.key() + "'");
+  }
+  return n;
+}
+
+int run(const QStringList& args) {
+  QCommandLineParser p;
+  const QCommandLineOption route(
+      "route", "Named route (paper, square, corridor) or a checkpoint CSV.", "NAME|CSV");
+  const QCommandLineOption out("out", "Walk log to write (footnav CSV v1).", "LOG");
+  const QCommandLineOption truth("truth", "Ground truth to write.", "TRUTH");
+  const QCommandLineOption rate("rate", "Sample rate in Hz.", "HZ", "100");
+  const QCommandLineOption seed("seed", "Random seed.", "N", "1");
+  const QCommandLineOption still("duration-still", "Seconds standing still at start and end.", "S",
+                                 "2");
+  const QCommandLineOption noise("noise", "Sensor errors: paper, ideal, or a JSON file.",
+                                 "paper|ideal|JSON", "paper");
+  const QCommandLineOption outliers(
+      "outliers", "Faults, e.g. spikes=5,slips=3,lost=10,jitter=200,mag=2.", "SPEC");
+  const QCommandLineOption running("running", "Run the middle third of the route.");
+  const QCommandLineOption noMag("no-magnetometer", "Simulate a 6-axis IMU.");
+  p.addOptions({route, out, truth, rate, seed, still, noise, outliers, running, noMag});
+  if (auto rc = parseArgs(p, args, "Write a synthetic foot-mounted walk and its ground truth."))
+    return *rc;
+  const QString cmd = QStringLiteral("simulate");
+  if (!p.isSet(route) || !p.isSet(out) || !p.isSet(truth))
+    return usageError(cmd, "--route, --out and --truth are required");
+  if (!p.positionalArguments().isEmpty()) return usageError(cmd, "takes no positional arguments");
+
+  sim::SimConfig cfg;
+  bool ok = false;
+  cfg.rateHz = p.value(rate).toDouble(&ok);
+  if (!ok || !(cfg.rateHz >= 10.0 && cfg.rateHz <= 2000.0))
+    return usageError(cmd, "--rate takes a number from 10 to 2000");
+  cfg.seed = p.value(seed).toULongLong(&ok);
+  if (!ok) return usageError(cmd, "--seed takes a non-negative integer");
+  cfg.stillSeconds = p.value(still).toDouble(&ok);
+  if (!ok || !(cfg.stillSeconds >= 0.5 && cfg.stillSeconds <= 3600.0))
+    return usageError(cmd, "--duration-still takes seconds from 0.5 to 3600");
+  cfg.gait.running = p.isSet(running);
+  cfg.magnetometer = !p.isSet(noMag);
+  try {
+    if (p.isSet(outliers)) cfg.faults = sim::FaultConfig::parse(p.value(outliers).toStdString());
+  } catch (const std::invalid_argument& e) {
+    return usageError(cmd, e.what());
+  }
+  try {
+    const QString n = p.value(noise);
+    if (n == "paper")
+      cfg.noise = sim::NoiseModel::paper();
+    else if (n == "ideal")
+      cfg.noise = sim::NoiseModel::ideal();
+    else
+      cfg.noise = noiseFromJson(n.toStdString());
+    const QString r = p.value(route);
+    if (QFileInfo(r).isFile()) {
+      cfg.waypoints = io::readCheckpoints(r.toStdString());
+      cfg.route = QFileInfo(r).completeBaseName().toStdString();
+    } else {
+      (void)sim::namedRoute(r.toStdString());  // throws with the list of names
+      cfg.route = r.toStdString();
+    }
+  } catch (const std::exception& e) {
+    return inputError(cmd, e.what());
+  }
+  try {
+    const sim::SimResult res = sim::simulate(cfg);
+    io::writeLogFile(p.value(out).toStdString(), res.log);
+    io::writeTruthFile(p.value(truth).toStdString(), res.truth);
+    std::fprintf(stderr, "simulate: %zu samples (%.2f s at %.0f Hz), %zu stance intervals\n",
+                 res.log.samples.size(), res.log.samples.empty() ? 0.0 : res.log.samples.back().t,
+                 cfg.rateHz, res.stanceIntervals.size());
+  } catch (const std::exception& e) {
+    return inputError(cmd, e.what());
+  }
+  return kExitOk;
+}
+
+const Registrar kRegistrar("simulate",
+                           "Write a synthetic walk (the paper's route by default) and its truth.",
+                           run);
+
+}  // namespace
+}  // namespace footnav::cli

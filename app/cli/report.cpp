@@ -1,0 +1,222 @@
+#include "app/cli/report.hpp"
+
+#include "nav/analysis/prefilter.hpp"
+#include "nav/attitude/rotation.hpp"
+#include "nav/config_json.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace footnav::cli {
+namespace {
+
+std::vector<eval::TrackPoint> trackPoints(const std::vector<io::TrackRow>& rows) {
+  std::vector<eval::TrackPoint> pts;
+  pts.reserve(rows.size());
+  for (const auto& r : rows) pts.push_back({r.t, r.p});
+  return pts;
+}
+
+double round6(double x) { return std::round(x * 1e6) / 1e6; }
+
+nlohmann::json axisJson(const eval::AxisError& a) {
+  return {{"min_m", round6(a.min)},
+          {"max_m", round6(a.max)},
+          {"rmse_m", round6(a.rmse)},
+          {"residual_rate_pct", round6(a.residualRatePct)},
+          {"confidence_pct", round6(a.confidencePct)}};
+}
+
+}  // namespace
+
+StartPose startPose(const RunSetup& setup, bool logHasMag) {
+  StartPose start;
+  if (!setup.truth.empty()) {
+    start.position = setup.truth.front().p;
+  } else if (!setup.checkpoints.empty()) {
+    start.position = Vec3(setup.checkpoints.front().x, setup.checkpoints.front().y, 0.0);
+  }
+  if (setup.headingDeg) {
+    start.headingDeg = setup.headingDeg;
+  } else if (!logHasMag && !setup.truth.empty() && std::isfinite(setup.truth.front().yawDeg)) {
+    start.headingDeg = setup.truth.front().yawDeg;
+  }
+  return start;
+}
+
+RunCollector::RunCollector(const std::array<bool, kEstimatorCount>& filters) : m_filters(filters) {}
+
+void RunCollector::add(const NavEpoch& e) {
+  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
+    if (!m_filters[i]) continue;
+    const EstimatorState& x = e.est[i];
+    io::TrackRow r;
+    r.t = e.t;
+    r.p = x.p;
+    r.v = x.v;
+    r.rpyDeg = rollPitchYaw(x.q) * kRadToDeg;
+    r.zupt = e.detector.stance;
+    m_rows[i].push_back(r);
+  }
+  if (e.detector.stance) {
+    ++m_stance;
+    if (!m_inStance) m_stanceStart = e.t;
+    m_inStance = true;
+  } else if (m_inStance) {
+    m_zupt.emplace_back(m_stanceStart, m_lastT);
+    m_inStance = false;
+  }
+  m_lastT = e.t;
+  ++m_count;
+}
+
+void RunCollector::close() {
+  if (m_inStance) m_zupt.emplace_back(m_stanceStart, m_lastT);
+  m_inStance = false;
+}
+
+double RunCollector::stationaryFraction() const {
+  return m_count > 0 ? static_cast<double>(m_stance) / static_cast<double>(m_count) : 0.0;
+}
+
+RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunCollector run(setup.filters);
+  for (auto& rows : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
+    run.rows(rows).reserve(log.samples.size());
+  }
+  // A recorded walk is denoised whole, offline (the live variant's delay is
+  // for streams); the pipeline then runs without its own prefilter.
+  PipelineConfig cfg = setup.config;
+  const std::vector<ImuSample>* samples = &log.samples;
+  std::vector<ImuSample> denoised;
+  if (cfg.prefilter.enabled) {
+    denoised = log.samples;
+    analysis::denoiseSamples(denoised, cfg.prefilter);
+    samples = &denoised;
+    cfg.prefilter.enabled = false;
+  }
+  Pipeline pipeline(cfg, startPose(setup, log.hasMag), log.rateHz);
+  std::vector<NavEpoch> epochs;
+  epochs.reserve(64);
+  for (const ImuSample& s : *samples) {
+    pipeline.push(s, epochs);
+    run.addAll(epochs);
+    epochs.clear();
+  }
+  pipeline.finish(epochs);
+  run.addAll(epochs);
+  run.close();
+  stats.log = log.stats;
+  stats.samples = log.samples.size();
+  stats.rateHz = log.rateHz;
+  stats.durationS = log.samples.empty() ? 0.0 : log.samples.back().t - log.samples.front().t;
+  stats.alignment = pipeline.alignment();
+  stats.irregularSteps = pipeline.clampedSteps();
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+bool alignHeadingsIfNeeded(RunCollector& run, const RunSetup& setup, bool logHasMag) {
+  // cli.md: truth given, but neither a magnetometer nor a yaw column (nor --heading).
+  if (setup.truth.empty() || logHasMag || setup.headingDeg ||
+      std::isfinite(setup.truth.front().yawDeg)) {
+    return false;
+  }
+  for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
+    auto& rows = run.rows(id);
+    if (rows.empty()) continue;
+    const double angle = eval::headingAlignment(trackPoints(rows), setup.truth);
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
+    const Vec3 centre = rows.front().p;
+    for (auto& row : rows) {
+      row.p = centre + r * (row.p - centre);
+      row.v = r * row.v;
+      row.rpyDeg.z() = wrapPi((row.rpyDeg.z() * kDegToRad) + angle) * kRadToDeg;
+    }
+  }
+  return true;
+}
+
+nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const RunStats& stats,
+                           bool headingAligned) {
+  nlohmann::json j;
+  j["format"] = "footnav-metrics/1";
+  j["log"] = {{"samples", stats.samples},
+              {"duration_s", round6(stats.durationS)},
+              {"rate_hz", round6(stats.rateHz)},
+              {"lost_samples", stats.log.lostSamples},
+              {"skipped_rows", stats.log.skippedRows}};
+  j["zupt"] = {{"intervals", run.zupt().size()},
+               {"stationary_fraction", round6(run.stationaryFraction())}};
+  j["alignment"] = {{"seconds", round6(stats.alignment.seconds)},
+                    {"heading_deg", round6(stats.alignment.headingDeg)},
+                    {"heading_source", stats.alignment.headingSource}};
+  nlohmann::json filters = nlohmann::json::object();
+  for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
+    const auto& rows = run.rows(id);
+    if (!setup.filters[static_cast<std::size_t>(id)] || rows.empty()) continue;
+    const auto pts = trackPoints(rows);
+    nlohmann::json f;
+    const Vec3& last = rows.back().p;
+    f["final"] = {round6(last.x()), round6(last.y()), round6(last.z())};
+    f["distance_m"] = round6(eval::pathLength(pts));
+    if (!setup.truth.empty()) {
+      const eval::TrackErrors e = eval::errorsAgainstTruth(pts, setup.truth);
+      f["error"] = {{"east", axisJson(e.east)},
+                    {"north", axisJson(e.north)},
+                    {"rmse_2d_m", round6(e.rmse2d)},
+                    {"max_2d_m", round6(e.max2d)},
+                    {"mean_2d_m", round6(e.mean2d)},
+                    {"final_m", round6(e.final)},
+                    {"final_pct_distance", round6(e.finalPctDistance)},
+                    {"cep50_m", round6(e.cep50)},
+                    {"cep95_m", round6(e.cep95)}};
+      if (headingAligned) f["aligned"] = "heading@1m";
+    } else if (!setup.checkpoints.empty()) {
+      const eval::CheckpointErrors e = eval::errorsAgainstCheckpoints(pts, setup.checkpoints);
+      nlohmann::json cps = nlohmann::json::array();
+      for (double d : e.nearest) cps.push_back(round6(d));
+      f["error"] = {{"final_m", round6(e.final)},
+                    {"final_pct_distance", round6(e.finalPctDistance)},
+                    {"checkpoints_m", cps}};
+    }
+    filters[estimatorName(id)] = f;
+  }
+  j["filters"] = filters;
+  j["processing"] = {
+      {"seconds", round6(stats.seconds)},
+      {"samples_per_second",
+       stats.seconds > 0.0 ? std::round(static_cast<double>(stats.samples) / stats.seconds) : 0.0}};
+  return j;
+}
+
+void writeOutputs(const std::string& dir, const RunCollector& run, const RunSetup& setup,
+                  bool headingAligned) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+    throw std::runtime_error(dir + ": cannot create the output folder (" + ec.message() + ")");
+  const std::string config = toJson(setup.config).dump();
+  for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
+    if (!setup.filters[static_cast<std::size_t>(id)]) continue;
+    Metadata comments = {{"footnav track", "v1"},
+                         {"filter", estimatorName(id)},
+                         {"log", setup.logName},
+                         {"generator", std::string("footnav-cli ") + FOOTNAV_VERSION},
+                         {"config_source", setup.configSource},
+                         {"config", config}};
+    if (headingAligned) comments.emplace_back("aligned", "heading@1m");
+    io::writeTrackFile(dir + "/track_" + estimatorName(id) + ".csv", run.rows(id), comments);
+  }
+  const std::string zpath = dir + "/zupt.csv";
+  std::FILE* f = std::fopen(zpath.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error(zpath + ": cannot write");
+  std::fprintf(f, "t0,t1\n");
+  for (const auto& [a, b] : run.zupt()) std::fprintf(f, "%.6f,%.6f\n", a, b);
+  if (std::fclose(f) != 0) throw std::runtime_error(zpath + ": write failed");
+}
+
+}  // namespace footnav::cli
