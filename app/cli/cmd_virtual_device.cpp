@@ -78,6 +78,29 @@ void printCounters(const link::VirtualModule& m) {
       static_cast<unsigned long long>(c.hostCommands));
 }
 
+/// An unplugged cable: the pty closes (the receiver sees a hang-up) and a new
+/// one, at a new path behind the same --link, opens `seconds` of module time later.
+bool unplug(link::VirtualModule& module, link::PtyServer& pty, const QString& linkPath,
+            std::string& out, double seconds, double speed) {
+  // What was sent before the cable came out reaches the receiver first.
+  for (int i = 0; i < 50 && !out.empty() && pty.writeSome(out); ++i) ::usleep(2000);
+  ::usleep(50000);
+  say("unplugging the cable for " + std::to_string(seconds / speed) + " s (injected fault).");
+  module.countUnplug();
+  removeLink(linkPath, pty);
+  pty.close();
+  out.clear();
+  sleepSeconds(seconds / speed);
+  std::string error;
+  if (!pty.open(&error)) {
+    say("cannot open a new pseudo-terminal: " + error);
+    return false;
+  }
+  if (!publish(pty, linkPath)) return false;
+  say("plugged back in.");
+  return true;
+}
+
 /// The pty loop: stream while a receiver is connected, paced by the monotonic clock
 /// in ~5 ms batches; an unplug fault closes the pty and opens a new one.
 int serve(link::VirtualModule& module, link::PtyServer& pty, const QString& linkPath,
@@ -116,31 +139,16 @@ int serve(link::VirtualModule& module, link::PtyServer& pty, const QString& link
                              out);
     }
     if (module.streaming()) moduleT += dt * speed;
-    if (const auto end = module.unplugEnd(moduleT); end && !module.finished()) {
-      say("unplugging the cable for " + std::to_string((*end - moduleT) / speed) +
-          " s (injected fault).");
-      module.countUnplug();
-      removeLink(linkPath, pty);
-      pty.close();
-      out.clear();
-      sleepSeconds((*end - moduleT) / speed);
-      std::string lost;
-      module.produce(*end, lost);  // the samples of the outage are lost, as on a real cable
-      moduleT = *end;
-      std::string error;
-      if (!pty.open(&error)) {
-        say("cannot open a new pseudo-terminal: " + error);
-        return kExitDevice;
-      }
-      if (!publish(pty, linkPath)) return kExitDevice;
-      say("plugged back in.");
-      connected = false;
-      continue;
-    }
-    module.produce(moduleT, out);
+    module.produce(moduleT, out);  // leaves out an unplug window's samples
     if (!pty.writeSome(out)) {
       say(std::string("writing to the pseudo-terminal failed: ") + std::strerror(errno));
       return kExitDevice;
+    }
+    if (const auto end = module.unplugEnd(moduleT); end && !module.finished()) {
+      if (!unplug(module, pty, linkPath, out, *end - moduleT, speed)) return kExitDevice;
+      moduleT = *end;
+      connected = false;
+      continue;
     }
     if (module.finished() && out.empty() && !endSaid) {
       endSaid = true;

@@ -263,32 +263,36 @@ void VirtualModuleSource::tick() {
   const double dt = double(now - m_lastUs) * 1e-6;
   m_lastUs = now;
   if (m_module.streaming()) m_moduleTime += dt * m_speed;
-  const bool unplugged = m_module.unplugEnd(m_moduleTime).has_value();
-  if (unplugged != m_unplugged) {
-    m_unplugged = unplugged;
-    if (unplugged) {
-      m_module.countUnplug();
-      m_pending.clear();  // what was in the cable is lost with it
-      emit connectionChanged(false,
-                             QStringLiteral("The virtual module was unplugged (injected fault)."));
-    } else {
-      emit connectionChanged(true,
-                             QStringLiteral("The virtual module is back (injected fault ended)."));
-    }
-  }
+  // produce() leaves out the samples of an unplug window, so what it gives is
+  // either before the window (sent before "unplugged") or after it.
   m_module.produce(m_moduleTime, m_pending);
-  if (unplugged) {
-    m_pending.clear();
+  const bool unplugged = m_module.unplugEnd(m_moduleTime).has_value();
+  if (unplugged && !m_unplugged) {
+    flushPending(now);
+    m_unplugged = true;
+    m_module.countUnplug();
+    emit connectionChanged(false,
+                           QStringLiteral("The virtual module was unplugged (injected fault)."));
+  } else if (!unplugged && m_unplugged) {
+    m_unplugged = false;
+    emit connectionChanged(true,
+                           QStringLiteral("The virtual module is back (injected fault ended)."));
+  }
+  if (m_unplugged) {
+    m_pending.clear();  // host replies meanwhile go nowhere
     return;
   }
-  if (!m_pending.empty()) {
-    emit bytesArrived(QByteArray(m_pending.data(), static_cast<qsizetype>(m_pending.size())), now);
-    m_pending.clear();
-  }
+  flushPending(now);
   if (m_module.finished() && !m_finishedSent) {
     m_finishedSent = true;
     emit finished();
   }
+}
+
+void VirtualModuleSource::flushPending(qint64 now) {
+  if (m_pending.empty()) return;
+  emit bytesArrived(QByteArray(m_pending.data(), static_cast<qsizetype>(m_pending.size())), now);
+  m_pending.clear();
 }
 
 // ---------------------------------------------------------------------------

@@ -127,6 +127,7 @@ class VirtualModuleSource : public ByteSource {
 
  private:
   void tick();
+  void flushPending(qint64 now);
 
   VirtualModule m_module;
   double m_speed = 1.0;
