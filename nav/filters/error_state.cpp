@@ -26,17 +26,19 @@ void ErrorStateCore::predict(const ImuSample& s, double dt, const ProcessNoise& 
   // F blocks (2.2): F01 = I, F12 = -[f^n x], F13 = -C, F24 = -C.
   const Mat3 fa = -skew(m_step.fn);
   const Mat3& c = m_step.cMid;
-  // M = Phi P (row blocks), then A = M Phi^T (column blocks).
-  Mat15 m = m_p;
-  m.middleRows<3>(kIdxP) += dt * m_p.middleRows<3>(kIdxV);
-  m.middleRows<3>(kIdxV).noalias() +=
-      dt * (fa * m_p.middleRows<3>(kIdxTheta) - c * m_p.middleRows<3>(kIdxBa));
-  m.middleRows<3>(kIdxTheta).noalias() -= dt * (c * m_p.middleRows<3>(kIdxBg));
-  m_a = m;
-  m_a.middleCols<3>(kIdxP) += dt * m.middleCols<3>(kIdxV);
-  m_a.middleCols<3>(kIdxV).noalias() +=
-      dt * (m.middleCols<3>(kIdxTheta) * fa.transpose() - m.middleCols<3>(kIdxBa) * c.transpose());
-  m_a.middleCols<3>(kIdxTheta).noalias() -= dt * (m.middleCols<3>(kIdxBg) * c.transpose());
+  // A = Phi P Phi^T in place: first M = Phi P by row blocks, then A = M Phi^T
+  // by column blocks. Each block reads only blocks not yet overwritten
+  // (p reads v, v reads theta and ba, theta reads bg), so no copy is needed.
+  Mat15& a = m_a;
+  a = m_p;
+  a.middleRows<3>(kIdxP) += dt * a.middleRows<3>(kIdxV);
+  a.middleRows<3>(kIdxV) +=
+      dt * (fa.lazyProduct(a.middleRows<3>(kIdxTheta)) - c.lazyProduct(a.middleRows<3>(kIdxBa)));
+  a.middleRows<3>(kIdxTheta) -= dt * c.lazyProduct(a.middleRows<3>(kIdxBg));
+  a.middleCols<3>(kIdxP) += dt * a.middleCols<3>(kIdxV);
+  a.middleCols<3>(kIdxV) += dt * (a.middleCols<3>(kIdxTheta).lazyProduct(fa.transpose()) -
+                                  a.middleCols<3>(kIdxBa).lazyProduct(c.transpose()));
+  a.middleCols<3>(kIdxTheta) -= dt * a.middleCols<3>(kIdxBg).lazyProduct(c.transpose());
 
   // Q_k = G Q_c G^T dt, diagonal for isotropic densities (2.2).
   m_qd.segment<3>(kIdxP).setZero();

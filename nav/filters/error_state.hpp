@@ -81,14 +81,20 @@ Vec15 ErrorStateCore::update(const Eigen::Matrix<double, M, 1>& innovation,
   for (int i = 0; i < M; ++i) hp.row(i) = m_p.row(idx[i]);
   const MatM hph = hpht<M>(idx);
   const MatM s = hph + r;
-  // K = P H^T S^-1 (eq. 14); S is SPD, solve by LDLT.
-  const Eigen::Matrix<double, 15, M> k = s.ldlt().solve(hp).transpose();
-  const Eigen::Matrix<double, 15, M> kw = k * weights.asDiagonal();  // K~ = K F (6.4)
+  // K = P H^T S^-1 (eq. 14). S is SPD and at most 6x6 with R bounded away from
+  // zero: Eigen's closed-form fixed-size inverse is exact enough and cheap.
+  const MatM sInv = s.inverse();
+  const Eigen::Matrix<double, 15, M> kw =
+      hp.transpose().lazyProduct(sInv) * weights.asDiagonal();  // K~ = K F (6.4)
   const Vec15 dx = kw * innovation;
-  // Joseph: (I-K~H) P (I-K~H)^T + K~ R K~^T = P - K~HP - (K~HP)^T + K~ (HPH^T + R) K~^T
-  const Mat15 khp = kw * hp;
-  m_p = m_p - khp - khp.transpose() + kw * s * kw.transpose();
-  m_p = 0.5 * (m_p + m_p.transpose());
+  // Joseph: (I-K~H) P (I-K~H)^T + K~ R K~^T = P - K~HP - (K~HP)^T + K~ (HPH^T + R) K~^T.
+  // Small fixed sizes: coefficient-based (lazy) products, no GEMM blocking.
+  const Mat15 khp = kw.lazyProduct(hp);
+  const Eigen::Matrix<double, 15, M> ks = kw.lazyProduct(s);
+  m_p.noalias() += ks.lazyProduct(kw.transpose());
+  m_p -= khp;
+  m_p -= khp.transpose();
+  m_p = 0.5 * (m_p + m_p.transpose()).eval();
   inject(dx);
   return dx;
 }
