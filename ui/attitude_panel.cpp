@@ -53,7 +53,10 @@ const std::array<float, 3>& AttitudePanel::rpy(const app::EpochRec& e) const {
 void AttitudePanel::refresh(const ViewState& state) {
   m_state = state;
   const RefreshKey key = refreshKey(state, width() + height());
-  if (key == m_key) return;
+  if (key == m_key) {
+    setCursorTime(state.cursor);
+    return;
+  }
   m_key = key;
   m_chart->refresh(state.t0, state.t1);
   setCursorTime(state.cursor);

@@ -20,16 +20,15 @@ Banner::Banner(QWidget* parent) : QFrame(parent) {
   layout->addWidget(m_reconnect);
   layout->addWidget(m_close);
   connect(m_reconnect, &QPushButton::clicked, this, &Banner::reconnectRequested);
-  connect(m_close, &QPushButton::clicked, this, &QWidget::hide);
+  connect(m_close, &QPushButton::clicked, this, &Banner::dismiss);
   m_hideTimer.setSingleShot(true);
-  connect(&m_hideTimer, &QTimer::timeout, this, &QWidget::hide);
-  QFrame::hide();
+  connect(&m_hideTimer, &QTimer::timeout, this, &Banner::dismiss);
 }
 
 void Banner::show(const app::Notice& n) {
   m_hideTimer.stop();
   QString text = n.text;
-  if (text == m_last && isVisible()) {
+  if (text == m_last && m_active) {
     ++m_repeats;
     text += tr("  (×%1)").arg(m_repeats + 1);
   } else {
@@ -67,7 +66,17 @@ void Banner::show(const app::Notice& n) {
   }
   m_text->setText(text);
   m_reconnect->setVisible(n.kind == app::Notice::Kind::Disconnected);
-  QFrame::show();
+  if (!m_active) {
+    m_active = true;
+    emit activeChanged(true);
+  }
+}
+
+void Banner::dismiss() {
+  m_hideTimer.stop();
+  if (!m_active) return;
+  m_active = false;
+  emit activeChanged(false);
 }
 
 void Banner::hideLater(int ms) { m_hideTimer.start(ms); }

@@ -19,12 +19,16 @@ class Banner : public QFrame {
   void show(const app::Notice& notice);
   /// Hides after `ms` unless something newer is shown.
   void hideLater(int ms);
+  void dismiss();
+  /// Shown (the window shows the bar that holds it while this is true).
+  [[nodiscard]] bool isActive() const { return m_active; }
   [[nodiscard]] QString text() const { return m_text->text(); }
   [[nodiscard]] app::Notice::Kind kind() const { return m_kind; }
   [[nodiscard]] bool reconnectOffered() const { return !m_reconnect->isHidden(); }
 
  signals:
   void reconnectRequested();
+  void activeChanged(bool active);
 
  private:
   QLabel* m_icon;
@@ -34,6 +38,7 @@ class Banner : public QFrame {
   QTimer m_hideTimer;
   QString m_last;
   int m_repeats = 0;
+  bool m_active = false;
   app::Notice::Kind m_kind = app::Notice::Kind::General;
 };
 

@@ -119,7 +119,10 @@ void ErrorsPanel::refresh(const ViewState& state) {
   m_state = state;
   updateTable();
   const RefreshKey key = refreshKey(state, width() + height());
-  if (key == m_key) return;
+  if (key == m_key) {
+    setCursorTime(state.cursor);
+    return;
+  }
   m_key = key;
   for (TimeChart* c : {m_east, m_north, m_internals}) c->refresh(state.t0, state.t1);
   setCursorTime(state.cursor);

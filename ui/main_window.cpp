@@ -81,6 +81,7 @@ MainWindow::MainWindow(app::SourceFactory factory, app::PortEnumerator ports, QW
   connect(m_connection, &ConnectionBar::disconnectRequested, this, &MainWindow::disconnectSource);
   connect(m_connection, &ConnectionBar::recordRequested, this, &MainWindow::onRecordRequested);
   connect(m_banner, &Banner::reconnectRequested, this, [this] { m_host->reconnect(); });
+  connect(m_banner, &Banner::activeChanged, m_bannerBar, &QWidget::setVisible);
   connect(m_timeline, &TimelineBar::playRequested, this, [this] { m_host->play(); });
   connect(m_timeline, &TimelineBar::pauseRequested, this, [this] { m_host->pause(); });
   connect(m_timeline, &TimelineBar::speedChanged, this, [this](double s) { m_host->setSpeed(s); });
@@ -155,7 +156,7 @@ void MainWindow::restoreLayout() {
   const QByteArray state = m_settings.windowState();
   if (!geo.isEmpty()) restoreGeometry(geo);
   if (!state.isEmpty()) restoreState(state);
-  m_bannerBar->setVisible(m_banner->isVisible());
+  m_bannerBar->setVisible(m_banner->isActive());
 }
 
 void MainWindow::buildMenus() {
@@ -299,8 +300,7 @@ void MainWindow::startLive(const app::SourceSpec& spec) {
   }
   m_cursorPinned = false;
   m_timeline->setLiveFollowing(true);
-  m_banner->hide();
-  m_bannerBar->hide();
+  m_banner->dismiss();
   m_host->startLive(spec);
 }
 
@@ -365,7 +365,7 @@ void MainWindow::onStatus(const app::WorkerStatus& st) {
 
 void MainWindow::onNotice(const app::Notice& n) {
   if (n.kind == app::Notice::Kind::Reconnected) {
-    if (m_banner->isVisible() && m_banner->kind() == app::Notice::Kind::Disconnected) {
+    if (m_banner->isActive() && m_banner->kind() == app::Notice::Kind::Disconnected) {
       m_banner->show(n);
       m_banner->hideLater(4000);
     }
@@ -373,7 +373,6 @@ void MainWindow::onNotice(const app::Notice& n) {
     return;
   }
   m_banner->show(n);
-  m_bannerBar->show();
   if (n.level == app::Notice::Level::Info) m_banner->hideLater(6000);
 }
 
@@ -399,7 +398,6 @@ void MainWindow::setCursorTime(double t) {
 }
 
 void MainWindow::refreshNow() {
-  m_bannerBar->setVisible(m_banner->isVisible());
   ViewState& v = m_view;
   v.walk = m_walk;
   v.run = m_run;

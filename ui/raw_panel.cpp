@@ -52,7 +52,10 @@ double RawPanel::windowSeconds() const { return m_window->currentData().toDouble
 void RawPanel::refresh(const ViewState& state) {
   m_state = state;
   const RefreshKey key = refreshKey(state, width() + height());
-  if (key == m_key) return;
+  if (key == m_key) {
+    setCursorTime(state.cursor);
+    return;
+  }
   m_key = key;
   for (TimeChart* c : m_charts) c->refresh(state.t0, state.t1);
   setCursorTime(state.cursor);

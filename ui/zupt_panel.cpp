@@ -147,7 +147,10 @@ void ZuptPanel::refresh(const ViewState& state) {
   m_state = state;
   updateThresholds();
   const RefreshKey key = refreshKey(state, width() + height());
-  if (key == m_key) return;
+  if (key == m_key) {
+    setCursorTime(state.cursor);
+    return;
+  }
   m_key = key;
   m_acc->refresh(state.t0, state.t1);
   m_gyro->refresh(state.t0, state.t1);
