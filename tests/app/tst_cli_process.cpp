@@ -1,0 +1,177 @@
+// footnav-cli simulate and process end to end, as a researcher scripts them:
+// exit codes, the footnav-metrics/1 JSON, track files, byte-identical reruns.
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class TestCliProcess : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir m_dir;
+
+  struct Run {
+    int code = -1;
+    QByteArray out;
+    QByteArray err;
+  };
+
+  static Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(FOOTNAV_CLI), args);
+    Run r;
+    if (!p.waitForFinished(120000)) return r;
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+  }
+
+  QString path(const QString& name) const { return m_dir.filePath(name); }
+  static QString data(const QString& rel) { return QStringLiteral(FOOTNAV_TEST_DATA "/") + rel; }
+
+  static QByteArray sha(const QString& file) {
+    QFile f(file);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256);
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(m_dir.isValid());
+    const Run r = cli({"simulate", "--route", "paper", "--out", path("walk.csv"), "--truth",
+                       path("truth.csv"), "--seed", "4"});
+    QCOMPARE(r.code, 0);
+    QVERIFY(QFile::exists(path("walk.csv")));
+  }
+
+  void processPrintsTable4Json() {
+    const Run r = cli({"process", path("walk.csv"), "--truth", path("truth.csv"), "--json", "--out",
+                       path("out1")});
+    QCOMPARE(r.code, 0);
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(r.out, &pe);
+    QCOMPARE(pe.error, QJsonParseError::NoError);
+    const QJsonObject m = doc.object();
+    QCOMPARE(m["format"].toString(), QStringLiteral("footnav-metrics/1"));
+    QVERIFY(m["log"].toObject()["samples"].toInt() > 1000);
+    QVERIFY(m["zupt"].toObject()["intervals"].toInt() >= 10);
+    for (const char* f : {"ins", "kf", "oekf"}) {
+      const QJsonObject e = m["filters"].toObject()[f].toObject()["error"].toObject();
+      QVERIFY2(e.contains("east") && e.contains("north") && e.contains("cep95_m"), f);
+      const double rmse = e["east"].toObject()["rmse_m"].toDouble();
+      QVERIFY(rmse <= e["east"].toObject()["max_m"].toDouble() -
+                          std::min(0.0, e["east"].toObject()["min_m"].toDouble()) + 1e-9);
+      QCOMPARE(e["east"].toObject()["confidence_pct"].toDouble() +
+                   e["east"].toObject()["residual_rate_pct"].toDouble(),
+               100.0);
+    }
+    const double oekf =
+        m["filters"].toObject()["oekf"].toObject()["error"].toObject()["rmse_2d_m"].toDouble();
+    QVERIFY2(oekf < 0.05, qPrintable(QString::number(oekf)));
+    for (const char* f : {"track_ins.csv", "track_kf.csv", "track_oekf.csv", "zupt.csv"}) {
+      QVERIFY2(QFile::exists(path("out1/") + f), f);
+    }
+    QFile t(path("out1/track_oekf.csv"));
+    QVERIFY(t.open(QIODevice::ReadOnly));
+    const QByteArray head = t.read(4096);
+    QVERIFY(head.contains("# config: {"));
+    QVERIFY(head.contains("\nt,x,y,z,vx,vy,vz,roll,pitch,yaw,zupt\n"));
+  }
+
+  void sameInputGivesByteIdenticalTracks() {
+    const Run a =
+        cli({"process", path("walk.csv"), "--truth", path("truth.csv"), "--out", path("d1")});
+    const Run b =
+        cli({"process", path("walk.csv"), "--truth", path("truth.csv"), "--out", path("d2")});
+    QCOMPARE(a.code, 0);
+    QCOMPARE(b.code, 0);
+    for (const char* f : {"track_ins.csv", "track_kf.csv", "track_oekf.csv", "zupt.csv"}) {
+      QVERIFY2(!sha(path("d1/") + f).isEmpty(), f);
+      QCOMPARE(sha(path("d1/") + f), sha(path("d2/") + f));
+    }
+  }
+
+  void foreignLayoutsWithTruthAndCheckpoints() {
+    const Run ucr =
+        cli({"process", data("ucr-constrained-zupt-fgo/imuMeasRight.csv"), "--truth",
+             data("ucr-constrained-zupt-fgo/positionGt.csv"), "--foot", "right", "--json"});
+    QCOMPARE(ucr.code, 0);
+    const QJsonObject m = QJsonDocument::fromJson(ucr.out).object();
+    QCOMPARE(m["log"].toObject()["rate_hz"].toDouble(), 60.0);
+    const QJsonObject oekf = m["filters"].toObject()["oekf"].toObject();
+    QCOMPARE(oekf["aligned"].toString(), QStringLiteral("heading@1m"));
+    QVERIFY(oekf["error"].toObject()["mean_2d_m"].toDouble() < 0.2);
+
+    QFile cp(path("loop.csv"));
+    QVERIFY(cp.open(QIODevice::WriteOnly));
+    cp.write("x,y,label\n0,0,start\n0,0,end\n");
+    cp.close();
+    const Run xio = cli({"process", data("xio-gait-tracking/short_walk.csv"), "--checkpoints",
+                         path("loop.csv"), "--json"});
+    QCOMPARE(xio.code, 0);
+    const QJsonObject x = QJsonDocument::fromJson(xio.out).object();
+    QVERIFY(x["log"].toObject()["skipped_rows"].toInt() >= 205);  // exact duplicate rows
+    const QJsonObject e = x["filters"].toObject()["oekf"].toObject()["error"].toObject();
+    QVERIFY(e["final_m"].toDouble() < 0.5);
+    QCOMPARE(e["checkpoints_m"].toArray().size(), 2);
+  }
+
+  void badInputNamesFileAndLine() {
+    QFile f(path("bad.csv"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("# footnav log v1\nt,ax,ay,az,gx,gy,gz\n0,0,0,9.8,0,0,0\n0.01,0,zz,9.8,0,0,0\n");
+    f.close();
+    const Run r = cli({"process", path("bad.csv")});
+    QCOMPARE(r.code, 3);
+    QVERIFY2(r.err.contains("bad.csv:4"), r.err.constData());
+    QVERIFY(r.out.isEmpty());
+    const Run missing = cli({"process", path("nope.csv")});
+    QCOMPARE(missing.code, 3);
+    QVERIFY(missing.err.contains("nope.csv"));
+  }
+
+  void usageErrorsExitTwo() {
+    QCOMPARE(cli({"process"}).code, 2);
+    QCOMPARE(cli({"process", path("walk.csv"), "--filters", "ekf"}).code, 2);
+    QCOMPARE(cli({"process", path("walk.csv"), "--bogus"}).code, 2);
+    QCOMPARE(cli({"simulate", "--route", "paper"}).code, 2);
+    QCOMPARE(cli({"frobnicate"}).code, 2);
+    const Run help = cli({"process", "--help"});
+    QCOMPARE(help.code, 0);
+    QVERIFY(help.out.contains("--truth"));
+    QCOMPARE(
+        cli({"simulate", "--route", "nowhere", "--out", path("x.csv"), "--truth", path("y.csv")})
+            .code,
+        3);
+  }
+
+  void configFileIsAppliedAndValidated() {
+    QFile c(path("cfg.json"));
+    QVERIFY(c.open(QIODevice::WriteOnly));
+    c.write(R"({"detector": {"type": "shoe", "shoeGamma": 100000}})");
+    c.close();
+    const Run ok = cli({"process", path("walk.csv"), "--config", path("cfg.json"), "--json",
+                        "--out", path("cfgout")});
+    QCOMPARE(ok.code, 0);
+    QFile t(path("cfgout/track_kf.csv"));
+    QVERIFY(t.open(QIODevice::ReadOnly));
+    QVERIFY(t.read(4096).contains("\"type\":\"shoe\""));
+    QFile bad(path("badcfg.json"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write(R"({"detector": {"tpye": "shoe"}})");
+    bad.close();
+    const Run r = cli({"process", path("walk.csv"), "--config", path("badcfg.json")});
+    QCOMPARE(r.code, 3);
+    QVERIFY2(r.err.contains("detector.tpye"), r.err.constData());
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCliProcess)
+#include "tst_cli_process.moc"
