@@ -68,6 +68,7 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
                    [&](const QString& s) { say(opts, s); });
   QTimer hangupDeadline;
   hangupDeadline.setSingleShot(true);
+  hangupDeadline.setTimerType(Qt::PreciseTimer);
   QObject::connect(&hangupDeadline, &QTimer::timeout, [&] {
     say(opts, QStringLiteral("the port did not come back within %1 s; giving up.")
                   .arg(opts.reconnectTimeoutS));
