@@ -134,7 +134,7 @@ struct Pipeline::Impl {
     kf.step(s, dt, ctx);
     oekf.step(s, dt, ctx);
 
-    NavEpoch e;
+    NavEpoch& e = out.emplace_back();  // filled in place: an epoch is ~700 bytes
     e.t = s.t;
     e.detector = st;
     e.fusion = ctx.fusionAfter;
@@ -145,7 +145,6 @@ struct Pipeline::Impl {
     e.info[1] = kf.info();
     e.info[2] = oekf.info();
     e.dtClamped = irregular;
-    out.push_back(e);
   }
 
   PipelineConfig cfg;
