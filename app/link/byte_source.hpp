@@ -19,6 +19,12 @@ namespace footnav::link {
       .count();
 }
 
+/// Which wire protocol the module speaks: FNB1/text (serial-protocol.md, with
+/// the automatic choice between them) or the OpenShoe / oblu family (nav/io/openshoe.hpp).
+enum class LinkProtocol { Fnb1, OpenShoe };
+/// "fnb1" | "openshoe" (or "oblu"); throws std::invalid_argument otherwise.
+[[nodiscard]] LinkProtocol linkProtocolFromString(const QString& s);
+
 class ByteSource : public QObject {
   Q_OBJECT
  public:

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 
 namespace footnav::link {
 namespace {
@@ -37,6 +38,8 @@ std::unique_ptr<ByteSource> makeSource(const CaptureOptions& o) {
   s.reconnect = o.reconnectTimeoutS > 0;
   s.startRateHz = o.startRateHz;
   s.requestInfo = o.requestInfo;
+  s.protocol = o.protocol;
+  s.openShoeLossless = o.openShoeLossless;
   return std::make_unique<SerialSource>(s);
 }
 
@@ -49,6 +52,7 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
   std::unique_ptr<ByteSource> source = makeSource(opts);
   Recorder recorder;
   LinkSession session(source.get(), opts.encoding, &recorder);
+  if (opts.protocol == LinkProtocol::OpenShoe) session.useOpenShoe({});
   if (sink) {
     session.setSampleSink([&session, sink = std::move(sink)](std::span<const ImuSample> b) {
       sink(b, session.decoder());
@@ -124,12 +128,24 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
   result.deviceInfo = session.decoder().deviceInfo();
   result.rateHz = session.decoder().announcedRateHz();
   result.counters = session.decoder().counters();
+  if (opts.protocol == LinkProtocol::OpenShoe) {  // the shared counters, in FNB1 terms
+    const io::openshoe::DecoderCounters& c = session.openShoeDecoder().counters();
+    result.counters = {};
+    result.counters.bytes = c.bytes;
+    result.counters.framesOk = c.packages;
+    result.counters.crcErrors = c.checksumErrors;
+    result.counters.bytesSkipped = c.bytesSkipped;
+    result.counters.samples = c.samples;
+    result.counters.rejectedSamples = c.rejectedSamples;
+    result.counters.lostSamples = c.lostPackages;
+  }
   result.recorder = recorder.counters();
   return result;
 }
 
 void CaptureCliOptions::addTo(QCommandLineParser& p) const {
-  p.addOptions({port, baud, duration, raw, encoding, reconnect, startRate, info, speed});
+  p.addOptions(
+      {port, baud, duration, raw, encoding, reconnect, startRate, info, speed, protocol, lossless});
 }
 
 QString CaptureCliOptions::read(const QCommandLineParser& p, CaptureOptions& o) const {
@@ -160,6 +176,12 @@ QString CaptureCliOptions::read(const QCommandLineParser& p, CaptureOptions& o) 
   o.replaySpeed = p.value(speed).toDouble(&ok);
   if (!ok || o.replaySpeed < 0) return QStringLiteral("--replay-speed takes a factor >= 0");
   if (p.isSet(raw)) o.rawPath = p.value(raw);
+  try {
+    o.protocol = linkProtocolFromString(p.value(protocol));
+  } catch (const std::invalid_argument& e) {
+    return QString::fromStdString(e.what());
+  }
+  o.openShoeLossless = p.isSet(lossless);
   return {};
 }
 

@@ -30,6 +30,8 @@ struct CaptureOptions {
   std::optional<std::uint16_t> startRateHz;  ///< FNB1 0x20 on connect (0x21 at the end)
   bool requestInfo = false;                  ///< FNB1 0x22 on connect
   double replaySpeed = 0.0;                  ///< for a capture file: 0 = as fast as possible
+  LinkProtocol protocol = LinkProtocol::Fnb1;
+  bool openShoeLossless = false;  ///< OpenShoe: the host ACKs every package
 };
 
 enum class CaptureEnd { Duration, Signal, EndOfStream, OpenFailed, HangupTimeout };
@@ -70,6 +72,10 @@ struct CaptureCliOptions {
   QCommandLineOption info{"request-info", "Send the FNB1 device-info request on connect."};
   QCommandLineOption speed{
       "replay-speed", "Replaying a capture: speed factor (0 = as fast as possible).", "X", "0"};
+  QCommandLineOption protocol{
+      "protocol", "fnb1 (binary or text) or openshoe (OpenShoe / oblu modules).", "P", "fnb1"};
+  QCommandLineOption lossless{"lossless",
+                              "OpenShoe: lossless mode (the host acknowledges every package)."};
 
   void addTo(QCommandLineParser& p) const;
   /// Fills `o`; returns a message for a bad or missing value, empty when all is well.

@@ -1,6 +1,20 @@
 #include "app/link/link_session.hpp"
 
+#include <stdexcept>
+
 namespace footnav::link {
+
+LinkProtocol linkProtocolFromString(const QString& s) {
+  const QString v = s.trimmed().toLower();
+  if (v == QLatin1String("fnb1")) return LinkProtocol::Fnb1;
+  if (v == QLatin1String("openshoe") || v == QLatin1String("oblu")) return LinkProtocol::OpenShoe;
+  throw std::invalid_argument("unknown protocol '" + s.toStdString() + "' (use fnb1 or openshoe)");
+}
+
+void LinkSession::useOpenShoe(const io::openshoe::DecoderOptions& opts) {
+  m_protocol = LinkProtocol::OpenShoe;
+  m_openShoe = io::openshoe::Decoder(opts);
+}
 
 LinkSession::LinkSession(ByteSource* source, io::Encoding encoding, Recorder* recorder,
                          QObject* parent)
@@ -13,7 +27,18 @@ void LinkSession::onBytes(const QByteArray& data, qint64 hostTimeUs) {
   if (m_recorder != nullptr) m_recorder->appendRaw(data, hostTimeUs);
   m_bytes += static_cast<std::uint64_t>(data.size());
   const auto* p = reinterpret_cast<const std::uint8_t*>(data.constData());
-  m_decoder.feed(std::span<const std::uint8_t>(p, static_cast<std::size_t>(data.size())), m_batch);
+  const std::span<const std::uint8_t> bytes(p, static_cast<std::size_t>(data.size()));
+  if (m_protocol == LinkProtocol::OpenShoe) {
+    m_openShoe.feed(bytes, m_batch, m_steps);
+    for (const std::uint16_t n : m_openShoe.takePendingAcks()) {  // lossless mode
+      const auto ack = io::openshoe::ackCommand(n);
+      m_source->write(QByteArray(reinterpret_cast<const char*>(ack.data()),
+                                 static_cast<qsizetype>(ack.size())));
+      ++m_acksSent;
+    }
+  } else {
+    m_decoder.feed(bytes, m_batch);
+  }
   deliver();
 }
 
@@ -28,7 +53,11 @@ void LinkSession::onConnection(bool connected, const QString& message) {
 }
 
 void LinkSession::finish() {
-  m_decoder.finish(m_batch);
+  if (m_protocol == LinkProtocol::OpenShoe) {
+    m_openShoe.finish();
+  } else {
+    m_decoder.finish(m_batch);
+  }
   deliver();
   if (m_recorder != nullptr) m_recorder->flush(true);
 }
@@ -41,13 +70,36 @@ void LinkSession::deliver() {
   if (m_batch.empty()) return;
   m_samples += m_batch.size();
   if (m_recorder != nullptr) {
-    m_recorder->appendSamples(m_batch, m_decoder.deviceInfo(), m_decoder.announcedRateHz());
+    if (m_protocol == LinkProtocol::OpenShoe) {
+      m_recorder->appendSamples(m_batch, Metadata{{"protocol", "openshoe"}}, 0.0);
+    } else {
+      m_recorder->appendSamples(m_batch, m_decoder.deviceInfo(), m_decoder.announcedRateHz());
+    }
   }
   if (m_sink) m_sink(m_batch);
   m_batch.clear();
 }
 
 QString LinkSession::countersLine() const {
+  if (m_protocol == LinkProtocol::OpenShoe) {
+    const io::openshoe::DecoderCounters& c = m_openShoe.counters();
+    return QStringLiteral(
+               "protocol=openshoe bytes=%1 packages=%2 samples=%3 steps=%4 checksum_errors=%5 "
+               "bytes_skipped=%6 duplicate_packages=%7 unknown_payloads=%8 rejected_samples=%9 "
+               "lost_samples=%10 acks_sent=%11 disconnects=%12")
+        .arg(c.bytes)
+        .arg(c.packages)
+        .arg(c.samples)
+        .arg(c.steps)
+        .arg(c.checksumErrors)
+        .arg(c.bytesSkipped)
+        .arg(c.duplicatePackages)
+        .arg(c.unknownPayloads)
+        .arg(c.rejectedSamples)
+        .arg(c.lostPackages)
+        .arg(m_acksSent)
+        .arg(m_disconnects);
+  }
   const io::DecoderCounters& c = m_decoder.counters();
   return QStringLiteral(
              "encoding=%1 bytes=%2 frames_ok=%3 samples=%4 crc_errors=%5 bytes_skipped=%6 "

@@ -1,6 +1,7 @@
 #include "app/link/serial_source.hpp"
 
 #include "app/link/host_commands.hpp"
+#include "nav/io/openshoe.hpp"
 
 #include <QFileInfo>
 #include <QSerialPortInfo>
@@ -192,9 +193,28 @@ void SerialSource::write(const QByteArray& bytes) {
   if (m_port != nullptr && m_connected.load()) m_port->write(bytes);
 }
 
-void SerialSource::sendStart(std::uint16_t rateHz) { write(fnb1StartCommand(rateHz)); }
-void SerialSource::sendStop() { write(fnb1StopCommand()); }
-void SerialSource::requestDeviceInfo() { write(fnb1InfoCommand()); }
+namespace {
+QByteArray bytes(const std::vector<std::uint8_t>& v) {
+  return QByteArray(reinterpret_cast<const char*>(v.data()), static_cast<qsizetype>(v.size()));
+}
+}  // namespace
+
+void SerialSource::sendStart(std::uint16_t rateHz) {
+  if (m_settings.protocol == LinkProtocol::OpenShoe) {
+    write(bytes(io::openshoe::startRawImuCommand(1, m_settings.openShoeLossless)));
+  } else {
+    write(fnb1StartCommand(rateHz));
+  }
+}
+
+void SerialSource::sendStop() {
+  write(m_settings.protocol == LinkProtocol::OpenShoe ? bytes(io::openshoe::stopOutputCommand())
+                                                      : fnb1StopCommand());
+}
+
+void SerialSource::requestDeviceInfo() {
+  if (m_settings.protocol == LinkProtocol::Fnb1) write(fnb1InfoCommand());  // OpenShoe has none
+}
 
 bool SerialSource::flushWrites(int timeoutMs) {
   if (m_port == nullptr || m_port->bytesToWrite() == 0) return true;

@@ -55,6 +55,10 @@ struct SerialSettings {
   int hotplugIntervalMs = 1000;              ///< port list poll
   std::optional<std::uint16_t> startRateHz;  ///< send FNB1 0x20 (start at this rate) on connect
   bool requestInfo = false;                  ///< send FNB1 0x22 (device info) on connect
+  /// Host commands in this protocol. OpenShoe: startRateHz set = 0x40 raw IMU output
+  /// at every IMU tick on connect (the module's own rate), 0x22 to stop; no info request.
+  LinkProtocol protocol = LinkProtocol::Fnb1;
+  bool openShoeLossless = false;  ///< OpenShoe: lossless mode (the host ACKs each package)
 };
 
 /// Why open() failed.
@@ -86,7 +90,7 @@ class SerialSource : public ByteSource {
   /// How many times the port was connected (1 after open, +1 per reconnect).
   [[nodiscard]] int connectionCount() const { return m_connections; }
 
-  /// FNB1 host commands (ignored by modules that stream from power-up).
+  /// Host commands of settings().protocol (ignored by modules that stream from power-up).
   void sendStart(std::uint16_t rateHz);
   void sendStop();
   void requestDeviceInfo();
