@@ -29,18 +29,23 @@ int run(const QStringList& args) {
 
   const link::CaptureResult r = link::runCapture(o, {});
   link::printCaptureSummary(cmd, r);
-  std::fprintf(stderr, "recorded: %llu samples to %s",
-               static_cast<unsigned long long>(r.recorder.samples), qPrintable(o.logPath));
-  if (!o.rawPath.isEmpty()) {
-    std::fprintf(stderr, "; %llu bytes in %llu records to %s",
-                 static_cast<unsigned long long>(r.recorder.rawBytes),
-                 static_cast<unsigned long long>(r.recorder.rawChunks), qPrintable(o.rawPath));
+  const std::uint64_t dropped = r.recorder.logBytesDropped + r.recorder.rawBytesDropped;
+  if (r.end != link::CaptureEnd::OpenFailed) {
+    std::fprintf(stderr, "recorded: %llu samples to %s",
+                 static_cast<unsigned long long>(r.recorder.samples), qPrintable(o.logPath));
+    if (!o.rawPath.isEmpty()) {
+      std::fprintf(stderr, "; %llu bytes in %llu records to %s",
+                   static_cast<unsigned long long>(r.recorder.rawBytes),
+                   static_cast<unsigned long long>(r.recorder.rawChunks), qPrintable(o.rawPath));
+    }
+    std::fprintf(stderr, "\n");
   }
-  std::fprintf(stderr, "\n");
-  if (r.recorder.logBytesDropped + r.recorder.rawBytesDropped > 0) {
-    std::fprintf(
-        stderr, "footnav-cli record: %llu bytes could not be written to disk.\n",
-        static_cast<unsigned long long>(r.recorder.logBytesDropped + r.recorder.rawBytesDropped));
+  if (r.recordingFailed || dropped > 0) {
+    std::fprintf(stderr,
+                 "footnav-cli record: the recording is incomplete: %llu bytes could not be written "
+                 "(see the message above).\n",
+                 static_cast<unsigned long long>(dropped));
+    if (!link::captureFailedOnDevice(r)) return kExitBadInput;  // cli.md: the file is the problem
   }
   return link::captureFailedOnDevice(r) ? kExitDevice : kExitOk;
 }

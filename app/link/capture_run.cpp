@@ -101,11 +101,14 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
   rc.rawPath = opts.rawPath;
   rc.sourceName = opts.port;
   rc.extraMeta = {{"baud", std::to_string(opts.baud)}};
-  if (!opts.logPath.isEmpty() || !opts.rawPath.isEmpty()) recorder.start(rc);
-
   if (!source->open()) {
     result.end = CaptureEnd::OpenFailed;
   } else {
+    // Files are made only for a port that opened; no byte is read before the loop runs.
+    if (!opts.logPath.isEmpty() || !opts.rawPath.isEmpty()) {
+      recorder.start(rc);
+      recorder.appendEvent(QStringLiteral("connected: ") + source->description(), monotonicUs());
+    }
     if (opts.durationS > 0) duration.start(static_cast<int>(opts.durationS * 1000));
     loop.exec();
   }
