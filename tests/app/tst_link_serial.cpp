@@ -61,6 +61,7 @@ class TstLinkSerial : public QObject {
   void missingPortIsSaidOnceAndNoDisconnect();
   void permissionAndBusySentences();
   void permissionDeniedOnARealPort();
+  void busyPortIsSaid();
   void hostCommandsReachTheModule();
 };
 
@@ -228,6 +229,21 @@ void TstLinkSerial::permissionDeniedOnARealPort() {
   QVERIFY(!src.open());
   QCOMPARE(src.lastError(), PortError::PermissionDenied);
   QVERIFY(errors.at(0).at(0).toString().contains("dialout"));
+}
+
+void TstLinkSerial::busyPortIsSaid() {
+  PtyServer pty;
+  std::string err;
+  QVERIFY2(pty.open(&err), err.c_str());
+  const QString path = QString::fromStdString(pty.slavePath());
+  SerialSource first(fastSettings(path), [] { return QList<PortInfo>{}; });
+  QVERIFY(first.open());
+  SerialSource second(fastSettings(path), [] { return QList<PortInfo>{}; });
+  QSignalSpy errors(&second, &ByteSource::errorOccurred);
+  if (second.open()) QSKIP("this user may open a port twice (root ignores TIOCEXCL)");
+  QCOMPARE(second.lastError(), PortError::Busy);
+  QCOMPARE(errors.count(), 1);
+  QVERIFY(errors.at(0).at(0).toString().contains("busy"));
 }
 
 void TstLinkSerial::hostCommandsReachTheModule() {
