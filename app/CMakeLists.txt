@@ -10,9 +10,13 @@ target_link_libraries(footnav_link PUBLIC footnav_nav Qt6::Core Qt6::SerialPort 
 
 file(GLOB FOOTNAV_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+# export/: track CSV, GeoJSON/GPX/KML, the PDF report, PNG/SVG screenshots.
+file(GLOB FOOTNAV_APP_EXPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/export/*.hpp)
+list(APPEND FOOTNAV_APP_SOURCES ${FOOTNAV_APP_EXPORT_SOURCES})
 add_library(footnav_app STATIC ${FOOTNAV_APP_SOURCES})
 target_include_directories(footnav_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(footnav_app PUBLIC footnav_link footnav_nav Qt6::Core Qt6::Gui Qt6::SerialPort Qt6::Concurrent
+target_link_libraries(footnav_app PUBLIC footnav_link footnav_nav Qt6::Core Qt6::Gui Qt6::SerialPort Qt6::Concurrent Qt6::Svg
                       PRIVATE footnav_warnings)
 
 # footnav_plots: offscreen chart rendering footnav-cli needs (analyze --plot),
