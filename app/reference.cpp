@@ -105,10 +105,8 @@ void HeadingAligner::apply(EpochRec& e) const {
     const double dy = r.p[1] - y0;
     r.p[0] = static_cast<float>(x0 + c * dx - s * dy);
     r.p[1] = static_cast<float>(y0 + s * dx + c * dy);
-    const double vx = r.v[0];
-    const double vy = r.v[1];
-    r.v[0] = static_cast<float>(c * vx - s * vy);
-    r.v[1] = static_cast<float>(s * vx + c * vy);
+    const Vec3 v = r.velocity();
+    r.setVelocity(Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()));
     r.rpyDeg[2] = static_cast<float>(wrapDeg(r.rpyDeg[2] + m_delta[i] * kRadToDeg));
   }
 }

@@ -62,6 +62,13 @@ std::array<float, 3> toFloat3(const Vec3& v) {
 Vec3 toVec3(const std::array<float, 3>& a) { return {a[0], a[1], a[2]}; }
 }  // namespace
 
+void EstRec::setVelocity(const Vec3& v) {
+  for (int i = 0; i < 3; ++i) {
+    vMm[static_cast<std::size_t>(i)] =
+        static_cast<std::int16_t>(std::clamp(std::lround(v[i] * 1000.0), -32767L, 32767L));
+  }
+}
+
 SampleRec toRecord(const ImuSample& s) {
   SampleRec r;
   r.t = s.t;
@@ -95,7 +102,7 @@ EpochRec toRecord(const NavEpoch& e) {
   r.t = e.t;
   for (std::size_t i = 0; i < kEstimatorCount; ++i) {
     r.est[i].p = toFloat3(e.est[i].p);
-    r.est[i].v = toFloat3(e.est[i].v);
+    r.est[i].setVelocity(e.est[i].v);
     r.est[i].rpyDeg = rpyDeg(e.est[i].q);
   }
   r.fusionRpyDeg = rpyDeg(e.fusion);

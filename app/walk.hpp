@@ -32,11 +32,14 @@ struct SampleRec {
   std::array<float, 3> mag{};  ///< uT, NaN without a reading
 };
 
-/// One estimator's state at an epoch: position, velocity, attitude.
+/// One estimator's state at an epoch: position, velocity, attitude (32 bytes).
 struct EstRec {
-  std::array<float, 3> p{};       ///< ENU m
-  std::array<float, 3> v{};       ///< ENU m/s
-  std::array<float, 3> rpyDeg{};  ///< roll, pitch, yaw (z-y-x), deg
+  std::array<float, 3> p{};           ///< ENU m
+  std::array<std::int16_t, 3> vMm{};  ///< ENU velocity, mm/s (a foot stays far below 32 m/s)
+  std::array<float, 3> rpyDeg{};      ///< roll, pitch, yaw (z-y-x), deg
+
+  [[nodiscard]] Vec3 velocity() const { return Vec3(vMm[0], vMm[1], vMm[2]) * 1e-3; }
+  void setVelocity(const Vec3& v);
 };
 
 /// Detector flag bits of EpochRec::flags.
@@ -53,7 +56,7 @@ enum EpochFlag : std::uint16_t {
   kFlagKfUpdated = 1u << 9,
 };
 
-/// One pipeline epoch, compact (about 190 bytes; NavEpoch is about 800).
+/// One pipeline epoch, compact (168 bytes; NavEpoch is about 800).
 struct EpochRec {
   double t = 0.0;
   std::array<EstRec, kEstimatorCount> est{};

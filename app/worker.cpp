@@ -297,6 +297,8 @@ void Worker::openFile(const LoadRequest& req) {
 
   io::WalkLog log;
   QString name;
+  QElapsedTimer clock;
+  clock.start();
   try {
     loadSamples(req, log, name);
   } catch (const std::exception& e) {
@@ -341,7 +343,10 @@ void Worker::openFile(const LoadRequest& req) {
   m_walk = walk;
   emit walkStarted(m_walk);
   startRun(m_config);
+  const double readS = double(clock.nsecsElapsed()) * 1e-9;
+  clock.restart();
   const bool ok = processStored(m_walk->samples.size(), 0.05, 1.0, tr("Processing"));
+  const double processS = double(clock.nsecsElapsed()) * 1e-9;
   const double t0 = m_walk->samples[0].t;
   const double t1 = m_walk->samples[m_walk->samples.size() - 1].t;
   m_replay.reset(t0, t1);
@@ -349,9 +354,13 @@ void Worker::openFile(const LoadRequest& req) {
   m_status.loadFraction = 1.0;
   publishStatus();
   m_statusTimer.start();
-  const QString msg =
-      ok ? tr("%1: %2 samples, %3 s").arg(name).arg(m_walk->samples.size()).arg(t1 - t0, 0, 'f', 1)
-         : tr("%1: processing cancelled").arg(name);
+  const QString msg = ok ? tr("%1: %2 samples, %3 s (read in %4 s, processed in %5 s)")
+                               .arg(name)
+                               .arg(m_walk->samples.size())
+                               .arg(t1 - t0, 0, 'f', 1)
+                               .arg(readS, 0, 'f', 2)
+                               .arg(processS, 0, 'f', 2)
+                         : tr("%1: processing cancelled").arg(name);
   emit loadFinished(ok, msg);
 }
 

@@ -14,7 +14,7 @@ namespace footnav::ui {
 namespace {
 constexpr double kMinScale = 2.0;  // px per m
 constexpr double kMaxScale = 4000.0;
-constexpr double kTolerancePx = 0.6;  // decimation of tracks, in screen pixels at build scale
+constexpr double kTolerancePx = 1.5;  // decimation of tracks, in screen pixels at build scale
 
 double niceStep(double raw) {
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
@@ -137,13 +137,16 @@ bool FloorPlanView::setPlanImage(const QString& path, const QRectF& world) {
     if (m_raster.isNull()) return false;
   }
   m_imageWorld = world;
+  ++m_imageId;
   update();
   return true;
 }
 
 void FloorPlanView::clearPlanImage() {
+  if (!m_svg && m_raster.isNull()) return;
   m_svg.reset();
   m_raster = QImage();
+  ++m_imageId;
   update();
 }
 
@@ -192,8 +195,6 @@ int FloorPlanView::trackPoints(std::size_t e) const {
   return static_cast<int>(m_tracks.at(e).world.size());
 }
 
-std::size_t FloorPlanView::headIndex() const { return m_state.epochAt(m_state.head); }
-
 QPointF FloorPlanView::markerPosition(std::size_t e) const {
   if (!m_state.run || m_state.epochs == 0) return {};
   return worldPos(m_state.run->epochs[m_state.epochAt(m_cursor)].est[e]);
@@ -201,15 +202,39 @@ QPointF FloorPlanView::markerPosition(std::size_t e) const {
 
 // ----- Painting --------------------------------------------------------------
 
-void FloorPlanView::paintEvent(QPaintEvent*) {
-  QPainter p(this);
-  p.fillRect(rect(), QColor(0xFA, 0xFA, 0xF8));
+void FloorPlanView::updateLayer() {
+  const qreal dpr = devicePixelRatioF();
+  LayerKey key{m_center,  m_scale,        size(),      m_state.run.get(), m_state.walk.get(),
+               m_visible, m_truthVisible, m_footfalls, m_imageVisible,    m_imageId};
+  const bool rebuild = !(key == m_layerKey) || m_layer.isNull();
+  if (rebuild) {
+    m_layerKey = key;
+    m_layer = QImage(size() * dpr, QImage::Format_ARGB32_Premultiplied);
+    m_layer.setDevicePixelRatio(dpr);
+    m_layerPoints.fill(0);
+    m_layerStances = 0;
+  }
+  QPainter p(&m_layer);
   p.setRenderHint(QPainter::Antialiasing, true);
-  paintBackground(p);
-  paintGrid(p);
-  paintReference(p);
-  paintTracks(p);
-  if (m_footfalls) paintFootfalls(p);
+  if (rebuild) {
+    p.fillRect(rect(), QColor(0xFA, 0xFA, 0xF8));
+    paintBackground(p);
+    paintGrid(p);
+    paintReference(p);
+  }
+  // Only what arrived since the layer was drawn (a live walk grows at the end).
+  paintTracks(p, m_layerPoints);
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) m_layerPoints[e] = m_tracks[e].world.size();
+  const std::size_t stances = m_state.stances;
+  if (m_footfalls) paintFootfalls(p, m_layerStances, stances);
+  m_layerStances = stances;
+}
+
+void FloorPlanView::paintEvent(QPaintEvent*) {
+  updateLayer();
+  QPainter p(this);
+  p.drawImage(0, 0, m_layer);
+  p.setRenderHint(QPainter::Antialiasing, true);
   paintMarkers(p);
   paintOverlay(p);
 }
@@ -291,42 +316,28 @@ void FloorPlanView::paintReference(QPainter& p) const {
   }
 }
 
-void FloorPlanView::paintTracks(QPainter& p) const {
+void FloorPlanView::paintTracks(QPainter& p,
+                                const std::array<qsizetype, kEstimatorCount>& from) const {
   if (!m_state.run) return;
-  const std::size_t head = headIndex();
   p.save();
   p.setTransform(transform(), true);
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
-    if (!m_visible[e] || m_tracks[e].world.size() < 2) continue;
     const Track& tr = m_tracks[e];
-    // Points up to the head are drawn solid; the rest of a replayed walk faint.
-    const auto it =
-        std::upper_bound(tr.index.begin(), tr.index.end(), static_cast<std::uint32_t>(head));
-    const auto solid = static_cast<qsizetype>(it - tr.index.begin());
-    QColor faint = theme::estimatorColor(e);
-    faint.setAlpha(60);
-    QPen pen(faint, 1.6);
+    const qsizetype start = std::max<qsizetype>(0, from[e] - 1);  // join the drawn part
+    if (!m_visible[e] || tr.world.size() - start < 2) continue;
+    QPen pen(theme::estimatorColor(e), e == 2 ? 2.4 : 1.8);
     pen.setCosmetic(true);
     pen.setJoinStyle(Qt::RoundJoin);
-    if (solid < tr.world.size()) {
-      p.setPen(pen);
-      p.drawPolyline(tr.world.constData() + std::max<qsizetype>(0, solid - 1),
-                     static_cast<int>(tr.world.size() - std::max<qsizetype>(0, solid - 1)));
-    }
-    pen.setColor(theme::estimatorColor(e));
-    pen.setWidthF(e == 2 ? 2.4 : 1.8);
+    pen.setCapStyle(Qt::RoundCap);
     p.setPen(pen);
-    if (solid > 1) p.drawPolyline(tr.world.constData(), static_cast<int>(solid));
+    p.drawPolyline(tr.world.constData() + start, static_cast<int>(tr.world.size() - start));
   }
   p.restore();
 }
 
-void FloorPlanView::paintFootfalls(QPainter& p) const {
-  if (!m_state.run) return;
+void FloorPlanView::paintFootfalls(QPainter& p, std::size_t from, std::size_t to) const {
+  if (!m_state.run || to <= from) return;
   const auto& st = m_state.run->stances;
-  const std::size_t n = st.size();
-  if (n == 0 || n > 20000) return;
-  const double head = m_state.head;
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
     if (!m_visible[e]) continue;
     QColor c = theme::estimatorColor(e);
@@ -334,9 +345,9 @@ void FloorPlanView::paintFootfalls(QPainter& p) const {
     c.setAlpha(170);
     p.setBrush(c);
     const double r = e == 2 ? 3.2 : 2.4;
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = from; k < to; ++k) {
       const app::StanceRec& s = st[k];
-      if (s.t0 > head || s.last >= m_state.epochs) break;
+      if (s.last >= m_state.epochs) break;
       const std::size_t mid = (static_cast<std::size_t>(s.first) + s.last) / 2;
       p.drawEllipse(worldToScreen(worldPos(m_state.run->epochs[mid].est[e])), r, r);
     }

@@ -70,13 +70,16 @@ class FloorPlanView : public QWidget {
   void paintBackground(QPainter& p) const;
   void paintGrid(QPainter& p) const;
   void paintReference(QPainter& p) const;
-  void paintTracks(QPainter& p) const;
-  void paintFootfalls(QPainter& p) const;
+  /// Draws points [from, end) of each visible track, and stances [from, end).
+  void paintTracks(QPainter& p, const std::array<qsizetype, kEstimatorCount>& from) const;
+  void paintFootfalls(QPainter& p, std::size_t from, std::size_t to) const;
+  /// Brings the cached layer (everything but the markers) up to date:
+  /// rebuilt when the view changes, extended when the walk grows.
+  void updateLayer();
   void paintMarkers(QPainter& p) const;
   void paintOverlay(QPainter& p) const;
   [[nodiscard]] QTransform transform() const;
   [[nodiscard]] QRectF dataBounds() const;
-  [[nodiscard]] std::size_t headIndex() const;
   void followCursor();
 
   ViewState m_state;
@@ -99,6 +102,22 @@ class FloorPlanView : public QWidget {
   QPointF m_centerAtDrag;
   QPointF m_mouseWorld;
   bool m_mouseInside = false;
+  struct LayerKey {
+    QPointF center;
+    double scale = 0;
+    QSize size;
+    const void* run = nullptr;
+    const void* walk = nullptr;
+    std::array<bool, kEstimatorCount> visible{};
+    bool truth = false, footfalls = false, image = false;
+    qsizetype imageId = 0;
+    bool operator==(const LayerKey&) const = default;
+  };
+  QImage m_layer;
+  LayerKey m_layerKey;
+  std::array<qsizetype, kEstimatorCount> m_layerPoints{};
+  std::size_t m_layerStances = 0;
+  qsizetype m_imageId = 0;
 };
 
 }  // namespace footnav::ui
