@@ -1,0 +1,141 @@
+// The one-page PDF report (issue 6): a simulated walk processed by
+// footnav-cli (the metrics of `process --json`, the tracks of `--out`) is
+// written as a PDF that starts with %PDF, that pdfinfo (poppler) reports as
+// one A4 page, and whose text holds the filters, the Table 4 rows and the
+// parameters. The same painter renders onto a QImage for a preview.
+#include "app/export/report_pdf.hpp"
+
+#include "nav/config_json.hpp"
+
+#include <QFile>
+#include <QImage>
+#include <QPainter>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace footnav;
+using namespace footnav::app;
+
+namespace {
+
+QString run(const QString& program, const QStringList& args, bool* ok) {
+  QProcess p;
+  p.start(program, args);
+  *ok = p.waitForFinished(60000) && p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0;
+  if (!*ok) qWarning() << program << args << p.readAllStandardError();
+  return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+}  // namespace
+
+class TestExportReport : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir m_dir;
+  WalkExportData m_data;
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(m_dir.isValid());
+    const QString log = m_dir.filePath(QStringLiteral("walk.csv"));
+    const QString truth = m_dir.filePath(QStringLiteral("truth.csv"));
+    const QString out = m_dir.filePath(QStringLiteral("out"));
+    bool ok = false;
+    run(QStringLiteral(FOOTNAV_CLI),
+        {"simulate", "--route", "paper", "--out", log, "--truth", truth, "--seed", "3"}, &ok);
+    QVERIFY(ok);
+    const QString json = run(QStringLiteral(FOOTNAV_CLI),
+                             {"process", log, "--truth", truth, "--out", out, "--json"}, &ok);
+    QVERIFY(ok);
+    m_data.logName = QStringLiteral("walk.csv");
+    m_data.meta = io::readLog(log.toStdString()).meta;
+    m_data.meta.emplace_back("started", "2026-12-12T10:42:00Z");
+    m_data.truth = io::readTruth(truth.toStdString());
+    m_data.metrics = nlohmann::json::parse(json.toStdString());
+    m_data.checkpoints = {{0.0, 2.5, "start"}, {-2.9, 3.5, ""}, {1.04, 5.55, ""}};
+    m_data.counters = {{QStringLiteral("frames ok"), 2104}, {QStringLiteral("CRC errors"), 0}};
+    for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
+      const QString path = out + QStringLiteral("/track_%1.csv").arg(estimatorName(id));
+      m_data.tracks.push_back({id, io::readTrack(path.toStdString())});
+      QVERIFY(m_data.tracks.back().rows.size() > 1000);
+    }
+  }
+
+  void pdfHasOnePage() {
+    const QString path = m_dir.filePath(QStringLiteral("report.pdf"));
+    QElapsedTimer timer;
+    timer.start();
+    const ReportResult res = writeReportPdf(path, m_data);
+    qInfo("report written in %lld ms", static_cast<long long>(timer.elapsed()));
+    QVERIFY2(res.ok, qPrintable(res.message));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.read(5), QByteArray("%PDF-"));
+    QVERIFY(f.size() > 10000);
+    f.close();
+    if (qEnvironmentVariableIsSet("FOOTNAV_KEEP_REPORT"))
+      QFile::copy(path, qEnvironmentVariable("FOOTNAV_KEEP_REPORT"));
+    if (QStandardPaths::findExecutable(QStringLiteral("pdfinfo")).isEmpty())
+      QSKIP("pdfinfo (poppler-utils) is not installed");
+    bool ok = false;
+    const QString info = run(QStringLiteral("pdfinfo"), {path}, &ok);
+    QVERIFY2(ok, qPrintable(info));
+    QVERIFY2(info.contains(QRegularExpression(QStringLiteral("Pages:\\s+1\\n"))), qPrintable(info));
+    QVERIFY2(info.contains(QStringLiteral("(A4)")), qPrintable(info));
+    if (QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty()) return;
+    const QString text = run(QStringLiteral("pdftotext"), {path, QStringLiteral("-")}, &ok);
+    QVERIFY(ok);
+    for (const char* s :
+         {"walk.csv", "INS", "KF", "OEKF", "(Table 4)", "East RMSE", "North residual rate", "CEP95",
+          "East error", "North error", "lost samples", "frames ok", "detector.accVarMax = 0.5",
+          "oekf.lambda = 7.0", "oekf.rho = 0.95", "kf.sigmaZupt = 0.01"}) {
+      QVERIFY2(text.contains(QString::fromUtf8(s)), s);
+    }
+    // The OEKF's 2D RMSE from the metrics object appears in the table.
+    const double rmse = m_data.metrics["filters"]["oekf"]["error"]["rmse_2d_m"].get<double>();
+    QVERIFY(text.contains(QString::number(rmse, 'f', 3)));
+  }
+
+  void paintsOntoAnImage() {
+    const double dotsPerMm = 3.0;
+    QImage img(QSize(630, 891), QImage::Format_RGB32);
+    img.fill(Qt::black);
+    QPainter p(&img);
+    paintReport(p, QRectF(0, 0, 630, 891), dotsPerMm, m_data, {});
+    p.end();
+    // The page is white, and the tracks are drawn in the estimators' colours.
+    QCOMPARE(img.pixelColor(2, 2).rgb(), QColor(Qt::white).rgb());
+    int coloured = 0;
+    for (int y = 0; y < img.height(); ++y) {
+      for (int x = 0; x < img.width(); ++x) {
+        if (img.pixel(x, y) == (0xFF000000u | estimatorRgb(EstimatorId::Oekf))) ++coloured;
+      }
+    }
+    QVERIFY(coloured > 50);
+  }
+
+  void walkWithoutReference() {
+    WalkExportData d = m_data;
+    d.truth.clear();
+    d.checkpoints.clear();
+    d.metrics = nullptr;
+    d.counters.clear();
+    const QString path = m_dir.filePath(QStringLiteral("bare.pdf"));
+    const ReportResult res = writeReportPdf(path, d);
+    QVERIFY2(res.ok, qPrintable(res.message));
+    QVERIFY(QFile(path).size() > 1000);
+    const ReportResult empty = writeReportPdf(m_dir.filePath(QStringLiteral("empty.pdf")), {});
+    QVERIFY(empty.ok);
+  }
+
+  void unwritablePathIsReported() {
+    const ReportResult res = writeReportPdf(QStringLiteral("/proc/footnav/r.pdf"), m_data);
+    QVERIFY(!res.ok);
+    QVERIFY(res.message.contains(QStringLiteral("r.pdf")));
+  }
+};
+
+QTEST_MAIN(TestExportReport)
+#include "tst_export_report.moc"
