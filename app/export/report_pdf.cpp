@@ -469,10 +469,12 @@ void paintErrorCurve(QPainter& p, const Mm& mm, const QRectF& boxMm, const WalkE
   for (double t = std::ceil(t0 / tStep) * tStep; t <= t1; t += tStep) {
     p.setPen(pen(mm, kGrid, 0.12));
     p.drawLine(map(t, e0), map(t, e1));
+    if (map(t, e0).x() > plot.right() - mm(9)) continue;  // leave room for "t (s)"
     p.setPen(kMuted);
     p.drawText(QRectF(map(t, e0).x() - mm(6), plot.bottom() + mm(0.4), mm(12), mm(3)),
                Qt::AlignHCenter | Qt::AlignTop, QString::number(t, 'g', 4));
   }
+  p.setPen(kMuted);
   p.drawText(QRectF(plot.right() - mm(20), plot.bottom() + mm(0.4), mm(20), mm(3)),
              Qt::AlignRight | Qt::AlignTop, ReportText::tr("t (s)"));
   p.save();
@@ -509,8 +511,8 @@ double paintCounters(QPainter& p, const Mm& mm, double y, const WalkExportData& 
   metric(ReportText::tr("skipped rows"), {"log", "skipped_rows"}, 0);
   metric(ReportText::tr("stance intervals"), {"zupt", "intervals"}, 0);
   metric(ReportText::tr("stationary fraction"), {"zupt", "stationary_fraction"}, 3);
-  metric(ReportText::tr("alignment"), {"alignment", "seconds"}, 2);
-  metric(ReportText::tr("processing s"), {"processing", "seconds"}, 3);
+  metric(ReportText::tr("alignment (s)"), {"alignment", "seconds"}, 2);
+  metric(ReportText::tr("processing (s)"), {"processing", "seconds"}, 3);
   for (const auto& [k, v] : d.counters) items << QStringLiteral("%1: %2").arg(k).arg(v);
   if (items.isEmpty()) items << ReportText::tr("no counters recorded");
   p.setFont(font(mm, 6.5));
