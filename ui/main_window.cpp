@@ -398,6 +398,11 @@ void MainWindow::setCursorTime(double t) {
 }
 
 void MainWindow::refreshNow() {
+  if (m_status.mode == app::WorkerStatus::Mode::Loading) {
+    // The worker has the CPU; the panels draw the whole walk once it is processed.
+    updateStatusBar();
+    return;
+  }
   ViewState& v = m_view;
   v.walk = m_walk;
   v.run = m_run;

@@ -48,7 +48,9 @@ TimeChart::TimeChart(const QString& title, const QString& yLabel, QWidget* paren
   c->addAxis(m_axisX, Qt::AlignBottom);
   c->addAxis(m_axisY, Qt::AlignLeft);
   setChart(c);
-  setRenderHint(QPainter::Antialiasing, true);
+  // Aliased lines: software antialiasing of thousands of segments per frame
+  // costs more than the whole decimation (measured in bench_window).
+  setRenderHint(QPainter::Antialiasing, false);
   setRubberBand(QChartView::NoRubberBand);
   setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
   setFrameShape(QFrame::NoFrame);
