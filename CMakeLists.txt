@@ -45,3 +45,5 @@ if(FOOTNAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(cmake/Packaging.cmake)
