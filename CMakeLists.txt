@@ -39,6 +39,7 @@ if(FOOTNAV_BUILD_GUI)
   qt_standard_project_setup()
   add_subdirectory(app)
   add_subdirectory(ui)
+  add_subdirectory(translations)
 endif()
 
 if(FOOTNAV_BUILD_TESTS)
