@@ -70,6 +70,7 @@ class SettingsTab {
     auto* page = new QWidget(scroll);
     m_grid = new QGridLayout(page);
     m_grid->setColumnStretch(4, 1);
+    m_grid->setHorizontalSpacing(12);
     scroll->setWidget(page);
     tabs->addTab(scroll, title);
   }
@@ -168,7 +169,7 @@ class SettingsTab {
     defLabel->setObjectName(key + QStringLiteral(".default"));
     defLabel->setStyleSheet(QStringLiteral("color: palette(mid);"));
     auto* helpLabel = new QLabel(help, m_owner);
-    helpLabel->setStyleSheet(QStringLiteral("color: palette(mid); font-size: small;"));
+    helpLabel->setStyleSheet(QStringLiteral("color: palette(dark);"));
     m_grid->addWidget(name, m_row, 0);
     m_grid->addWidget(editor, m_row, 1);
     m_grid->addWidget(unitLabel, m_row, 2);
@@ -231,7 +232,7 @@ SettingsDialog::SettingsDialog(const PipelineConfig& cfg, QWidget* parent) : QDi
   connect(load, &QPushButton::clicked, this, &SettingsDialog::onLoad);
   connect(save, &QPushButton::clicked, this, &SettingsDialog::onSave);
   setConfig(cfg);
-  resize(760, 620);
+  resize(820, 640);
 }
 
 void SettingsDialog::buildTabs() {
