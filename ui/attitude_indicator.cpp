@@ -37,8 +37,7 @@ void AttitudeIndicator::paintEvent(QPaintEvent*) {
                           : tr("no attitude yet");
   double heading = std::fmod(90.0 - m_yaw + 720.0, 360.0);
   const QString hdg =
-      m_valid ? tr("hdg %1°  yaw %2°").arg(heading, 0, 'f', 1).arg(m_yaw, 0, 'f', 1)
-              : QString();
+      m_valid ? tr("hdg %1°  yaw %2°").arg(heading, 0, 'f', 1).arg(m_yaw, 0, 'f', 1) : QString();
   const double half = width() / 2.0;
   p.drawText(QRectF(0, top + side + 2, half, 16), Qt::AlignCenter, att);
   p.drawText(QRectF(half, top + side + 2, half, 16), Qt::AlignCenter, hdg);

@@ -426,9 +426,19 @@ void MainWindow::refreshNow() {
   }
   v.cursor = m_cursor;
   m_lastArrivalUs = m_walk ? m_walk->lastArrivalUs.load() : 0;
+  // Live, the raw plots and the floor plan redraw every frame; the attitude,
+  // ZUPT and error plots take turns (15 Hz each), which halves a frame's cost
+  // at 1 kHz. Their cursors still move every frame.
+  ++m_frame;
   for (std::size_t i = 0; i < m_panels.size(); ++i) {
     if (m_docks[i]->isHidden() || m_panels[i]->visibleRegion().isEmpty()) continue;
-    m_panels[i]->refresh(v);
+    const bool everyFrame = !v.live || i == 0 || i == 3;
+    const bool turn = (i == 2) == (m_frame % 2 == 0);
+    if (everyFrame || turn) {
+      m_panels[i]->refresh(v);
+    } else {
+      m_panels[i]->setCursorTime(v.cursor);
+    }
   }
   m_timeline->setCursorTime(m_cursor);
   updateStatusBar();

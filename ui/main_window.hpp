@@ -112,6 +112,7 @@ class MainWindow : public QMainWindow {
   bool m_cursorPinned = false;  // live: the user put the cursor somewhere
   quint64 m_pendingSeek = 0;    // replay: ignore playheads older than this seek
   qint64 m_lastArrivalUs = 0;
+  quint64 m_frame = 0;
   QString m_currentFile;
   bool m_demo = false;
 
