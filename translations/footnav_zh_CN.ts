@@ -703,7 +703,7 @@
     <message>
         <location line="+10"/>
         <source>E min, max (m)</source>
-        <translation>东向 最小, 最大 (m)</translation>
+        <translation>东向最小、最大 (m)</translation>
     </message>
     <message>
         <location line="+0"/>
@@ -713,12 +713,12 @@
     <message>
         <location line="+0"/>
         <source>E resid. / conf. (%)</source>
-        <translation>东向 残差率 / 置信度 (%)</translation>
+        <translation>东向残差率 / 置信度 (%)</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>N min, max (m)</source>
-        <translation>北向 最小, 最大 (m)</translation>
+        <translation>北向最小、最大 (m)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -728,7 +728,7 @@
     <message>
         <location line="+0"/>
         <source>N resid. / conf. (%)</source>
-        <translation>北向 残差率 / 置信度 (%)</translation>
+        <translation>北向残差率 / 置信度 (%)</translation>
     </message>
     <message>
         <location line="+0"/>
@@ -748,7 +748,7 @@
     <message>
         <location line="+0"/>
         <source>Final (m, % dist.)</source>
-        <translation>终点 (m, 距离 %)</translation>
+        <translation>终点误差 (m, 占距离 %)</translation>
     </message>
     <message>
         <location line="+0"/>
@@ -1213,7 +1213,7 @@
     <message>
         <location filename="../ui/raw_panel.cpp" line="+15"/>
         <source>Live window:</source>
-        <translation>实时窗口：</translation>
+        <translation>实时窗口时长：</translation>
     </message>
     <message>
         <location line="+2"/>
