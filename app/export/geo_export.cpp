@@ -9,10 +9,13 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
-#include <QXmlStreamWriter>
 
+#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <exception>
+#include <limits>
 
 namespace footnav::app {
 namespace {
@@ -32,22 +35,23 @@ Vec3 geodeticToEcef(double lat, double lon, double h) {
           (n * (1.0 - kWgsE2) + h) * std::sin(lat)};
 }
 
-// Fixed-point iteration on the latitude; near the surface it gains about
-// three digits per step, so 1e-14 rad (sub-micrometre) takes 4-6 steps.
+// Bowring's method (Bowring 1976) iterated on the reduced latitude: for
+// points within a few km of the surface the first step is good to about
+// 0.1 mm and the second to far below a micrometre, so two steps suffice.
 GeoPoint ecefToGeodetic(const Vec3& e) {
+  constexpr double kB = kWgsA * (1.0 - kWgsF);
+  constexpr double kEp2 = (kWgsA * kWgsA - kB * kB) / (kB * kB);
   const double p = std::hypot(e.x(), e.y());
   const double lon = std::atan2(e.y(), e.x());
-  double lat = std::atan2(e.z(), p * (1.0 - kWgsE2));
-  double h = 0.0;
-  for (int i = 0; i < 12; ++i) {
-    const double s = std::sin(lat);
-    const double n = kWgsA / std::sqrt(1.0 - kWgsE2 * s * s);
-    h = p / std::cos(lat) - n;
-    const double next = std::atan2(e.z(), p * (1.0 - kWgsE2 * n / (n + h)));
-    const bool done = std::abs(next - lat) < 1e-14;
-    lat = next;
-    if (done) break;
+  double beta = std::atan2(e.z() * kWgsA, p * kB);
+  double lat = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const double sb = std::sin(beta), cb = std::cos(beta);
+    lat = std::atan2(e.z() + kEp2 * kB * sb * sb * sb, p - kWgsE2 * kWgsA * cb * cb * cb);
+    beta = std::atan((1.0 - kWgsF) * std::tan(lat));
   }
+  const double sl = std::sin(lat), cl = std::cos(lat);
+  const double h = p * cl + e.z() * sl - kWgsA * std::sqrt(1.0 - kWgsE2 * sl * sl);
   return {lat * kRadToDeg, lon * kRadToDeg, h};
 }
 
@@ -60,9 +64,6 @@ Mat3 enuToEcef(double lat, double lon) {
   return r;
 }
 
-QString coord(double deg) { return QString::number(deg, 'f', 9); }
-QString metres(double m) { return QString::number(m, 'f', 3); }
-
 /// The walk's start (metadata `started`, ISO 8601), invalid when absent.
 QDateTime startTime(const WalkExportData& data) {
   const std::string s = metaValue(data.meta, "started");
@@ -70,11 +71,6 @@ QDateTime startTime(const WalkExportData& data) {
   QDateTime t = QDateTime::fromString(QString::fromStdString(s), Qt::ISODateWithMs);
   if (!t.isValid()) t = QDateTime::fromString(QString::fromStdString(s), Qt::ISODate);
   return t.isValid() ? t.toUTC() : QDateTime();
-}
-
-QString isoTime(const QDateTime& start, double t) {
-  return start.addMSecs(std::llround(t * 1000.0))
-      .toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss.zzzZ"));
 }
 
 bool writeFile(const QString& path, const QByteArray& bytes, QString* error) {
@@ -85,13 +81,6 @@ bool writeFile(const QString& path, const QByteArray& bytes, QString* error) {
     return false;
   }
   return true;
-}
-
-std::vector<Vec3> truthPositions(const WalkExportData& data) {
-  std::vector<Vec3> p;
-  p.reserve(data.truth.size());
-  for (const auto& t : data.truth) p.push_back(t.p);
-  return p;
 }
 
 QString kmlColor(std::uint32_t rgb) {
@@ -120,22 +109,33 @@ Vec3 planToEnu(const GeoAnchor& anchor, const Vec3& local) {
   return {c * local.x() + s * local.y(), -s * local.x() + c * local.y(), local.z()};
 }
 
-GeoPoint localToGeodetic(const GeoAnchor& anchor, const Vec3& local) {
+LocalTangentPlane::LocalTangentPlane(const GeoAnchor& anchor) {
   const double lat = anchor.latitudeDeg * kDegToRad, lon = anchor.longitudeDeg * kDegToRad;
-  const Vec3 ecef =
-      geodeticToEcef(lat, lon, anchor.altitudeM) + enuToEcef(lat, lon) * planToEnu(anchor, local);
-  return ecefToGeodetic(ecef);
+  m_originEcef = geodeticToEcef(lat, lon, anchor.altitudeM);
+  const Mat3 enu = enuToEcef(lat, lon);
+  // planToEnu as a matrix: columns are the plan axes in east/north/up.
+  const Mat3 planToEnuM =
+      (Mat3() << planToEnu(anchor, Vec3::UnitX()), planToEnu(anchor, Vec3::UnitY()), Vec3::UnitZ())
+          .finished();
+  m_planToEcef = enu * planToEnuM;
+}
+
+GeoPoint LocalTangentPlane::toGeodetic(const Vec3& local) const {
+  return ecefToGeodetic(m_originEcef + m_planToEcef * local);
+}
+
+Vec3 LocalTangentPlane::toLocal(const GeoPoint& point) const {
+  const Vec3 e = geodeticToEcef(point.latitudeDeg * kDegToRad, point.longitudeDeg * kDegToRad,
+                                point.altitudeM);
+  return m_planToEcef.transpose() * (e - m_originEcef);  // orthonormal: inverse = transpose
+}
+
+GeoPoint localToGeodetic(const GeoAnchor& anchor, const Vec3& local) {
+  return LocalTangentPlane(anchor).toGeodetic(local);
 }
 
 Vec3 geodeticToLocal(const GeoAnchor& anchor, const GeoPoint& point) {
-  const double lat = anchor.latitudeDeg * kDegToRad, lon = anchor.longitudeDeg * kDegToRad;
-  const Vec3 d = geodeticToEcef(point.latitudeDeg * kDegToRad, point.longitudeDeg * kDegToRad,
-                                point.altitudeM) -
-                 geodeticToEcef(lat, lon, anchor.altitudeM);
-  const Vec3 enu = enuToEcef(lat, lon).transpose() * d;
-  const double h = anchor.headingDeg * kDegToRad;
-  const double c = std::cos(h), s = std::sin(h);
-  return {c * enu.x() - s * enu.y(), s * enu.x() + c * enu.y(), enu.z()};
+  return LocalTangentPlane(anchor).toLocal(point);
 }
 
 std::optional<TrackFormat> trackFormatFromName(const QString& name) {
@@ -169,21 +169,119 @@ QString noAnchorMessage() {
       "CSV); set the floor plan's latitude, longitude and heading to export GeoJSON, GPX or KML.");
 }
 
-QByteArray geoJsonDocument(const WalkExportData& data, const GeoAnchor& anchor) {
-  auto line = [&](const std::vector<Vec3>& pts) {
-    QJsonArray coords;
-    for (const Vec3& p : pts) {
-      const GeoPoint g = localToGeodetic(anchor, p);
-      coords.append(QJsonArray{g.longitudeDeg, g.latitudeDeg, std::round(g.altitudeM * 1e3) / 1e3});
+namespace {
+
+/// Appends text to a byte buffer; the writers below emit their documents
+/// directly (an hour at 100 Hz is a million points: no DOM, no per-point
+/// QString), escaping only the few free-text fields.
+class Out {
+ public:
+  explicit Out(std::size_t reserve) { m_b.reserve(static_cast<qsizetype>(reserve)); }
+  Out& operator<<(const char* s) {
+    m_b.append(s);
+    return *this;
+  }
+  Out& operator<<(const QByteArray& s) {
+    m_b.append(s);
+    return *this;
+  }
+  Out& fixed(double v, int decimals) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+    m_b.append(buf, r.ptr - buf);
+    return *this;
+  }
+  Out& xml(const QString& text) {
+    m_b.append(text.toHtmlEscaped().toUtf8());
+    return *this;
+  }
+  Out& json(const QJsonValue& v) {  // a JSON value, compact
+    m_b.append(QJsonDocument(QJsonArray{v}).toJson(QJsonDocument::Compact).chopped(1).mid(1));
+    return *this;
+  }
+  [[nodiscard]] QByteArray take() { return std::move(m_b); }
+
+ private:
+  QByteArray m_b;
+};
+
+/// ISO 8601 UTC with milliseconds, fast (no QDateTime per point).
+class TimeFormatter {
+ public:
+  explicit TimeFormatter(const QDateTime& start) : m_startMs(start.toMSecsSinceEpoch()) {}
+  [[nodiscard]] QByteArray at(double t) const {
+    const long long ms = m_startMs + std::llround(t * 1000.0);
+    const long long secs = ms >= 0 ? ms / 1000 : (ms - 999) / 1000;
+    if (secs != m_cachedSecs) {  // the date and time of day change once a second
+      const std::time_t tt = static_cast<std::time_t>(secs);
+      std::tm tm{};
+      gmtime_r(&tt, &tm);
+      char buf[32];
+      const int n =
+          std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.", tm.tm_year + 1900,
+                        tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec);
+      m_prefix = QByteArray(buf, n);
+      m_cachedSecs = secs;
     }
-    return QJsonObject{{"type", "LineString"}, {"coordinates", coords}};
+    const int milli = static_cast<int>(ms - secs * 1000LL);
+    const char tail[5] = {static_cast<char>('0' + milli / 100),
+                          static_cast<char>('0' + milli / 10 % 10),
+                          static_cast<char>('0' + milli % 10), 'Z', 0};
+    return m_prefix + tail;
+  }
+
+ private:
+  long long m_startMs;
+  mutable long long m_cachedSecs = std::numeric_limits<long long>::min();
+  mutable QByteArray m_prefix;
+};
+
+std::size_t pointCount(const WalkExportData& d) {
+  std::size_t n = d.truth.size() + d.checkpoints.size();
+  for (const auto& t : d.tracks) n += t.rows.size();
+  return n;
+}
+
+QString checkpointName(const Checkpoint& c, std::size_t i) {
+  return c.label.empty() ? QString::number(i + 1) : QString::fromStdString(c.label);
+}
+
+}  // namespace
+
+QByteArray geoJsonDocument(const WalkExportData& data, const GeoAnchor& anchor) {
+  const LocalTangentPlane plane(anchor);
+  Out o(pointCount(data) * 48 + 4096);
+  auto line = [&](const auto& rows) {
+    o << "\"geometry\":{\"type\":\"LineString\",\"coordinates\":[";
+    bool first = true;
+    for (const auto& r : rows) {
+      const GeoPoint g = plane.toGeodetic(r.p);
+      o << (first ? "[" : ",[");
+      o.fixed(g.longitudeDeg, 9) << ",";
+      o.fixed(g.latitudeDeg, 9) << ",";
+      o.fixed(g.altitudeM, 3) << "]";
+      first = false;
+    }
+    o << "]}";
   };
   const QDateTime start = startTime(data);
-  QJsonArray features;
+  o << "{\"type\":\"FeatureCollection\",\n\"footnav_log\":";
+  o.json(data.logName);
+  o << ",\n\"footnav_anchor\":";
+  o.json(QJsonObject{{"latitude_deg", anchor.latitudeDeg},
+                     {"longitude_deg", anchor.longitudeDeg},
+                     {"heading_deg", anchor.headingDeg},
+                     {"altitude_m", anchor.altitudeM}});
+  o << ",\n\"features\":[";
+  bool firstFeature = true;
+  auto feature = [&](const QJsonObject& props) {
+    o << (firstFeature ? "\n{\"type\":\"Feature\",\"properties\":"
+                       : ",\n{\"type\":\"Feature\",\"properties\":");
+    o.json(props);
+    o << ",";
+    firstFeature = false;
+  };
   for (const ExportTrack& tr : data.tracks) {
-    std::vector<Vec3> pts;
-    pts.reserve(tr.rows.size());
-    for (const auto& r : tr.rows) pts.push_back(r.p);
     QJsonObject props{
         {"filter", QString::fromLatin1(estimatorName(tr.id))},
         {"name", estimatorLabel(tr.id)},
@@ -194,151 +292,120 @@ QByteArray geoJsonDocument(const WalkExportData& data, const GeoAnchor& anchor) 
       props["t_start_s"] = tr.rows.front().t;
       props["t_end_s"] = tr.rows.back().t;
       if (start.isValid()) {
-        props["time_start"] = isoTime(start, tr.rows.front().t);
-        props["time_end"] = isoTime(start, tr.rows.back().t);
+        const TimeFormatter tf(start);
+        props["time_start"] = QString::fromLatin1(tf.at(tr.rows.front().t));
+        props["time_end"] = QString::fromLatin1(tf.at(tr.rows.back().t));
       }
     }
     const QJsonObject m = filterMetrics(data, tr.id);
     if (!m.isEmpty()) props["metrics"] = m;
     if (!data.aligned.isEmpty()) props["aligned"] = data.aligned;
-    features.append(
-        QJsonObject{{"type", "Feature"}, {"geometry", line(pts)}, {"properties", props}});
+    feature(props);
+    line(tr.rows);
+    o << "}";
   }
   if (!data.truth.empty()) {
-    features.append(QJsonObject{{"type", "Feature"},
-                                {"geometry", line(truthPositions(data))},
-                                {"properties", QJsonObject{{"name", "truth"}, {"role", "truth"}}}});
+    feature(QJsonObject{{"name", "truth"}, {"role", "truth"}});
+    line(data.truth);
+    o << "}";
   }
   for (std::size_t i = 0; i < data.checkpoints.size(); ++i) {
     const Checkpoint& c = data.checkpoints[i];
-    const GeoPoint g = localToGeodetic(anchor, Vec3(c.x, c.y, 0.0));
-    features.append(QJsonObject{
-        {"type", "Feature"},
-        {"geometry", QJsonObject{{"type", "Point"},
-                                 {"coordinates", QJsonArray{g.longitudeDeg, g.latitudeDeg}}}},
-        {"properties", QJsonObject{{"role", "checkpoint"},
-                                   {"index", static_cast<qint64>(i)},
-                                   {"name", QString::fromStdString(c.label)}}}});
+    const GeoPoint g = plane.toGeodetic(Vec3(c.x, c.y, 0.0));
+    feature(QJsonObject{{"role", "checkpoint"},
+                        {"index", static_cast<qint64>(i)},
+                        {"name", QString::fromStdString(c.label)}});
+    o << "\"geometry\":{\"type\":\"Point\",\"coordinates\":[";
+    o.fixed(g.longitudeDeg, 9) << ",";
+    o.fixed(g.latitudeDeg, 9) << "]}}";
   }
-  QJsonObject anchorObj{{"latitude_deg", anchor.latitudeDeg},
-                        {"longitude_deg", anchor.longitudeDeg},
-                        {"heading_deg", anchor.headingDeg},
-                        {"altitude_m", anchor.altitudeM}};
-  QJsonObject root{{"type", "FeatureCollection"},
-                   {"features", features},
-                   {"footnav_anchor", anchorObj},
-                   {"footnav_log", data.logName}};
-  return QJsonDocument(root).toJson(QJsonDocument::Indented);
+  o << "\n]}\n";
+  return o.take();
 }
 
 QByteArray gpxDocument(const WalkExportData& data, const GeoAnchor& anchor) {
-  QByteArray out;
-  QXmlStreamWriter w(&out);
-  w.setAutoFormatting(true);
-  w.writeStartDocument();
-  w.writeDefaultNamespace(QStringLiteral("http://www.topografix.com/GPX/1/1"));
-  w.writeStartElement(QStringLiteral("gpx"));
-  w.writeAttribute(QStringLiteral("version"), QStringLiteral("1.1"));
-  w.writeAttribute(QStringLiteral("creator"), QStringLiteral("footnav"));
+  const LocalTangentPlane plane(anchor);
   const QDateTime start = startTime(data);
-  w.writeStartElement(QStringLiteral("metadata"));
-  w.writeTextElement(QStringLiteral("name"), data.logName);
-  if (start.isValid()) w.writeTextElement(QStringLiteral("time"), isoTime(start, 0.0));
-  w.writeEndElement();
-  auto point = [&](const QString& tag, const Vec3& p, double t, bool timed) {
-    const GeoPoint g = localToGeodetic(anchor, p);
-    w.writeStartElement(tag);
-    w.writeAttribute(QStringLiteral("lat"), coord(g.latitudeDeg));
-    w.writeAttribute(QStringLiteral("lon"), coord(g.longitudeDeg));
-    w.writeTextElement(QStringLiteral("ele"), metres(g.altitudeM));
-    if (timed && start.isValid()) w.writeTextElement(QStringLiteral("time"), isoTime(start, t));
+  const TimeFormatter tf(start.isValid() ? start : QDateTime::fromMSecsSinceEpoch(0, Qt::UTC));
+  Out o(pointCount(data) * (start.isValid() ? 110 : 75) + 4096);
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+       "<gpx xmlns=\"http://www.topografix.com/GPX/1/1\" version=\"1.1\" creator=\"footnav\">\n"
+       "  <metadata>\n    <name>";
+  o.xml(data.logName) << "</name>\n";
+  if (start.isValid()) o << "    <time>" << tf.at(0.0) << "</time>\n";
+  o << "  </metadata>\n";
+  auto point = [&](const char* tag, const Vec3& p) {
+    const GeoPoint g = plane.toGeodetic(p);
+    o << "<" << tag << " lat=\"";
+    o.fixed(g.latitudeDeg, 9) << "\" lon=\"";
+    o.fixed(g.longitudeDeg, 9) << "\"><ele>";
+    o.fixed(g.altitudeM, 3) << "</ele>";
   };
-  for (const Checkpoint& c : data.checkpoints) {  // GPX 1.1: wpt before trk
-    point(QStringLiteral("wpt"), Vec3(c.x, c.y, 0.0), 0.0, false);
-    if (!c.label.empty())
-      w.writeTextElement(QStringLiteral("name"), QString::fromStdString(c.label));
-    w.writeEndElement();
+  for (std::size_t i = 0; i < data.checkpoints.size(); ++i) {  // GPX 1.1: wpt before trk
+    const Checkpoint& c = data.checkpoints[i];
+    o << "  ";
+    point("wpt", Vec3(c.x, c.y, 0.0));
+    o << "<name>";
+    o.xml(checkpointName(c, i)) << "</name></wpt>\n";
   }
   auto track = [&](const QString& name, const auto& rows) {
-    w.writeStartElement(QStringLiteral("trk"));
-    w.writeTextElement(QStringLiteral("name"), name);
-    w.writeStartElement(QStringLiteral("trkseg"));
+    o << "  <trk>\n    <name>";
+    o.xml(name) << "</name>\n    <trkseg>\n";
     for (const auto& r : rows) {
-      point(QStringLiteral("trkpt"), r.p, r.t, true);
-      w.writeEndElement();
+      o << "      ";
+      point("trkpt", r.p);
+      if (start.isValid()) o << "<time>" << tf.at(r.t) << "</time>";
+      o << "</trkpt>\n";
     }
-    w.writeEndElement();
-    w.writeEndElement();
+    o << "    </trkseg>\n  </trk>\n";
   };
   for (const ExportTrack& tr : data.tracks) track(estimatorLabel(tr.id), tr.rows);
   if (!data.truth.empty()) track(QStringLiteral("truth"), data.truth);
-  w.writeEndElement();
-  w.writeEndDocument();
-  return out;
+  o << "</gpx>\n";
+  return o.take();
 }
 
 QByteArray kmlDocument(const WalkExportData& data, const GeoAnchor& anchor) {
-  QByteArray out;
-  QXmlStreamWriter w(&out);
-  w.setAutoFormatting(true);
-  w.writeStartDocument();
-  w.writeDefaultNamespace(QStringLiteral("http://www.opengis.net/kml/2.2"));
-  w.writeStartElement(QStringLiteral("kml"));
-  w.writeStartElement(QStringLiteral("Document"));
-  w.writeTextElement(QStringLiteral("name"), data.logName);
-  auto style = [&](const QString& id, std::uint32_t rgb) {
-    w.writeStartElement(QStringLiteral("Style"));
-    w.writeAttribute(QStringLiteral("id"), id);
-    w.writeStartElement(QStringLiteral("LineStyle"));
-    w.writeTextElement(QStringLiteral("color"), kmlColor(rgb));
-    w.writeTextElement(QStringLiteral("width"), QStringLiteral("3"));
-    w.writeEndElement();
-    w.writeEndElement();
+  const LocalTangentPlane plane(anchor);
+  Out o(pointCount(data) * 40 + 4096);
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+       "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n  <name>";
+  o.xml(data.logName) << "</name>\n";
+  auto style = [&](const char* id, std::uint32_t rgb) {
+    o << "  <Style id=\"" << id << "\"><LineStyle><color>" << kmlColor(rgb).toLatin1()
+      << "</color><width>3</width></LineStyle></Style>\n";
+  };
+  for (const ExportTrack& tr : data.tracks) style(estimatorName(tr.id), estimatorRgb(tr.id));
+  style("truth", 0x505058);
+  auto placemark = [&](const QString& name, const char* styleId, const auto& rows) {
+    o << "  <Placemark>\n    <name>";
+    o.xml(name) << "</name>\n    <styleUrl>#" << styleId
+                << "</styleUrl>\n    <LineString>\n      <tessellate>1</tessellate>\n"
+                   "      <coordinates>";
+    bool first = true;
+    for (const auto& r : rows) {
+      const GeoPoint g = plane.toGeodetic(r.p);
+      if (!first) o << " ";
+      o.fixed(g.longitudeDeg, 9) << ",";
+      o.fixed(g.latitudeDeg, 9) << ",";
+      o.fixed(g.altitudeM, 3);
+      first = false;
+    }
+    o << "</coordinates>\n    </LineString>\n  </Placemark>\n";
   };
   for (const ExportTrack& tr : data.tracks)
-    style(QString::fromLatin1(estimatorName(tr.id)), estimatorRgb(tr.id));
-  style(QStringLiteral("truth"), 0x505058);
-  auto placemark = [&](const QString& name, const QString& styleId, const std::vector<Vec3>& pts) {
-    QString coords;
-    coords.reserve(static_cast<qsizetype>(pts.size()) * 40);
-    for (const Vec3& p : pts) {
-      const GeoPoint g = localToGeodetic(anchor, p);
-      coords += coord(g.longitudeDeg) + QLatin1Char(',') + coord(g.latitudeDeg) + QLatin1Char(',') +
-                metres(g.altitudeM) + QLatin1Char(' ');
-    }
-    w.writeStartElement(QStringLiteral("Placemark"));
-    w.writeTextElement(QStringLiteral("name"), name);
-    w.writeTextElement(QStringLiteral("styleUrl"), QLatin1Char('#') + styleId);
-    w.writeStartElement(QStringLiteral("LineString"));
-    w.writeTextElement(QStringLiteral("tessellate"), QStringLiteral("1"));
-    w.writeTextElement(QStringLiteral("coordinates"), coords.trimmed());
-    w.writeEndElement();
-    w.writeEndElement();
-  };
-  for (const ExportTrack& tr : data.tracks) {
-    std::vector<Vec3> pts;
-    pts.reserve(tr.rows.size());
-    for (const auto& r : tr.rows) pts.push_back(r.p);
-    placemark(estimatorLabel(tr.id), QString::fromLatin1(estimatorName(tr.id)), pts);
-  }
-  if (!data.truth.empty())
-    placemark(QStringLiteral("truth"), QStringLiteral("truth"), truthPositions(data));
+    placemark(estimatorLabel(tr.id), estimatorName(tr.id), tr.rows);
+  if (!data.truth.empty()) placemark(QStringLiteral("truth"), "truth", data.truth);
   for (std::size_t i = 0; i < data.checkpoints.size(); ++i) {
     const Checkpoint& c = data.checkpoints[i];
-    const GeoPoint g = localToGeodetic(anchor, Vec3(c.x, c.y, 0.0));
-    w.writeStartElement(QStringLiteral("Placemark"));
-    w.writeTextElement(QStringLiteral("name"),
-                       c.label.empty() ? QString::number(i + 1) : QString::fromStdString(c.label));
-    w.writeStartElement(QStringLiteral("Point"));
-    w.writeTextElement(QStringLiteral("coordinates"),
-                       coord(g.longitudeDeg) + QLatin1Char(',') + coord(g.latitudeDeg));
-    w.writeEndElement();
-    w.writeEndElement();
+    const GeoPoint g = plane.toGeodetic(Vec3(c.x, c.y, 0.0));
+    o << "  <Placemark><name>";
+    o.xml(checkpointName(c, i)) << "</name><Point><coordinates>";
+    o.fixed(g.longitudeDeg, 9) << ",";
+    o.fixed(g.latitudeDeg, 9) << "</coordinates></Point></Placemark>\n";
   }
-  w.writeEndElement();
-  w.writeEndElement();
-  w.writeEndDocument();
-  return out;
+  o << "</Document>\n</kml>\n";
+  return o.take();
 }
 
 ExportResult exportTracks(const WalkExportData& data, TrackFormat format, const QString& path,

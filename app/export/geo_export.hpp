@@ -39,6 +39,20 @@ struct GeoPoint {
   double altitudeM = 0.0;
 };
 
+/// The tangent plane at an anchor, with the anchor's ECEF position and the
+/// plan -> ECEF rotation computed once (a conversion then costs one rotation
+/// and a few iterations of the latitude).
+class LocalTangentPlane {
+ public:
+  explicit LocalTangentPlane(const GeoAnchor& anchor);
+  [[nodiscard]] GeoPoint toGeodetic(const Vec3& local) const;
+  [[nodiscard]] Vec3 toLocal(const GeoPoint& point) const;
+
+ private:
+  Vec3 m_originEcef;
+  Mat3 m_planToEcef;  ///< columns: plan x, plan y, up in ECEF
+};
+
 /// Local plan metres -> WGS-84 (exact tangent plane at the anchor).
 [[nodiscard]] GeoPoint localToGeodetic(const GeoAnchor& anchor, const Vec3& local);
 /// The inverse: WGS-84 -> local plan metres.

@@ -164,7 +164,10 @@ class TestExportGeo : public QObject {
         if (filter == QLatin1String("ins")) {  // (100, 0) m: 100 m east
           const QJsonArray last = coords.last().toArray();
           const GeoPoint g = localToGeodetic(a, Vec3(100.0, 0.0, 0.0));
-          QVERIFY(std::abs(last[0].toDouble() - g.longitudeDeg) < 1e-11);
+          // Written with 9 decimals of a degree: well inside 1 mm (~1.3e-8 deg here).
+          const double mmInDeg = 0.001 / (kA * std::cos(a.latitudeDeg * kDegToRad)) * kRadToDeg;
+          QVERIFY(std::abs(last[0].toDouble() - g.longitudeDeg) < mmInDeg / 10.0);
+          QVERIFY(std::abs(last[1].toDouble() - g.latitudeDeg) < mmInDeg / 10.0);
           QVERIFY(last[0].toDouble() > a.longitudeDeg);
         }
       } else if (geom["type"].toString() == QLatin1String("Point")) {
