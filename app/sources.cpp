@@ -10,6 +10,9 @@ sim::SimConfig demoSimConfig(double rateHz) {
   cfg.route = "paper";
   cfg.rateHz = rateHz;
   cfg.seed = 1;
+  // Back and forth along the open route for about 15 minutes before the demo
+  // loops, so the module never jumps from the route's end to its start.
+  cfg.laps = 40;
   return cfg;
 }
 
@@ -26,7 +29,8 @@ SourceFactory defaultSourceFactory() {
     cfg.encoding = spec.encoding == io::Encoding::Text ? io::Encoding::Text : io::Encoding::Binary;
     const sim::SimConfig sim = demoSimConfig(spec.demoRateHz);
     return std::make_unique<link::VirtualModuleSource>(
-        link::VirtualModule::simulatedWalk(sim.route, sim.rateHz, sim.seed), cfg, spec.demoSpeed);
+        link::VirtualModule::simulatedWalk(sim.route, sim.rateHz, sim.seed, sim.laps), cfg,
+        spec.demoSpeed);
   };
 }
 

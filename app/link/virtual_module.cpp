@@ -81,8 +81,9 @@ VirtualFaults VirtualFaults::parse(const std::string& spec) {
 }
 
 io::WalkLog VirtualModule::simulatedWalk(const std::string& route, double rateHz,
-                                         std::uint64_t seed) {
+                                         std::uint64_t seed, int laps) {
   sim::SimConfig cfg;
+  cfg.laps = laps;
   cfg.route = route;
   cfg.rateHz = rateHz;
   cfg.seed = seed;
@@ -216,7 +217,11 @@ VirtualModuleSource* VirtualModuleSource::demo(QObject* parent) {
   VirtualModuleConfig cfg;
   cfg.loop = true;
   cfg.sourceName = "route:paper";
-  return new VirtualModuleSource(VirtualModule::simulatedWalk("paper", 100.0, 1), cfg, 1.0, parent);
+  // 40 laps of the open paper route walk it back and forth for about 15 minutes
+  // without the jump a restart at the start pose would be (the route's ends
+  // are 0.14 m and 40 deg of heading apart); only then does the demo loop.
+  return new VirtualModuleSource(VirtualModule::simulatedWalk("paper", 100.0, 1, 40), cfg, 1.0,
+                                 parent);
 }
 
 QString VirtualModuleSource::description() const {

@@ -67,7 +67,7 @@ class VirtualModule {
 
   /// A simulated walk along `route` (sim::namedRoute) at `rateHz`.
   [[nodiscard]] static io::WalkLog simulatedWalk(const std::string& route, double rateHz,
-                                                 std::uint64_t seed);
+                                                 std::uint64_t seed, int laps = 1);
 
   /// What a new connection sees first: the device-info frame (text: `#` metadata lines).
   void connectionStarted(std::string& out);
