@@ -267,6 +267,7 @@ int run(const QStringList& args) {
   }
   if (p.isSet(plot)) {
     std::vector<ui::AllanPlotSeries> series;
+    series.reserve(results.size());
     for (const auto& r : results) {
       series.push_back({QString::fromLatin1(r.spec->name), r.curve, r.terms});
     }

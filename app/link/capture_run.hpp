@@ -86,6 +86,6 @@ struct CaptureCliOptions {
 [[nodiscard]] bool captureFailedOnDevice(const CaptureResult& r);
 [[nodiscard]] const char* captureEndText(CaptureEnd e);
 /// "stopped: ... after N s; bytes, samples" and the counters line, on stderr.
-void printCaptureSummary(const QString& command, const CaptureResult& r);
+void printCaptureSummary(const QString& cmd, const CaptureResult& r);
 
 }  // namespace footnav::link

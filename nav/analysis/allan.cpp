@@ -54,8 +54,9 @@ std::vector<std::size_t> logSpacedClusterSizes(std::size_t n, int perDecade,
                                                double minClustersPerM) {
   std::vector<std::size_t> ms;
   if (n < 3 || perDecade < 1) return ms;
+  const std::size_t largestM = (n - 1) / 2;  // whole clusters: floor((n - 1) / 2)
   const double limit = std::min(static_cast<double>(n) / std::max(minClustersPerM, 2.0),
-                                static_cast<double>((n - 1) / 2));
+                                static_cast<double>(largestM));
   for (int k = 0;; ++k) {
     const double m = std::round(std::pow(10.0, static_cast<double>(k) / perDecade));
     if (m > limit) break;

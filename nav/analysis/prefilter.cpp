@@ -98,6 +98,7 @@ void SlidingDenoiser::processWindow(std::size_t first, std::size_t count, std::s
                                     std::size_t keepEnd) {
   const std::size_t off = first - m_rawFirst;
   std::vector<std::vector<double>> out;
+  out.reserve(kImuChannels.size());
   for (Channel c : kImuChannels) {
     out.push_back(denoiseChannel(m_raw, off, off + count, c, m_wavelet, m_opt));
   }

@@ -106,7 +106,7 @@ void writeTrackFile(const std::string& path, const std::vector<TrackRow>& rows,
                     const Metadata& comments);
 /// Reads a track file back (for tests and for the window's "open track").
 [[nodiscard]] std::vector<TrackRow> readTrack(const std::string& path);
-/// Same, from text already in memory; `name` is used in messages.
-[[nodiscard]] std::vector<TrackRow> parseTrack(std::string_view text, const std::string& name);
+/// Same, from text already in memory; `path` names it in messages.
+[[nodiscard]] std::vector<TrackRow> parseTrack(std::string_view text, const std::string& path);
 
 }  // namespace footnav::io

@@ -214,18 +214,16 @@ class RowParser {
     for (int k = 0; k < 3; ++k) {
       const int f = kMx + k;
       const auto cell = trim(cells[idx(f)]);
-      double v = kNaN;
-      if (cell.empty()) {
-        missing = true;
-      } else if (!parseDouble(cell, v)) {
+      double v = kNaN;  // an empty cell stays nan
+      if (!cell.empty() && !parseDouble(cell, v)) {
         return "column '" + m_map.name[static_cast<std::size_t>(f)] + "': '" + std::string(cell) +
                "' is not a number";
-      } else if (std::isinf(v)) {
+      }
+      if (std::isinf(v)) {
         return "column '" + m_map.name[static_cast<std::size_t>(f)] + "': '" + std::string(cell) +
                "' is not a finite number";
-      } else if (std::isnan(v)) {
-        missing = true;
       }
+      if (std::isnan(v)) missing = true;
       mag[k] = v * m_map.scale[static_cast<std::size_t>(f)];
     }
     if (missing) mag = Vec3::Constant(kNaN);

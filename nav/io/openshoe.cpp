@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <cmath>
+#include <utility>
 
 namespace footnav::io::openshoe {
 
@@ -59,7 +60,7 @@ Eigen::Matrix4d StepDisplacement::covarianceMatrix() const {
 
 // ----------------------------------------------------------------- Decoder
 
-Decoder::Decoder(DecoderOptions opts) : m_opts(opts) {}
+Decoder::Decoder(DecoderOptions opts) : m_opts(std::move(opts)) {}
 
 void Decoder::feed(std::span<const std::uint8_t> bytes, std::vector<ImuSample>& samples,
                    std::vector<StepDisplacement>& steps) {

@@ -134,7 +134,7 @@ constexpr std::array<std::uint64_t, 20> kPow10 = {1ULL,
 char* writeNonFinite(char* p, double v) {
   const char* s = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
   const std::size_t n = std::strlen(s);
-  std::memcpy(p, s, n);
+  std::copy_n(s, n, p);  // into the row buffer: no terminator wanted
   return p + n;
 }
 
