@@ -223,6 +223,27 @@ class TestExportGeo : public QObject {
     QVERIFY(std::abs(lonLatAlt[0].toDouble() - zurich().longitudeDeg) < 1e-9);  // lon first
   }
 
+  void freeTextIsEscaped() {
+    WalkExportData d = sampleWalk();
+    d.logName = QStringLiteral("walk <1> & \"2\" 'ü'.csv");
+    d.checkpoints[0].label = "door <A>";
+    for (const QByteArray& doc : {gpxDocument(d, zurich()), kmlDocument(d, zurich())}) {
+      QXmlStreamReader r(doc);
+      QStringList names;
+      while (!r.atEnd()) {
+        r.readNext();
+        if (r.isStartElement() && r.name() == QLatin1String("name")) names << r.readElementText();
+      }
+      QVERIFY2(!r.hasError(), qPrintable(r.errorString()));
+      QVERIFY(names.contains(d.logName));
+      QVERIFY(names.contains(QStringLiteral("door <A>")));
+    }
+    QJsonParseError err;
+    const QJsonDocument doc = QJsonDocument::fromJson(geoJsonDocument(d, zurich()), &err);
+    QCOMPARE(err.error, QJsonParseError::NoError);
+    QCOMPARE(doc.object()["footnav_log"].toString(), d.logName);
+  }
+
   void geoFormatsRefusedWithoutAnchor() {
     QTemporaryDir dir;
     for (TrackFormat f : {TrackFormat::GeoJson, TrackFormat::Gpx, TrackFormat::Kml}) {
