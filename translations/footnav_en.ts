@@ -4,7 +4,7 @@
 <context>
     <name>ExportText</name>
     <message>
-        <location filename="../app/export/geo_export.cpp" line="+76"/>
+        <location filename="../app/export/geo_export.cpp" line="+79"/>
         <source>Could not write %1: %2.</source>
         <translation>Could not write %1: %2.</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>This walk has no anchor on the globe, so only local metres can be exported (the track CSV); set the floor plan&apos;s latitude, longitude and heading to export GeoJSON, GPX or KML.</translation>
     </message>
     <message>
-        <location line="+237"/>
+        <location line="+248"/>
         <source>There is no track to export yet: load or record a walk first.</source>
         <translation>There is no track to export yet: load or record a walk first.</translation>
     </message>

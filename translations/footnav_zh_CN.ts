@@ -4,7 +4,7 @@
 <context>
     <name>ExportText</name>
     <message>
-        <location filename="../app/export/geo_export.cpp" line="+76"/>
+        <location filename="../app/export/geo_export.cpp" line="+79"/>
         <source>Could not write %1: %2.</source>
         <translation>无法写入 %1：%2。</translation>
     </message>
@@ -14,7 +14,7 @@
         <translation>此行走记录没有地理锚点，只能导出本地米制坐标（轨迹 CSV）；请设置平面图的纬度、经度和航向后再导出 GeoJSON、GPX 或 KML。</translation>
     </message>
     <message>
-        <location line="+237"/>
+        <location line="+248"/>
         <source>There is no track to export yet: load or record a walk first.</source>
         <translation>还没有可导出的轨迹：请先加载或录制一段行走记录。</translation>
     </message>

@@ -12,6 +12,7 @@
 #include <QFile>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSet>
 #include <QStandardPaths>
 #include <QXmlStreamReader>
 #include <QtTest>
@@ -30,6 +31,7 @@ struct Message {
   QStringList translations;  // one, or the numerus forms
   QString type;              // "", "unfinished", "vanished", "obsolete"
   bool numerus = false;
+  QString comment;  // the disambiguation of tr(source, comment)
 };
 
 // Reads a Qt Linguist .ts file (TS 2.1: context > name, message > source, translation).
@@ -50,9 +52,13 @@ QList<Message> readTs(const QString& path, QString* error) {
     if (name == u"name") {
       context = xml.readElementText();
     } else if (name == u"message") {
-      m = Message{context, {}, {}, {}, xml.attributes().value(QLatin1String("numerus")) == u"yes"};
+      m = Message{};
+      m.context = context;
+      m.numerus = xml.attributes().value(QLatin1String("numerus")) == u"yes";
     } else if (name == u"source") {
       m.source = xml.readElementText();
+    } else if (name == u"comment") {
+      m.comment = xml.readElementText();
     } else if (name == u"translation") {
       m.type = xml.attributes().value(QLatin1String("type")).toString();
       if (m.numerus) {
@@ -146,7 +152,10 @@ class TestTranslations : public QObject {
     int checked = 0;
     for (const Message& m : ts) {
       if (m.numerus) continue;
-      const QString got = QCoreApplication::translate(qPrintable(m.context), qPrintable(m.source));
+      const QByteArray comment = m.comment.toUtf8();
+      const QString got =
+          QCoreApplication::translate(qPrintable(m.context), qPrintable(m.source),
+                                      m.comment.isEmpty() ? nullptr : comment.constData());
       QVERIFY2(got == m.translations.value(0),
                qPrintable(QStringLiteral("[%1] \"%2\" -> \"%3\"").arg(m.context, m.source, got)));
       ++checked;
