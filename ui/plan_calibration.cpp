@@ -5,6 +5,8 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLabel>
@@ -12,6 +14,7 @@
 #include <QPainter>
 #include <QPushButton>
 #include <QSaveFile>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -323,7 +326,73 @@ PlanCalibrationDialog::PlanCalibrationDialog(const QImage& plan, PlanCalibration
       new QLabel(PlanCalibrationDialog::tr("Rotation of the image's x axis from east:"), this), 1,
       0);
   grid->addWidget(m_rotation, 1, 1);
+  auto pixelBox = [this](const QString& name, double max) {
+    auto* b = new QDoubleSpinBox(this);
+    b->setObjectName(name);
+    b->setRange(-max, max);
+    b->setDecimals(1);
+    b->setSuffix(PlanCalibrationDialog::tr(" px"));
+    return b;
+  };
+  const double extent = std::max(plan.width(), plan.height()) * 4.0 + 1000.0;
+  m_originX = pixelBox(QStringLiteral("originX"), extent);
+  m_originY = pixelBox(QStringLiteral("originY"), extent);
+  auto* originRow = new QHBoxLayout;
+  originRow->addWidget(m_originX);
+  originRow->addWidget(m_originY);
+  grid->addWidget(new QLabel(PlanCalibrationDialog::tr("Origin (local 0, 0) in the image:"), this),
+                  2, 0);
+  grid->addLayout(originRow, 2, 1, 1, 2);
   layout->addLayout(grid);
+
+  m_anchorBox =
+      new QGroupBox(PlanCalibrationDialog::tr("Anchor on the globe (for GeoJSON, GPX, KML)"), this);
+  m_anchorBox->setObjectName(QStringLiteral("anchor"));
+  m_anchorBox->setCheckable(true);
+  m_anchorBox->setChecked(m_cal.anchor.has_value());
+  auto* ag = new QGridLayout(m_anchorBox);
+  auto geoBox = [this](const QString& name, double lo, double hi, int decimals,
+                       const QString& suffix) {
+    auto* b = new QDoubleSpinBox(this);
+    b->setObjectName(name);
+    b->setRange(lo, hi);
+    b->setDecimals(decimals);
+    b->setSuffix(suffix);
+    return b;
+  };
+  m_latitude =
+      geoBox(QStringLiteral("latitude"), -90.0, 90.0, 7, PlanCalibrationDialog::tr(" ° N"));
+  m_longitude =
+      geoBox(QStringLiteral("longitude"), -180.0, 180.0, 7, PlanCalibrationDialog::tr(" ° E"));
+  m_heading = geoBox(QStringLiteral("heading"), -360.0, 360.0, 2, PlanCalibrationDialog::tr(" °"));
+  m_altitude =
+      geoBox(QStringLiteral("altitude"), -1000.0, 10000.0, 2, PlanCalibrationDialog::tr(" m"));
+  const app::GeoAnchor a = m_cal.anchor.value_or(app::GeoAnchor{});
+  m_latitude->setValue(a.latitudeDeg);
+  m_longitude->setValue(a.longitudeDeg);
+  m_heading->setValue(a.headingDeg);
+  m_altitude->setValue(a.altitudeM);
+  m_heading->setToolTip(PlanCalibrationDialog::tr(
+      "Direction of the plan's local +y axis, degrees clockwise from true north."));
+  ag->addWidget(new QLabel(PlanCalibrationDialog::tr("Latitude of the origin:"), this), 0, 0);
+  ag->addWidget(m_latitude, 0, 1);
+  ag->addWidget(new QLabel(PlanCalibrationDialog::tr("Longitude of the origin:"), this), 0, 2);
+  ag->addWidget(m_longitude, 0, 3);
+  ag->addWidget(new QLabel(PlanCalibrationDialog::tr("Heading of +y from true north:"), this), 1,
+                0);
+  ag->addWidget(m_heading, 1, 1);
+  ag->addWidget(new QLabel(PlanCalibrationDialog::tr("Ellipsoidal height:"), this), 1, 2);
+  ag->addWidget(m_altitude, 1, 3);
+  layout->addWidget(m_anchorBox);
+  showOrigin();
+  for (QDoubleSpinBox* b : {m_originX, m_originY}) {
+    connect(b, &QDoubleSpinBox::valueChanged, this, &PlanCalibrationDialog::takeOrigin);
+  }
+  for (QDoubleSpinBox* b : {m_latitude, m_longitude, m_heading, m_altitude}) {
+    connect(b, &QDoubleSpinBox::valueChanged, this, &PlanCalibrationDialog::takeAnchor);
+  }
+  connect(m_anchorBox, &QGroupBox::toggled, this, &PlanCalibrationDialog::takeAnchor);
+
   layout->addWidget(m_status);
   connect(m_apply, &QPushButton::clicked, this, &PlanCalibrationDialog::applyScale);
   connect(m_rotation, &QDoubleSpinBox::valueChanged, this, [this](double v) {
@@ -366,6 +435,7 @@ bool PlanCalibrationDialog::eventFilter(QObject* watched, QEvent* event) {
     const QPointF px = imagePoint(me->position().toPoint());
     if (me->button() == Qt::RightButton) {
       m_cal.originPx = px;
+      showOrigin();
       emit calibrated(m_cal);
     } else {
       m_clicks.click(px);
@@ -396,6 +466,28 @@ void PlanCalibrationDialog::paintPicture(QPainter& p) const {
   p.setPen(QPen(QColor(0x2F, 0x7E, 0xD8), 2));
   p.drawLine(o - QPointF(8, 0), o + QPointF(8, 0));
   p.drawLine(o - QPointF(0, 8), o + QPointF(0, 8));
+}
+
+void PlanCalibrationDialog::showOrigin() {
+  const QSignalBlocker bx(m_originX), by(m_originY);
+  m_originX->setValue(m_cal.originPx.x());
+  m_originY->setValue(m_cal.originPx.y());
+}
+
+void PlanCalibrationDialog::takeOrigin() {
+  m_cal.originPx = {m_originX->value(), m_originY->value()};
+  m_picture->update();
+  emit calibrated(m_cal);
+}
+
+void PlanCalibrationDialog::takeAnchor() {
+  if (m_anchorBox->isChecked()) {
+    m_cal.anchor = app::GeoAnchor{m_latitude->value(), m_longitude->value(), m_heading->value(),
+                                  m_altitude->value()};
+  } else {
+    m_cal.anchor.reset();
+  }
+  emit calibrated(m_cal);
 }
 
 void PlanCalibrationDialog::applyScale() {

@@ -22,6 +22,7 @@
 #include <vector>
 
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QPushButton;
 
@@ -107,7 +108,9 @@ class CheckpointEditor {
 };
 
 /// A small window that shows a plan and takes the two clicks of "calibrate
-/// scale" and their real distance (a spin box, no modal input dialog).
+/// scale" and their real distance (a spin box, no modal input dialog); the
+/// origin by a right click or typed in pixels; the rotation typed; and the
+/// plan's anchor on the globe (latitude, longitude, heading, height).
 class PlanCalibrationDialog : public QWidget {
   Q_OBJECT
 
@@ -131,6 +134,9 @@ class PlanCalibrationDialog : public QWidget {
   void updateState();
   void applyScale();
   void paintPicture(QPainter& p) const;
+  void takeOrigin();
+  void takeAnchor();
+  void showOrigin();
 
   QImage m_plan;
   PlanCalibration m_cal;
@@ -138,6 +144,13 @@ class PlanCalibrationDialog : public QWidget {
   QWidget* m_picture = nullptr;
   QDoubleSpinBox* m_distance = nullptr;
   QDoubleSpinBox* m_rotation = nullptr;
+  QDoubleSpinBox* m_originX = nullptr;
+  QDoubleSpinBox* m_originY = nullptr;
+  QGroupBox* m_anchorBox = nullptr;
+  QDoubleSpinBox* m_latitude = nullptr;
+  QDoubleSpinBox* m_longitude = nullptr;
+  QDoubleSpinBox* m_heading = nullptr;
+  QDoubleSpinBox* m_altitude = nullptr;
   QLabel* m_status = nullptr;
   QPushButton* m_apply = nullptr;
 };

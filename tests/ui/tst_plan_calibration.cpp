@@ -7,6 +7,7 @@
 
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QGroupBox>
 #include <QImage>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -63,6 +64,20 @@ class TestPlanCalibration : public QObject {
     // Pixel 40 px right of the origin = 1 m; with 90 deg that is local +y.
     QVERIFY2(near(dlg.calibration().toLocal({140, 150}), {0.0, 1.0}),
              qPrintable(str(dlg.calibration().toLocal({140, 150}))));
+    QCOMPARE(dlg.findChild<QDoubleSpinBox*>("originX")->value(), 100.0);
+    QCOMPARE(dlg.findChild<QDoubleSpinBox*>("originY")->value(), 150.0);
+    dlg.findChild<QDoubleSpinBox*>("originX")->setValue(60.0);  // typed origin
+    QVERIFY(near(dlg.calibration().originPx, {60, 150}));
+    QVERIFY(!dlg.calibration().anchor);
+    dlg.findChild<QGroupBox*>("anchor")->setChecked(true);
+    dlg.findChild<QDoubleSpinBox*>("latitude")->setValue(47.376887);
+    dlg.findChild<QDoubleSpinBox*>("longitude")->setValue(8.541694);
+    dlg.findChild<QDoubleSpinBox*>("heading")->setValue(15.0);
+    QVERIFY(dlg.calibration().anchor);
+    QCOMPARE(dlg.calibration().anchor->latitudeDeg, 47.376887);
+    QCOMPARE(dlg.calibration().anchor->headingDeg, 15.0);
+    dlg.findChild<QGroupBox*>("anchor")->setChecked(false);
+    QVERIFY(!dlg.calibration().anchor);
     // A third click starts a new pair.
     QTest::mouseClick(dlg.picture(), Qt::LeftButton, {}, dlg.widgetPoint({10, 10}));
     QCOMPARE(dlg.clicks().count(), 1);
