@@ -348,7 +348,7 @@ void paintTable(QPainter& p, const Mm& mm, const QRectF& boxMm, const WalkExport
                     value({"error", "final_pct_distance"}, 2)});
   }
   if (cps) {
-    rows.push_back({ReportText::tr("Checkpoint distance, mean"), ReportText::tr("m"),
+    rows.push_back({ReportText::tr("Mean to checkpoints"), ReportText::tr("m"),
                     [](const nlohmann::json& f) {
                       const auto* a = find(f, {"error", "checkpoints_m"});
                       if (!a || !a->is_array() || a->empty()) return QStringLiteral("–");

@@ -116,6 +116,54 @@ class TestExportReport : public QObject {
     QVERIFY(coloured > 50);
   }
 
+  void checkpointsOnlyWalkOnAFloorPlan() {
+    // The same walk judged against checkpoints only (no timed truth), drawn
+    // over a floor plan: the table shows the checkpoint rows, the curves say why
+    // they are empty, and the plan is under the tracks.
+    const QString cps = m_dir.filePath(QStringLiteral("cps.csv"));
+    QFile f(cps);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("x,y,label\n0,2.5,start\n-2.9,3.5,\n1.04,5.55,\n0.1,2.6,end\n");
+    f.close();
+    bool ok = false;
+    const QString json =
+        run(QStringLiteral(FOOTNAV_CLI),
+            {"process", m_dir.filePath(QStringLiteral("walk.csv")), "--checkpoints", cps, "--json"},
+            &ok);
+    QVERIFY(ok);
+    WalkExportData d = m_data;
+    d.truth.clear();
+    d.checkpoints = io::readCheckpoints(cps.toStdString());
+    d.metrics = nlohmann::json::parse(json.toStdString());
+    ReportOptions opt;
+    opt.plan = QImage(200, 200, QImage::Format_RGB32);
+    opt.plan.fill(QColor(0xC8, 0xE6, 0xFF));  // a pale blue "plan", 0.05 m/px
+    opt.planToLocal = QTransform(0.05, 0, 0, -0.05, -5.0, 8.0);
+    const QString path = m_dir.filePath(QStringLiteral("checkpoints.pdf"));
+    const ReportResult res = writeReportPdf(path, d, opt);
+    QVERIFY2(res.ok, qPrintable(res.message));
+    if (qEnvironmentVariableIsSet("FOOTNAV_KEEP_REPORT"))
+      QFile::copy(path, qEnvironmentVariable("FOOTNAV_KEEP_REPORT") + QStringLiteral(".cps.pdf"));
+    QImage img(QSize(630, 891), QImage::Format_RGB32);
+    QPainter p(&img);
+    paintReport(p, QRectF(0, 0, 630, 891), 3.0, d, opt);
+    p.end();
+    int planPixels = 0;
+    for (int y = 0; y < 400; ++y) {
+      for (int x = 0; x < 320; ++x) {
+        const QColor c = img.pixelColor(x, y);
+        if (c.blue() > c.red() + 20 && c.blue() > 230) ++planPixels;  // the faded plan
+      }
+    }
+    QVERIFY2(planPixels > 1000, qPrintable(QString::number(planPixels)));
+    if (QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty()) return;
+    const QString text = run(QStringLiteral("pdftotext"), {path, QStringLiteral("-")}, &ok);
+    QVERIFY(ok);
+    QVERIFY(text.contains(QStringLiteral("Mean to checkpoints")));
+    QVERIFY(text.contains(QStringLiteral("No timed reference")));
+    QVERIFY(!text.contains(QStringLiteral("East RMSE")));
+  }
+
   void walkWithoutReference() {
     WalkExportData d = m_data;
     d.truth.clear();
