@@ -2,6 +2,8 @@
 
 #include "nav/config_json.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -244,7 +246,7 @@ void SettingsDialog::buildTabs() {
     t.real(
         "gravity", tr("Gravity g"), tr("m/s²"),
         tr("Local gravity, the same value in the detector and the mechanization."),
-        [](PipelineConfig& c) -> double& { return c.gravity; }, 9.7, 9.9);
+        [](PipelineConfig& c) -> double& { return c.gravity; }, 1.0, 100.0);
     t.real(
         "dtMinFactor", tr("Irregular step below"), tr("× period"),
         tr("A step shorter than this many nominal periods is counted as irregular."),
@@ -574,14 +576,40 @@ void SettingsDialog::setConfig(const PipelineConfig& cfg) {
 
 void SettingsDialog::resetToDefaults() { setConfig(PipelineConfig{}); }
 
-bool SettingsDialog::loadProfile(const QString& path, QString* error) {
+bool SettingsDialog::loadProfile(const QString& path, QString* error, QString* warning) {
+  PipelineConfig cfg;
   try {
-    setConfig(loadConfigFile(path.toStdString()));
-    return true;
+    cfg = loadConfigFile(path.toStdString());
   } catch (const std::exception& e) {
     if (error) *error = tr("The profile was not loaded: %1").arg(QString::fromUtf8(e.what()));
     return false;
   }
+  setConfig(cfg);
+  const QStringList limited = limitedKeys(cfg);
+  if (warning) {
+    *warning = limited.isEmpty()
+                   ? QString()
+                   : tr("%1: these values lie outside the range the dialog accepts and were "
+                        "limited to it: %2.")
+                         .arg(path, limited.join(QStringLiteral(", ")));
+  }
+  return true;
+}
+
+QStringList SettingsDialog::limitedKeys(const PipelineConfig& cfg) const {
+  // Compare leaf by leaf what was asked with what the editors now hold.
+  const nlohmann::json want = toJson(cfg), have = toJson(config());
+  QStringList out;
+  for (const Field& f : m_fields) {
+    nlohmann::json::json_pointer p;
+    for (const QString& part : f.key.split(QLatin1Char('.'))) p /= part.toStdString();
+    if (want.contains(p) && have.contains(p) && want.at(p) != have.at(p)) {
+      out << QStringLiteral("%1 %2 → %3")
+                 .arg(f.key, QString::fromStdString(want.at(p).dump()),
+                      QString::fromStdString(have.at(p).dump()));
+    }
+  }
+  return out;
 }
 
 bool SettingsDialog::saveProfile(const QString& path, QString* error) const {
@@ -627,8 +655,12 @@ void SettingsDialog::onLoad() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Load profile"), QString(),
                                                     tr("footnav profiles (*.json);;All files (*)"));
   if (path.isEmpty()) return;
-  QString error;
-  if (!loadProfile(path, &error)) QMessageBox::warning(this, tr("Load profile"), error);
+  QString error, warning;
+  if (!loadProfile(path, &error, &warning)) {
+    QMessageBox::warning(this, tr("Load profile"), error);
+  } else if (!warning.isEmpty()) {
+    QMessageBox::information(this, tr("Load profile"), warning);
+  }
 }
 
 void SettingsDialog::onSave() {

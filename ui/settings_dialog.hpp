@@ -36,8 +36,9 @@ class SettingsDialog : public QDialog {
   void resetToDefaults();
 
   /// Loads a profile into the fields. On error the fields are unchanged and
-  /// `error` holds a sentence naming the file and the offending key.
-  bool loadProfile(const QString& path, QString* error);
+  /// `error` holds a sentence naming the file and the offending key. A value
+  /// outside an editor's range is limited to it and named in `warning`.
+  bool loadProfile(const QString& path, QString* error, QString* warning = nullptr);
   /// Saves the fields as a profile (`footnav-config/1`).
   bool saveProfile(const QString& path, QString* error) const;
 
@@ -67,6 +68,8 @@ class SettingsDialog : public QDialog {
   };
 
   void buildTabs();
+  /// After setConfig(cfg): the keys whose value the editors could not hold.
+  [[nodiscard]] QStringList limitedKeys(const PipelineConfig& cfg) const;
   void apply();
   void onLoad();
   void onSave();

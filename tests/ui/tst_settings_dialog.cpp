@@ -174,6 +174,26 @@ class TestSettingsDialog : public QObject {
     QVERIFY(error.contains(QStringLiteral("missing.json")));
   }
 
+  void outOfRangeValuesAreNamed() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("wide.json"));
+    PipelineConfig wide;
+    wide.oekf.b = 1.5;  // the dialog holds 0..1
+    wide.detector.accVarMax = 0.7;
+    saveConfigFile(path.toStdString(), wide);
+    SettingsDialog dlg;
+    QString error, warning;
+    QVERIFY(dlg.loadProfile(path, &error, &warning));
+    QVERIFY2(warning.contains(QStringLiteral("oekf.b 1.5 → 1.0")), qPrintable(warning));
+    QVERIFY(!warning.contains(QStringLiteral("accVarMax")));
+    QCOMPARE(dlg.config().detector.accVarMax, 0.7);  // the rest loaded
+    QVERIFY(dlg.loadProfile(path, &error));          // warning optional
+    QVERIFY(dlg.loadProfile(path, &error, &warning));
+    saveConfigFile(path.toStdString(), PipelineConfig{});
+    QVERIFY(dlg.loadProfile(path, &error, &warning));
+    QVERIFY(warning.isEmpty());
+  }
+
   void languageChoice() {
     SettingsDialog dlg;
     QCOMPARE(dlg.language(), QString());
