@@ -283,9 +283,9 @@ std::vector<double> CheckpointEditor::distancesToTrack(
 
 // --- PlanCalibrationDialog --------------------------------------------------
 
-PlanCalibrationDialog::PlanCalibrationDialog(const QImage& plan, PlanCalibration start,
+PlanCalibrationDialog::PlanCalibrationDialog(const QImage& plan, const PlanCalibration& start,
                                              QWidget* parent)
-    : QWidget(parent), m_plan(plan), m_cal(std::move(start)) {
+    : QWidget(parent), m_plan(plan), m_cal(start) {
   setWindowTitle(PlanCalibrationDialog::tr("Calibrate floor plan"));
   m_cal.imageSize = plan.size();
   auto* layout = new QVBoxLayout(this);

@@ -115,7 +115,7 @@ class PlanCalibrationDialog : public QWidget {
   Q_OBJECT
 
  public:
-  explicit PlanCalibrationDialog(const QImage& plan, PlanCalibration start = {},
+  explicit PlanCalibrationDialog(const QImage& plan, const PlanCalibration& start = {},
                                  QWidget* parent = nullptr);
   [[nodiscard]] const PlanCalibration& calibration() const { return m_cal; }
   [[nodiscard]] const ScaleClicks& clicks() const { return m_clicks; }

@@ -348,14 +348,14 @@ void paintTable(QPainter& p, const Mm& mm, const QRectF& boxMm, const WalkExport
                     value({"error", "final_pct_distance"}, 2)});
   }
   if (cps) {
-    rows.push_back({ReportText::tr("Mean to checkpoints"), ReportText::tr("m"),
-                    [](const nlohmann::json& f) {
-                      const auto* a = find(f, {"error", "checkpoints_m"});
-                      if (!a || !a->is_array() || a->empty()) return QStringLiteral("–");
-                      double s = 0;
-                      for (const auto& v : *a) s += v.get<double>();
-                      return fmt(s / static_cast<double>(a->size()));
-                    }});
+    rows.push_back(
+        {ReportText::tr("Mean to checkpoints"), ReportText::tr("m"), [](const nlohmann::json& f) {
+           const auto* a = find(f, {"error", "checkpoints_m"});
+           if (!a || !a->is_array() || a->empty()) return QStringLiteral("–");
+           double s = 0;
+           for (const auto& v : *a) s += v.get<double>();
+           return fmt(s / static_cast<double>(a->size()));
+         }});
   }
   rows.push_back(
       {ReportText::tr("Distance travelled"), ReportText::tr("m"), value({"distance_m"}, 2)});
@@ -519,11 +519,13 @@ double paintCounters(QPainter& p, const Mm& mm, double y, const WalkExportData& 
   const int cols = 4;
   const double colW = (kPageW - 2 * kMargin) / cols, rowH = 3.2;
   for (int i = 0; i < items.size(); ++i) {
+    const int row = i / cols, col = i % cols;  // grid position: integer division intended
     p.setPen(kInk);
-    p.drawText(mm.rect(kMargin + colW * (i % cols), y + 5.5 + rowH * (i / cols), colW, rowH),
+    p.drawText(mm.rect(kMargin + colW * col, y + 5.5 + rowH * row, colW, rowH),
                Qt::AlignLeft | Qt::AlignVCenter, items[i]);
   }
-  return y + 5.5 + rowH * ((static_cast<int>(items.size()) + cols - 1) / cols) + 2.0;
+  const int rows = (static_cast<int>(items.size()) + cols - 1) / cols;  // rounded up
+  return y + 5.5 + rowH * rows + 2.0;
 }
 
 void flatten(const nlohmann::json& j, const std::string& prefix, QStringList& out) {
@@ -552,7 +554,8 @@ void paintParameters(QPainter& p, const Mm& mm, double y, const WalkExportData& 
   double points = 6.0;
   int cols = 2;
   double rowH = points * 25.4 / 72.0 * 1.3;
-  while (static_cast<double>((lines.size() + cols - 1) / cols) * rowH > bottom - top) {
+  auto rowsNeeded = [&] { return static_cast<int>((lines.size() + cols - 1) / cols); };
+  while (rowsNeeded() * rowH > bottom - top) {
     if (cols < 4) {
       ++cols;
     } else {
@@ -565,7 +568,8 @@ void paintParameters(QPainter& p, const Mm& mm, double y, const WalkExportData& 
   p.setFont(font(mm, points));
   p.setPen(kInk);
   for (int i = 0; i < lines.size(); ++i) {
-    p.drawText(mm.rect(kMargin + colW * (i / perCol), top + rowH * (i % perCol), colW - 1, rowH),
+    const int col = i / perCol, row = i % perCol;  // column-major: integer division intended
+    p.drawText(mm.rect(kMargin + colW * col, top + rowH * row, colW - 1, rowH),
                Qt::AlignLeft | Qt::AlignVCenter, lines[i]);
   }
 }
