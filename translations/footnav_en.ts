@@ -198,8 +198,8 @@
         <location line="+1"/>
         <location line="+1"/>
         <location line="+4"/>
-        <location line="+5"/>
-        <location line="+10"/>
+        <location line="+6"/>
+        <location line="+9"/>
         <location line="+2"/>
         <location line="+120"/>
         <source>m</source>
@@ -251,12 +251,12 @@
         <translation>Final error / distance</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Checkpoint distance, mean</source>
-        <translation>Checkpoint distance, mean</translation>
+        <location line="+5"/>
+        <source>Mean to checkpoints</source>
+        <translation>Mean to checkpoints</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Distance travelled</source>
         <translation>Distance travelled</translation>
     </message>
@@ -336,12 +336,12 @@
         <translation>no counters recorded</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Parameters (footnav-config/1, the file footnav-cli --config reads)</source>
         <translation>Parameters (footnav-config/1, the file footnav-cli --config reads)</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+61"/>
         <location line="+22"/>
         <source>Could not write %1: %2.</source>
         <translation>Could not write %1: %2.</translation>
@@ -1100,7 +1100,7 @@
 <context>
     <name>footnav::ui::PlanCalibrationDialog</name>
     <message>
-        <location filename="../ui/plan_calibration.cpp" line="+88"/>
+        <location filename="../ui/plan_calibration.cpp" line="+91"/>
         <source>unknown key &apos;%1&apos; in the plan calibration</source>
         <translation>unknown key &apos;%1&apos; in the plan calibration</translation>
     </message>
@@ -1171,11 +1171,12 @@
     </message>
     <message>
         <location line="+17"/>
+        <location line="+59"/>
         <source> m</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-54"/>
         <source> deg</source>
         <translation> deg</translation>
     </message>
@@ -1195,7 +1196,62 @@
         <translation>Rotation of the image&apos;s x axis from east:</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+8"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Origin (local 0, 0) in the image:</source>
+        <translation>Origin (local 0, 0) in the image:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Anchor on the globe (for GeoJSON, GPX, KML)</source>
+        <translation>Anchor on the globe (for GeoJSON, GPX, KML)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source> ° N</source>
+        <translation> ° N</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> ° E</source>
+        <translation> ° E</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Direction of the plan&apos;s local +y axis, degrees clockwise from true north.</source>
+        <translation>Direction of the plan&apos;s local +y axis, degrees clockwise from true north.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Latitude of the origin:</source>
+        <translation>Latitude of the origin:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Longitude of the origin:</source>
+        <translation>Longitude of the origin:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Heading of +y from true north:</source>
+        <translation>Heading of +y from true north:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Ellipsoidal height:</source>
+        <translation>Ellipsoidal height:</translation>
+    </message>
+    <message>
+        <location line="+121"/>
         <source>Click point %1 of 2.</source>
         <translation>Click point %1 of 2.</translation>
     </message>
@@ -1271,7 +1327,7 @@
 <context>
     <name>footnav::ui::SettingsDialog</name>
     <message>
-        <location filename="../ui/settings_dialog.cpp" line="+119"/>
+        <location filename="../ui/settings_dialog.cpp" line="+121"/>
         <source>on</source>
         <translation>on</translation>
     </message>
@@ -2304,23 +2360,29 @@ Profile key: %4</translation>
         <translation>The profile was not loaded: %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
+        <source>%1: these values lie outside the range the dialog accepts and were limited to it: %2.</source>
+        <translation>%1: these values lie outside the range the dialog accepts and were limited to it: %2.</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>The profile was not saved: %1</source>
         <translation>The profile was not saved: %1</translation>
     </message>
     <message>
         <location line="+35"/>
-        <location line="+4"/>
+        <location line="+5"/>
+        <location line="+2"/>
         <source>Load profile</source>
         <translation>Load profile</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-6"/>
         <source>footnav profiles (*.json);;All files (*)</source>
         <translation>footnav profiles (*.json);;All files (*)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+11"/>
         <location line="+5"/>
         <source>Save profile</source>
         <translation>Save profile</translation>

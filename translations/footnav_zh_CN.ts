@@ -197,8 +197,8 @@
         <location line="+1"/>
         <location line="+1"/>
         <location line="+4"/>
-        <location line="+5"/>
-        <location line="+10"/>
+        <location line="+6"/>
+        <location line="+9"/>
         <location line="+2"/>
         <location line="+120"/>
         <source>m</source>
@@ -250,12 +250,12 @@
         <translation>终点误差 / 距离</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Checkpoint distance, mean</source>
-        <translation>到检查点距离（平均）</translation>
+        <location line="+5"/>
+        <source>Mean to checkpoints</source>
+        <translation>到检查点的平均距离</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Distance travelled</source>
         <translation>行走距离</translation>
     </message>
@@ -335,12 +335,12 @@
         <translation>未记录计数器</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Parameters (footnav-config/1, the file footnav-cli --config reads)</source>
         <translation>参数（footnav-config/1，即 footnav-cli --config 读取的文件）</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+61"/>
         <location line="+22"/>
         <source>Could not write %1: %2.</source>
         <translation>无法写入 %1：%2。</translation>
@@ -1098,7 +1098,7 @@
 <context>
     <name>footnav::ui::PlanCalibrationDialog</name>
     <message>
-        <location filename="../ui/plan_calibration.cpp" line="+88"/>
+        <location filename="../ui/plan_calibration.cpp" line="+91"/>
         <source>unknown key &apos;%1&apos; in the plan calibration</source>
         <translation>平面图标定中有未知键“%1”</translation>
     </message>
@@ -1169,11 +1169,12 @@
     </message>
     <message>
         <location line="+17"/>
+        <location line="+59"/>
         <source> m</source>
         <translation> m</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-54"/>
         <source> deg</source>
         <translation> °</translation>
     </message>
@@ -1193,7 +1194,62 @@
         <translation>图像 x 轴相对东向的旋转角：</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+8"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Origin (local 0, 0) in the image:</source>
+        <translation>原点（本地坐标 0, 0）在图像中的位置：</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Anchor on the globe (for GeoJSON, GPX, KML)</source>
+        <translation>地理锚点（用于 GeoJSON、GPX、KML）</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source> ° N</source>
+        <translation> ° N</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> ° E</source>
+        <translation> ° E</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Direction of the plan&apos;s local +y axis, degrees clockwise from true north.</source>
+        <translation>平面图本地 +y 轴的方向，自真北顺时针计的度数。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Latitude of the origin:</source>
+        <translation>原点纬度：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Longitude of the origin:</source>
+        <translation>原点经度：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Heading of +y from true north:</source>
+        <translation>+y 轴相对真北的航向：</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Ellipsoidal height:</source>
+        <translation>椭球高：</translation>
+    </message>
+    <message>
+        <location line="+121"/>
         <source>Click point %1 of 2.</source>
         <translation>请单击第 %1 个点（共 2 个）。</translation>
     </message>
@@ -1269,7 +1325,7 @@
 <context>
     <name>footnav::ui::SettingsDialog</name>
     <message>
-        <location filename="../ui/settings_dialog.cpp" line="+119"/>
+        <location filename="../ui/settings_dialog.cpp" line="+121"/>
         <source>on</source>
         <translation>开</translation>
     </message>
@@ -2302,23 +2358,29 @@ Profile key: %4</source>
         <translation>未加载参数配置：%1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
+        <source>%1: these values lie outside the range the dialog accepts and were limited to it: %2.</source>
+        <translation>%1：以下数值超出对话框允许的范围，已被限制在范围内：%2。</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>The profile was not saved: %1</source>
         <translation>未保存参数配置：%1</translation>
     </message>
     <message>
         <location line="+35"/>
-        <location line="+4"/>
+        <location line="+5"/>
+        <location line="+2"/>
         <source>Load profile</source>
         <translation>加载参数配置</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-6"/>
         <source>footnav profiles (*.json);;All files (*)</source>
         <translation>footnav 参数配置 (*.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+11"/>
         <location line="+5"/>
         <source>Save profile</source>
         <translation>保存参数配置</translation>
