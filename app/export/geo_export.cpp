@@ -242,6 +242,15 @@ std::size_t pointCount(const WalkExportData& d) {
   return n;
 }
 
+std::size_t nonFinitePoints(const WalkExportData& d) {
+  std::size_t n = 0;
+  for (const auto& t : d.tracks) {
+    for (const auto& r : t.rows) n += r.p.allFinite() ? 0 : 1;
+  }
+  for (const auto& t : d.truth) n += t.p.allFinite() ? 0 : 1;
+  return n;
+}
+
 QString checkpointName(const Checkpoint& c, std::size_t i) {
   return c.label.empty() ? QString::number(i + 1) : QString::fromStdString(c.label);
 }
@@ -255,6 +264,7 @@ QByteArray geoJsonDocument(const WalkExportData& data, const GeoAnchor& anchor) 
     o << "\"geometry\":{\"type\":\"LineString\",\"coordinates\":[";
     bool first = true;
     for (const auto& r : rows) {
+      if (!r.p.allFinite()) continue;  // a diverged estimate: left out, counted
       const GeoPoint g = plane.toGeodetic(r.p);
       o << (first ? "[" : ",[");
       o.fixed(g.longitudeDeg, 9) << ",";
@@ -352,6 +362,7 @@ QByteArray gpxDocument(const WalkExportData& data, const GeoAnchor& anchor) {
     o << "  <trk>\n    <name>";
     o.xml(name) << "</name>\n    <trkseg>\n";
     for (const auto& r : rows) {
+      if (!r.p.allFinite()) continue;  // a diverged estimate: left out, counted
       o << "      ";
       point("trkpt", r.p);
       if (start.isValid()) o << "<time>" << tf.at(r.t) << "</time>";
@@ -384,6 +395,7 @@ QByteArray kmlDocument(const WalkExportData& data, const GeoAnchor& anchor) {
                    "      <coordinates>";
     bool first = true;
     for (const auto& r : rows) {
+      if (!r.p.allFinite()) continue;  // a diverged estimate: left out, counted
       const GeoPoint g = plane.toGeodetic(r.p);
       if (!first) o << " ";
       o.fixed(g.longitudeDeg, 9) << ",";
@@ -465,6 +477,11 @@ ExportResult exportTracks(const WalkExportData& data, TrackFormat format, const 
   res.files << path;
   res.message = ExportText::tr("Wrote %1 (%2).")
                     .arg(QDir::toNativeSeparators(path), trackFormatSuffix(format).toUpper());
+  if (const std::size_t bad = nonFinitePoints(data); bad > 0) {
+    res.message +=
+        QLatin1Char(' ') + ExportText::tr("%n point(s) without a finite position were left out.",
+                                          nullptr, static_cast<int>(bad));
+  }
   return res;
 }
 

@@ -209,14 +209,18 @@ void paintTrack(QPainter& p, const Mm& mm, const QRectF& boxMm, const WalkExport
   const double minStep = mm(0.15);
   if (!d.truth.empty()) {
     std::vector<QPointF> pts;
-    for (const auto& t : d.truth) pts.push_back(map(t.p.x(), t.p.y()));
+    for (const auto& t : d.truth) {
+      if (t.p.allFinite()) pts.push_back(map(t.p.x(), t.p.y()));
+    }
     p.setPen(pen(mm, kTruth, 0.35, Qt::DashLine));
     drawPolyline(p, pts, minStep);
   }
   for (const auto& t : d.tracks) {
     std::vector<QPointF> pts;
     pts.reserve(t.rows.size());
-    for (const auto& r : t.rows) pts.push_back(map(r.p.x(), r.p.y()));
+    for (const auto& r : t.rows) {
+      if (r.p.allFinite()) pts.push_back(map(r.p.x(), r.p.y()));  // a diverged sample: a gap
+    }
     p.setPen(pen(mm, estimatorColor(t.id), 0.4));
     drawPolyline(p, pts, minStep);
   }
@@ -438,7 +442,7 @@ void paintErrorCurve(QPainter& p, const Mm& mm, const QRectF& boxMm, const WalkE
     Curve c{t.id, {}};
     c.e.reserve(t.rows.size());
     for (const auto& r : t.rows) {
-      if (r.t < tFirst || r.t > tLast) continue;
+      if (r.t < tFirst || r.t > tLast || !r.p.allFinite()) continue;
       const double e = r.p[axis] - eval::interpolate(d.truth, r.t)[axis];
       c.e.emplace_back(r.t, e);
       t0 = std::min(t0, r.t);

@@ -14,6 +14,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <limits>
 
 using namespace footnav;
 using namespace footnav::app;
@@ -242,6 +243,31 @@ class TestExportGeo : public QObject {
     const QJsonDocument doc = QJsonDocument::fromJson(geoJsonDocument(d, zurich()), &err);
     QCOMPARE(err.error, QJsonParseError::NoError);
     QCOMPARE(doc.object()["footnav_log"].toString(), d.logName);
+  }
+
+  void nonFinitePointsAreLeftOutAndCounted() {
+    WalkExportData d = sampleWalk();
+    d.tracks[1].rows[4].p.x() = kNaN;  // a diverged KF sample
+    d.tracks[1].rows[0].p.y() = std::numeric_limits<double>::infinity();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("w.geojson"));
+    const ExportResult res = exportTracks(d, TrackFormat::GeoJson, path, zurich());
+    QVERIFY2(res.ok, qPrintable(res.message));
+    QVERIFY2(res.message.contains(QStringLiteral("2 point(s)")), qPrintable(res.message));
+    QJsonParseError err;
+    const QJsonDocument doc = QJsonDocument::fromJson(readAll(path), &err);
+    QCOMPARE(err.error, QJsonParseError::NoError);
+    const QJsonArray kf = doc.object()["features"]
+                              .toArray()[1]
+                              .toObject()["geometry"]
+                              .toObject()["coordinates"]
+                              .toArray();
+    QCOMPARE(kf.size(), 9);
+    for (const QByteArray& x : {gpxDocument(d, zurich()), kmlDocument(d, zurich())}) {
+      QVERIFY(!x.contains("nan") && !x.contains("inf"));
+      QVERIFY(!parseXml(x).error);
+    }
+    QCOMPARE(parseXml(gpxDocument(d, zurich())).elements.value("trkpt"), 33);
   }
 
   void geoFormatsRefusedWithoutAnchor() {

@@ -174,6 +174,8 @@ class TestExportReport : public QObject {
     const ReportResult res = writeReportPdf(path, d);
     QVERIFY2(res.ok, qPrintable(res.message));
     QVERIFY(QFile(path).size() > 1000);
+    d.tracks[0].rows[10].p.x() = kNaN;  // a diverged sample is skipped, not drawn
+    QVERIFY(writeReportPdf(m_dir.filePath(QStringLiteral("nan.pdf")), d).ok);
     const ReportResult empty = writeReportPdf(m_dir.filePath(QStringLiteral("empty.pdf")), {});
     QVERIFY(empty.ok);
   }
