@@ -61,11 +61,28 @@ FloorPlanPanel::FloorPlanPanel(QWidget* parent) : Panel(parent) {
     m_view->setFollow(false);
     m_view->fitAll();
   });
+  m_dismissBefore = new QToolButton;
+  m_dismissBefore->setObjectName(QStringLiteral("dismissBefore"));
+  m_dismissBefore->setText(tr("Dismiss before"));
+  m_dismissBefore->setToolTip(tr("Hide the faint tracks of the run before the last Apply"));
+  m_dismissBefore->hide();
+  connect(m_dismissBefore, &QToolButton::clicked, this, &FloorPlanPanel::dismissBefore);
+  bar->addWidget(m_dismissBefore);
   bar->addWidget(m_follow);
   bar->addWidget(fit);
   layout->addLayout(bar);
   layout->addWidget(m_view, 1);
   connect(m_view, &FloorPlanView::cursorRequested, this, &Panel::cursorRequested);
+}
+
+void FloorPlanPanel::setBeforeTracks(const std::array<QPolygonF, kEstimatorCount>& tracks) {
+  m_view->setBeforeTracks(tracks);
+  m_dismissBefore->setVisible(m_view->hasBeforeTracks());
+}
+
+void FloorPlanPanel::dismissBefore() {
+  setBeforeTracks({});
+  emit beforeDismissed();
 }
 
 void FloorPlanPanel::refresh(const ViewState& state) {

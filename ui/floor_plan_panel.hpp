@@ -21,6 +21,12 @@ class FloorPlanPanel : public Panel {
   void setCursorTime(double t) override;
   [[nodiscard]] FloorPlanView* view() const { return m_view; }
   [[nodiscard]] QCheckBox* trackToggle(std::size_t e) const { return m_tracks.at(e); }
+  /// The previous run's tracks, faint, with a "Dismiss before" button while shown.
+  void setBeforeTracks(const std::array<QPolygonF, kEstimatorCount>& tracks);
+  void dismissBefore();
+
+ signals:
+  void beforeDismissed();
 
  private:
   FloorPlanView* m_view;
@@ -29,6 +35,7 @@ class FloorPlanPanel : public Panel {
   QCheckBox* m_footfalls;
   QCheckBox* m_image;
   QToolButton* m_follow;
+  QToolButton* m_dismissBefore = nullptr;
   QLabel* m_position;
   ViewState m_state;
 };

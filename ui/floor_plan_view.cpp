@@ -7,6 +7,7 @@
 #include <QPainterPath>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace footnav::ui {
@@ -137,9 +138,41 @@ bool FloorPlanView::setPlanImage(const QString& path, const QRectF& world) {
     if (m_raster.isNull()) return false;
   }
   m_imageWorld = world;
+  m_imageToWorld.reset();
   ++m_imageId;
   update();
   return true;
+}
+
+bool FloorPlanView::setPlanImage(const QString& path, const QTransform& imageToWorld) {
+  if (!setPlanImage(path, QRectF())) return false;
+  const QSizeF size = m_svg ? QSizeF(m_svg->defaultSize()) : QSizeF(m_raster.size());
+  m_imageToWorld = imageToWorld;
+  m_imageWorld = imageToWorld.mapRect(QRectF(QPointF(0, 0), size));
+  return true;
+}
+
+void FloorPlanView::setBeforeTracks(const std::array<QPolygonF, kEstimatorCount>& tracks) {
+  m_before = tracks;
+  ++m_imageId;  // the cached layer holds them
+  update();
+}
+
+bool FloorPlanView::hasBeforeTracks() const {
+  return std::any_of(m_before.begin(), m_before.end(),
+                     [](const QPolygonF& p) { return !p.isEmpty(); });
+}
+
+int FloorPlanView::beforeTrackPoints(std::size_t e) const {
+  return static_cast<int>(m_before.at(e).size());
+}
+
+void FloorPlanView::setEditedCheckpoints(const std::vector<Checkpoint>& cps,
+                                         const std::vector<double>& dist) {
+  m_editedCps = cps;
+  m_cpDistances = dist;
+  ++m_imageId;
+  update();
 }
 
 void FloorPlanView::clearPlanImage() {
@@ -165,8 +198,11 @@ QRectF FloorPlanView::dataBounds() const {
   }
   if (m_state.walk) {
     for (const TruthPoint& t : m_state.walk->truth) add({t.p.x(), t.p.y()});
-    for (const Checkpoint& c : m_state.walk->checkpoints) add({c.x, c.y});
+    if (!m_editedCps)
+      for (const Checkpoint& c : m_state.walk->checkpoints) add({c.x, c.y});
   }
+  if (m_editedCps)
+    for (const Checkpoint& c : *m_editedCps) add({c.x, c.y});
   if ((m_svg || !m_raster.isNull()) && m_imageVisible) {
     b = b.isNull() ? m_imageWorld : b.united(m_imageWorld);
   }
@@ -240,7 +276,36 @@ void FloorPlanView::paintEvent(QPaintEvent*) {
 }
 
 void FloorPlanView::paintBackground(QPainter& p) const {
+  paintPlanImage(p);
+  // The previous run, faint, so a user sees what a parameter change did.
+  p.save();
+  p.setTransform(transform(), true);
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    if (m_before[e].size() < 2) continue;
+    QColor c = theme::estimatorColor(e);
+    c.setAlpha(70);
+    QPen pen(c, 1.6, Qt::DotLine);
+    pen.setCosmetic(true);
+    p.setPen(pen);
+    p.drawPolyline(m_before[e]);
+  }
+  p.restore();
+}
+
+void FloorPlanView::paintPlanImage(QPainter& p) const {
   if (!m_imageVisible || (!m_svg && m_raster.isNull())) return;
+  if (m_imageToWorld) {
+    p.save();
+    p.setTransform(*m_imageToWorld * transform(), true);
+    p.setRenderHint(QPainter::SmoothPixmapTransform, true);
+    if (m_svg) {
+      m_svg->render(&p, QRectF(QPointF(0, 0), QSizeF(m_svg->defaultSize())));
+    } else {
+      p.drawImage(QPointF(0, 0), m_raster);
+    }
+    p.restore();
+    return;
+  }
   const QRectF screen = transform().mapRect(m_imageWorld);
   if (m_svg) {
     m_svg->render(&p, screen);
@@ -278,7 +343,11 @@ void FloorPlanView::paintGrid(QPainter& p) const {
 }
 
 void FloorPlanView::paintReference(QPainter& p) const {
-  if (!m_state.walk) return;
+  if (m_state.walk) paintTruth(p);
+  paintCheckpoints(p);
+}
+
+void FloorPlanView::paintTruth(QPainter& p) const {
   const auto& truth = m_state.walk->truth;
   if (m_truthVisible && truth.size() > 1) {
     QPolygonF poly;
@@ -298,7 +367,11 @@ void FloorPlanView::paintReference(QPainter& p) const {
     p.drawPolyline(poly);
     p.restore();
   }
-  const auto& cps = m_state.walk->checkpoints;
+}
+
+void FloorPlanView::paintCheckpoints(QPainter& p) const {
+  static const std::vector<Checkpoint> kNone;
+  const auto& cps = m_editedCps ? *m_editedCps : m_state.walk ? m_state.walk->checkpoints : kNone;
   QFont f = font();
   f.setPointSizeF(f.pointSizeF() - 1);
   f.setBold(true);
@@ -312,7 +385,9 @@ void FloorPlanView::paintReference(QPainter& p) const {
     p.drawLine(s + QPointF(0, -3), s + QPointF(0, 3));
     const QString label = cps[i].label.empty() ? QStringLiteral("P%1").arg(i + 1)
                                                : QString::fromStdString(cps[i].label);
-    p.drawText(s + QPointF(8, -6), label);
+    const bool known = i < m_cpDistances.size() && std::isfinite(m_cpDistances[i]);
+    p.drawText(s + QPointF(8, -6),
+               known ? tr("%1 (%2 m)").arg(label).arg(m_cpDistances[i], 0, 'f', 2) : label);
   }
 }
 
@@ -448,6 +523,10 @@ void FloorPlanView::mouseReleaseEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton) return;
   m_dragging = false;
   setCursor(Qt::OpenHandCursor);
+  if (!m_dragMoved && (event->modifiers() & Qt::ControlModifier)) {
+    emit checkpointClicked(screenToWorld(event->position()), event->modifiers());
+    return;
+  }
   if (m_dragMoved || !m_state.run) return;
   // A click near a track moves the time cursor to the nearest epoch there.
   double best = 12.0;

@@ -15,6 +15,8 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace footnav::ui {
 
@@ -34,6 +36,17 @@ class FloorPlanView : public QWidget {
   /// Floor-plan image (SVG or raster) spanning `world` (metres, ENU; y up).
   bool setPlanImage(const QString& path, const QRectF& world);
   void clearPlanImage();
+  /// Places the plan image by a calibration: image pixels (SVG: its default
+  /// size in units) -> world metres (PlanCalibration::imageToLocal).
+  bool setPlanImage(const QString& path, const QTransform& imageToWorld);
+  /// Faint "before" tracks of a previous run (one polyline per estimator,
+  /// empty to clear), drawn under the current tracks until dismissed.
+  void setBeforeTracks(const std::array<QPolygonF, kEstimatorCount>& tracks);
+  [[nodiscard]] bool hasBeforeTracks() const;
+  [[nodiscard]] int beforeTrackPoints(std::size_t estimator) const;
+  /// Checkpoints drawn instead of the walk's (being edited), each with its
+  /// distance to the OEKF track (m; NaN or missing: unknown).
+  void setEditedCheckpoints(const std::vector<Checkpoint>& cps, const std::vector<double>& dist);
   /// Fits tracks, truth, checkpoints (and the plan image) into view.
   void fitAll();
 
@@ -50,6 +63,8 @@ class FloorPlanView : public QWidget {
  signals:
   void followChanged(bool follow);
   void cursorRequested(double t);
+  /// A click with Ctrl (add) or Ctrl+Shift (remove) on the plan, in world metres.
+  void checkpointClicked(QPointF world, Qt::KeyboardModifiers modifiers);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -69,7 +84,10 @@ class FloorPlanView : public QWidget {
   void extendTracks();
   void paintBackground(QPainter& p) const;
   void paintGrid(QPainter& p) const;
+  void paintPlanImage(QPainter& p) const;
   void paintReference(QPainter& p) const;
+  void paintTruth(QPainter& p) const;
+  void paintCheckpoints(QPainter& p) const;
   /// Draws points [from, end) of each visible track, and stances [from, end).
   void paintTracks(QPainter& p, const std::array<qsizetype, kEstimatorCount>& from) const;
   void paintFootfalls(QPainter& p, std::size_t from, std::size_t to) const;
@@ -96,6 +114,10 @@ class FloorPlanView : public QWidget {
   std::unique_ptr<QSvgRenderer> m_svg;
   QImage m_raster;
   QRectF m_imageWorld;
+  std::optional<QTransform> m_imageToWorld;  // calibrated plan (else m_imageWorld)
+  std::array<QPolygonF, kEstimatorCount> m_before;
+  std::optional<std::vector<Checkpoint>> m_editedCps;
+  std::vector<double> m_cpDistances;
   bool m_dragging = false;
   bool m_dragMoved = false;
   QPoint m_dragStart;

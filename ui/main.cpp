@@ -2,6 +2,7 @@
 // the built-in demo: the virtual foot module walking the seed paper's route.
 //   footnav [FILE] [--demo] [--connect PORT] [--baud N] [--screenshot FILE.png]
 //           [--screenshot-after SECONDS] [--quit-after SECONDS]
+#include "ui/i18n.hpp"
 #include "ui/main_window.hpp"
 
 #include <QApplication>
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("footnav"));
   QApplication::setApplicationVersion(QStringLiteral(FOOTNAV_VERSION));
   QApplication::setDesktopFileName(QStringLiteral("io.github.footnav"));
+
+  // Before any widget exists, so every tr() of the window sees the language (issue 6).
+  footnav::ui::installTranslations(app, footnav::ui::savedLanguage());
 
   QCommandLineParser parser;
   parser.setApplicationDescription(

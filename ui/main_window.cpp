@@ -1,11 +1,16 @@
 #include "ui/main_window.hpp"
 
+#include "app/export/report_pdf.hpp"
+#include "app/export/walk_export.hpp"
+#include "nav/config_json.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/banner.hpp"
 #include "ui/connection_bar.hpp"
 #include "ui/errors_panel.hpp"
 #include "ui/floor_plan_panel.hpp"
+#include "ui/i18n.hpp"
 #include "ui/raw_panel.hpp"
+#include "ui/settings_dialog.hpp"
 #include "ui/timeline_bar.hpp"
 #include "ui/zupt_panel.hpp"
 
@@ -18,15 +23,74 @@
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPainter>
+#include <QSettings>
 #include <QStatusBar>
+#include <QSvgRenderer>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 
 namespace footnav::ui {
 
 namespace {
 constexpr int kRefreshMs = 33;  // ~30 Hz (architecture.md "Panels")
+
+// QSettings keys beside app::AppSettings' (same "footnav"/"footnav" store).
+const QString kPlanKey = QStringLiteral("plan/path");
+const QString kCalibrationKey = QStringLiteral("plan/calibration");
+const QString kConfigKey = QStringLiteral("pipeline/config");
+
+/// A run's tracks, decimated to 2 cm, for the faint "before" tracks.
+std::array<QPolygonF, kEstimatorCount> runTracks(const app::Run& run) {
+  std::array<QPolygonF, kEstimatorCount> out;
+  const std::size_t n = run.epochs.size();
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    QPointF last(1e300, 1e300);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& p = run.epochs[i].est[e].p;
+      const QPointF w(p[0], p[1]);
+      if (!std::isfinite(w.x()) || !std::isfinite(w.y())) continue;
+      if (std::abs(w.x() - last.x()) + std::abs(w.y() - last.y()) < 0.02 && i + 1 < n) continue;
+      out[e].append(w);
+      last = w;
+    }
+  }
+  return out;
+}
+
+/// The OEKF track of a run as track rows (positions only) for checkpoint distances.
+std::vector<io::TrackRow> oekfRows(const app::Run& run) {
+  std::vector<io::TrackRow> rows;
+  const std::size_t n = run.epochs.size();
+  rows.reserve(n);
+  const auto k = static_cast<std::size_t>(EstimatorId::Oekf);
+  for (std::size_t i = 0; i < n; ++i) {
+    const app::EpochRec& r = run.epochs[i];
+    io::TrackRow row;
+    row.t = r.t;
+    row.p = Vec3(r.est[k].p[0], r.est[k].p[1], r.est[k].p[2]);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+QImage readPlanImage(const QString& path) {
+  if (!path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) return QImage(path);
+  QSvgRenderer svg(path);
+  if (!svg.isValid() || svg.defaultSize().isEmpty()) return {};
+  QImage img(svg.defaultSize(), QImage::Format_ARGB32_Premultiplied);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  svg.render(&p, QRectF(QPointF(0, 0), QSizeF(svg.defaultSize())));
+  return img;
+}
 
 QLabel* statusLabel(const QString& tip) {
   auto* l = new QLabel;
@@ -77,6 +141,12 @@ MainWindow::MainWindow(app::SourceFactory factory, app::PortEnumerator ports, QW
   connect(w, &app::Worker::walkStarted, this, &MainWindow::onWalkStarted);
   connect(w, &app::Worker::runStarted, this, &MainWindow::onRunStarted);
   connect(w, &app::Worker::loadFinished, this, &MainWindow::onLoadFinished);
+  connect(w, &app::Worker::rerunFinished, this, &MainWindow::onRerunFinished);
+  connect(m_floor, &FloorPlanPanel::beforeDismissed, this, &MainWindow::dismissBefore);
+  connect(m_floor->view(), &FloorPlanView::checkpointClicked, this,
+          [this](QPointF world, Qt::KeyboardModifiers mods) {
+            editCheckpointAt(world, (mods & Qt::ShiftModifier) != 0);
+          });
   connect(m_connection, &ConnectionBar::connectRequested, this, &MainWindow::startLive);
   connect(m_connection, &ConnectionBar::disconnectRequested, this, &MainWindow::disconnectSource);
   connect(m_connection, &ConnectionBar::recordRequested, this, &MainWindow::onRecordRequested);
@@ -94,6 +164,7 @@ MainWindow::MainWindow(app::SourceFactory factory, app::PortEnumerator ports, QW
     connect(p, &Panel::cursorRequested, this, &MainWindow::onCursorRequested);
   connect(m_raw, &RawPanel::windowChanged, this, [this] { refreshNow(); });
 
+  loadSavedConfig();
   m_refreshTimer.setInterval(kRefreshMs);
   m_refreshTimer.setTimerType(Qt::PreciseTimer);
   connect(&m_refreshTimer, &QTimer::timeout, this, &MainWindow::refreshNow);
@@ -156,6 +227,8 @@ void MainWindow::restoreLayout() {
   const QByteArray state = m_settings.windowState();
   if (!geo.isEmpty()) restoreGeometry(geo);
   if (!state.isEmpty()) restoreState(state);
+  const QString plan = QSettings().value(kPlanKey).toString();
+  if (!plan.isEmpty() && QFileInfo::exists(plan)) openPlan(plan);
   m_bannerBar->setVisible(m_banner->isActive());
 }
 
@@ -169,8 +242,17 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction(tr("Start the &demo"), this, [this] { startDemo(); });
   file->addSeparator();
+  buildPlanMenu(file);
+  file->addSeparator();
+  buildExportMenu(file);
+  file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* settings = edit->addAction(tr("&Settings…"), this, [this] { openSettings(); });
+  settings->setShortcut(QKeySequence::Preferences);
+  edit->addAction(tr("Dismiss the \"before\" tracks"), this, &MainWindow::dismissBefore);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : m_docks) view->addAction(d->toggleViewAction());
@@ -262,7 +344,7 @@ void MainWindow::openFile(const QString& path) {
 void MainWindow::openRequest(const app::LoadRequest& request) {
   m_currentFile = request.path;
   m_demo = false;
-  m_floor->view()->clearPlanImage();
+  applyPlan();
   m_progress->setValue(0);
   m_progress->setFormat(tr("Reading %p%"));
   m_progress->show();
@@ -291,10 +373,8 @@ void MainWindow::connectPort(const QString& port, qint32 baud, io::Encoding enco
 
 void MainWindow::startLive(const app::SourceSpec& spec) {
   m_demo = spec.kind == app::SourceSpec::Kind::Demo;
-  if (m_demo) {
-    m_floor->view()->setPlanImage(kDemoPlanPath, demoPlanWorldRect());
-  } else {
-    m_floor->view()->clearPlanImage();
+  applyPlan();
+  if (!m_demo) {
     m_settings.setLastPort(spec.port);
     m_settings.setLastBaud(spec.baud);
   }
@@ -328,6 +408,9 @@ void MainWindow::onWalkStarted(std::shared_ptr<app::Walk> walk) {
   m_walk = std::move(walk);
   m_run.reset();
   m_cursor = 0.0;
+  m_floor->setBeforeTracks({});
+  if (!m_checkpointsFromFile) m_checkpoints.setCheckpoints(m_walk->checkpoints);
+  updateCheckpoints();
   updateTitle();
 }
 
@@ -342,6 +425,7 @@ void MainWindow::onLoadFinished(bool ok, const QString& message) {
   }
   statusBar()->showMessage(message, 8000);
   refreshNow();
+  updateCheckpoints();
   m_floor->view()->fitAll();
   emit loadFinished(ok, message);
 }
@@ -458,6 +542,7 @@ void MainWindow::updateStatusBar() {
   m_sbSamples->setText(tr("%1 samples").arg(st.samples));
   m_sbLost->setText(tr("lost %1").arg(st.counters.lostSamples));
   m_sbCrc->setText(tr("CRC errors %1").arg(st.counters.crcErrors + st.counters.badTextLines));
+  if (m_exportMenu) m_exportMenu->setEnabled(m_walk && m_run && m_run->epochs.size() > 0);
   m_sbStance->setText(tr("stance %1 %").arg(100.0 * st.stanceFraction, 0, 'f', 0));
   const bool bad = st.counters.lostSamples > 0 || st.counters.crcErrors > 0;
   m_sbLost->setStyleSheet(st.counters.lostSamples > 0 ? QStringLiteral("color:#B23B00;")
@@ -488,6 +573,326 @@ void MainWindow::dropEvent(QDropEvent* event) {
       return;
     }
   }
+}
+
+// ----- Export (issue 6; docs/export.md) --------------------------------------
+
+void MainWindow::buildExportMenu(QMenu* file) {
+  m_exportMenu = file->addMenu(tr("&Export"));
+  m_exportMenu->addAction(tr("Tracks (CSV)…"), this,
+                          [this] { askTrackExport(app::TrackFormat::Csv); });
+  m_exportMenu->addAction(tr("GeoJSON…"), this,
+                          [this] { askTrackExport(app::TrackFormat::GeoJson); });
+  m_exportMenu->addAction(tr("GPX…"), this, [this] { askTrackExport(app::TrackFormat::Gpx); });
+  m_exportMenu->addAction(tr("KML…"), this, [this] { askTrackExport(app::TrackFormat::Kml); });
+  m_exportMenu->addSeparator();
+  m_exportMenu->addAction(tr("Report (PDF)…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save the report"), QString(),
+                                                      tr("PDF document (*.pdf)"));
+    if (!path.isEmpty()) exportReportTo(path);
+  });
+  m_exportMenu->addSeparator();
+  m_exportMenu->addAction(tr("Screenshot of the window…"), this,
+                          [this] { askScreenshot(nullptr, tr("the window")); });
+  QMenu* panels = m_exportMenu->addMenu(tr("Screenshot of panel"));
+  for (QDockWidget* d : m_docks) {
+    panels->addAction(d->windowTitle() + QStringLiteral("…"), this,
+                      [this, d] { askScreenshot(d->widget(), d->windowTitle()); });
+  }
+  m_exportMenu->setEnabled(false);
+}
+
+void MainWindow::askTrackExport(app::TrackFormat format) {
+  QString path;
+  if (format == app::TrackFormat::Csv) {
+    path = QFileDialog::getExistingDirectory(this, tr("Folder for the track files"));
+  } else {
+    const QString suffix = app::trackFormatSuffix(format);
+    path = QFileDialog::getSaveFileName(this, tr("Export the tracks"), QString(),
+                                        tr("%1 files (*.%2)").arg(suffix.toUpper(), suffix));
+    if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + suffix;
+  }
+  if (!path.isEmpty()) exportTracksTo(format, path);
+}
+
+void MainWindow::askScreenshot(QWidget* widget, const QString& what) {
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Save a screenshot of %1").arg(what), QString(),
+                                   tr("PNG image (*.png);;SVG drawing (*.svg)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".png");
+  const app::ImageExportResult r = exportScreenshotTo(widget, path);
+  reportExport(r.ok, r.message);
+}
+
+void MainWindow::runExport(std::function<ExportOutcome()> job) {
+  auto* watcher = new QFutureWatcher<ExportOutcome>(this);
+  connect(watcher, &QFutureWatcher<ExportOutcome>::finished, this, [this, watcher] {
+    const ExportOutcome r = watcher->result();
+    watcher->deleteLater();
+    --m_exportsRunning;
+    reportExport(r.ok, r.message);
+  });
+  ++m_exportsRunning;
+  statusBar()->showMessage(tr("Exporting…"));
+  watcher->setFuture(QtConcurrent::run(std::move(job)));
+}
+
+void MainWindow::reportExport(bool ok, const QString& message) {
+  statusBar()->showMessage(message, 10000);
+  app::Notice n;
+  n.level = ok ? app::Notice::Level::Info : app::Notice::Level::Warning;
+  n.text = message;
+  onNotice(n);
+  emit exportFinished(ok, message);
+}
+
+void MainWindow::exportTracksTo(app::TrackFormat format, const QString& path) {
+  if (!m_walk || !m_run) {
+    reportExport(false, tr("There is no walk to export."));
+    return;
+  }
+  // The snapshot is taken in the export thread: exportDataFromWalk reads the
+  // append-only stores below the sizes it sees, so the worker may go on.
+  runExport([walk = m_walk, format, path, anchor = m_cal.anchor] {
+    const app::WalkExportData data = app::exportDataFromWalk(*walk);
+    const app::ExportResult r = app::exportTracks(data, format, path, anchor);
+    return ExportOutcome{r.ok, r.message};
+  });
+}
+
+void MainWindow::exportReportTo(const QString& path) {
+  if (!m_walk || !m_run) {
+    reportExport(false, tr("There is no walk to export."));
+    return;
+  }
+  app::ReportOptions opt;
+  if (!m_planImage.isNull() && m_cal.isCalibrated()) {
+    opt.plan = m_planImage;
+    opt.planToLocal = m_cal.imageToLocal();
+  }
+  runExport([walk = m_walk, path, opt] {
+    const app::WalkExportData data = app::exportDataFromWalk(*walk);
+    const app::ReportResult r = app::writeReportPdf(path, data, opt);
+    return ExportOutcome{r.ok, r.message};
+  });
+}
+
+app::ImageExportResult MainWindow::exportScreenshotTo(QWidget* widget, const QString& path) {
+  QWidget* w = widget ? widget : this;
+  refreshNow();
+  app::ImageExportOptions opt;
+  opt.title = w == this ? windowTitle() : w->windowTitle();
+  return app::exportImage(
+      path, w->size(),
+      [w](QPainter& p) {
+        w->render(&p, QPoint(), QRegion(), QWidget::DrawWindowBackground | QWidget::DrawChildren);
+      },
+      opt);
+}
+
+// ----- Tuning ----------------------------------------------------------------
+
+void MainWindow::loadSavedConfig() {
+  const QString text = QSettings().value(kConfigKey).toString();
+  if (!text.isEmpty()) {
+    try {
+      m_config = configFromJson(nlohmann::json::parse(text.toStdString()));
+    } catch (const std::exception& e) {
+      warn(tr("The saved parameters could not be read (%1); the defaults are used.")
+               .arg(QString::fromUtf8(e.what())));
+      m_config = PipelineConfig{};
+    }
+  }
+  m_host->setConfig(m_config);
+}
+
+SettingsDialog* MainWindow::openSettings() {
+  auto* dlg = new SettingsDialog(m_config, this);
+  dlg->setAttribute(Qt::WA_DeleteOnClose);
+  dlg->setLanguage(savedLanguage());
+  connect(dlg, &SettingsDialog::applied, this, &MainWindow::applyConfig);
+  connect(dlg, &SettingsDialog::languageChanged, this, &MainWindow::onLanguageChanged);
+  dlg->show();
+  return dlg;
+}
+
+void MainWindow::applyConfig(const PipelineConfig& cfg) {
+  m_config = cfg;
+  QSettings().setValue(kConfigKey, QString::fromStdString(toJson(cfg).dump()));
+  if (!m_walk || m_walk->samples.empty()) {
+    m_host->setConfig(cfg);
+    statusBar()->showMessage(tr("Parameters saved; they apply to the next walk."), 8000);
+    return;
+  }
+  if (m_run) m_floor->setBeforeTracks(runTracks(*m_run));
+  m_progress->setValue(0);
+  m_progress->setFormat(tr("Re-running %p%"));
+  m_progress->show();
+  m_cancel->show();
+  m_host->rerun(cfg);
+}
+
+void MainWindow::onRerunFinished(bool ok, const QString& message) {
+  m_progress->hide();
+  m_cancel->hide();
+  statusBar()->showMessage(message, 8000);
+  refreshNow();
+  updateCheckpoints();
+  emit rerunFinished(ok, message);
+}
+
+void MainWindow::dismissBefore() {
+  if (m_floor->view()->hasBeforeTracks()) m_floor->setBeforeTracks({});
+}
+
+void MainWindow::onLanguageChanged(const QString& code) {
+  saveLanguage(code);
+  statusBar()->showMessage(tr("The language applies when footnav starts again."), 10000);
+}
+
+void MainWindow::warn(const QString& text, bool error) {
+  app::Notice n;
+  n.level = error ? app::Notice::Level::Error : app::Notice::Level::Warning;
+  n.text = text;
+  onNotice(n);
+}
+
+// ----- Floor plan and checkpoints --------------------------------------------
+
+void MainWindow::buildPlanMenu(QMenu* file) {
+  file->addAction(tr("Open &floor plan…"), this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open a floor plan"), QString(),
+                                     tr("Floor plans (*.png *.jpg *.jpeg *.svg);;All files (*)"));
+    if (!path.isEmpty()) openPlan(path);
+  });
+  file->addAction(tr("&Calibrate floor plan…"), this, [this] { calibratePlan(); });
+  QMenu* cps = file->addMenu(tr("Check&points"));
+  cps->addAction(tr("Open…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open checkpoints"), QString(),
+                                                      tr("Checkpoints (*.csv);;All files (*)"));
+    if (!path.isEmpty()) openCheckpoints(path);
+  });
+  cps->addAction(tr("Save…"), this, [this] {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save checkpoints"), QString(),
+                                                tr("Checkpoints (*.csv)"));
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".csv");
+    saveCheckpoints(path);
+  });
+  cps->addSeparator();
+  cps->addAction(tr("Ctrl+click on the plan adds one, Ctrl+Shift+click removes one"))
+      ->setEnabled(false);
+}
+
+bool MainWindow::openPlan(const QString& path) {
+  const QImage img = readPlanImage(path);
+  if (img.isNull()) {
+    warn(tr("Could not read the floor plan %1 (PNG, JPEG or SVG).").arg(path), true);
+    return false;
+  }
+  QString error;
+  const std::optional<PlanCalibration> cal = PlanCalibration::load(path, &error);
+  if (!error.isEmpty()) warn(error);
+  m_planPath = QFileInfo(path).absoluteFilePath();
+  m_planImage = img;
+  m_cal = cal.value_or(PlanCalibration{});
+  m_cal.imageSize = img.size();
+  QSettings settings;
+  settings.setValue(kPlanKey, m_planPath);
+  settings.setValue(kCalibrationKey, PlanCalibration::sidecarPath(m_planPath));
+  applyPlan();
+  m_floor->view()->fitAll();
+  if (!m_cal.isCalibrated()) {
+    statusBar()->showMessage(
+        tr("The plan is not calibrated: shown at 1 px = 1 cm. Use File ▸ Calibrate floor plan."),
+        10000);
+  }
+  return true;
+}
+
+void MainWindow::applyPlan() {
+  FloorPlanView* v = m_floor->view();
+  if (!m_planPath.isEmpty()) {
+    // Uncalibrated: 1 px = 1 cm, the image's top-left at the origin, y up.
+    const QTransform t =
+        m_cal.isCalibrated() ? m_cal.imageToLocal() : QTransform(0.01, 0, 0, -0.01, 0, 0);
+    v->setPlanImage(m_planPath, t);
+  } else if (m_demo) {
+    v->setPlanImage(kDemoPlanPath, demoPlanWorldRect());
+  } else {
+    v->clearPlanImage();
+  }
+}
+
+PlanCalibrationDialog* MainWindow::calibratePlan() {
+  if (m_planImage.isNull()) {
+    statusBar()->showMessage(tr("Open a floor plan first (File ▸ Open floor plan)."), 8000);
+    return nullptr;
+  }
+  auto* dlg = new PlanCalibrationDialog(m_planImage, m_cal, this);
+  dlg->setWindowFlag(Qt::Window);
+  dlg->setAttribute(Qt::WA_DeleteOnClose);
+  dlg->setWindowTitle(tr("Calibrate %1").arg(QFileInfo(m_planPath).fileName()));
+  connect(dlg, &PlanCalibrationDialog::calibrated, this, &MainWindow::setPlanCalibration);
+  dlg->show();
+  return dlg;
+}
+
+void MainWindow::setPlanCalibration(const PlanCalibration& cal) {
+  m_cal = cal;
+  if (!m_planPath.isEmpty()) {
+    QString error;
+    if (!m_cal.save(m_planPath, &error)) warn(error);
+  }
+  applyPlan();
+  if (m_cal.isCalibrated()) {
+    statusBar()->showMessage(tr("Plan scale %1 m/px").arg(m_cal.metresPerPixel, 0, 'g', 6), 6000);
+  }
+}
+
+bool MainWindow::openCheckpoints(const QString& path) {
+  QString error;
+  if (!m_checkpoints.load(path, &error)) {
+    warn(error, true);
+    return false;
+  }
+  m_checkpointsFromFile = true;
+  updateCheckpoints();
+  statusBar()->showMessage(
+      tr("%n checkpoint(s) from %1", "", static_cast<int>(m_checkpoints.checkpoints().size()))
+          .arg(QFileInfo(path).fileName()),
+      8000);
+  return true;
+}
+
+bool MainWindow::saveCheckpoints(const QString& path) {
+  QString error;
+  if (!m_checkpoints.save(path, &error)) {
+    warn(error, true);
+    return false;
+  }
+  statusBar()->showMessage(tr("Checkpoints saved to %1").arg(path), 8000);
+  return true;
+}
+
+void MainWindow::editCheckpointAt(const QPointF& world, bool remove) {
+  if (remove) {
+    const int i = m_checkpoints.hit(world, 12.0 / m_floor->view()->scale());
+    if (i < 0) return;
+    m_checkpoints.remove(static_cast<std::size_t>(i));
+  } else {
+    m_checkpoints.add(world);
+  }
+  m_checkpointsFromFile = true;
+  updateCheckpoints();
+}
+
+void MainWindow::updateCheckpoints() {
+  m_cpDistances = m_run ? m_checkpoints.distancesToTrack(oekfRows(*m_run))
+                        : std::vector<double>(m_checkpoints.checkpoints().size(), NAN);
+  m_floor->view()->setEditedCheckpoints(m_checkpoints.checkpoints(), m_cpDistances);
 }
 
 }  // namespace footnav::ui

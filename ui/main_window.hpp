@@ -4,10 +4,13 @@
 // and moves one shared time cursor across every plot and the floor plan.
 #pragma once
 
+#include "app/export/geo_export.hpp"
+#include "app/export/image_export.hpp"
 #include "app/settings.hpp"
 #include "app/sources.hpp"
 #include "app/worker.hpp"
 #include "ui/panel.hpp"
+#include "ui/plan_calibration.hpp"
 
 #include <QLabel>
 #include <QMainWindow>
@@ -16,7 +19,9 @@
 #include <QToolButton>
 
 #include <array>
+#include <functional>
 #include <memory>
+#include <vector>
 
 class QDockWidget;
 
@@ -27,6 +32,7 @@ class Banner;
 class ConnectionBar;
 class ErrorsPanel;
 class FloorPlanPanel;
+class SettingsDialog;
 class RawPanel;
 class TimelineBar;
 class ZuptPanel;
@@ -57,6 +63,36 @@ class MainWindow : public QMainWindow {
   /// One refresh now (the timer does this at ~30 Hz).
   void refreshNow();
 
+  // ----- Issue 6: export, tuning, floor plans (docs/window.md "Working with walks").
+  /// Track CSV (path = folder), GeoJSON, GPX or KML of the walk, off the GUI
+  /// thread; the result sentence goes to the banner and `exportFinished`.
+  void exportTracksTo(app::TrackFormat format, const QString& path);
+  /// The one-page PDF report, with the floor plan and its calibration when loaded.
+  void exportReportTo(const QString& path);
+  /// PNG or SVG (by suffix) of `widget` (nullptr: the whole window), on the GUI thread.
+  app::ImageExportResult exportScreenshotTo(QWidget* widget, const QString& path);
+  /// Edit > Settings: a non-modal dialog on the current parameters.
+  SettingsDialog* openSettings();
+  /// Re-runs the loaded walk with `cfg`; the current tracks become the "before" tracks.
+  void applyConfig(const PipelineConfig& cfg);
+  void dismissBefore();
+  [[nodiscard]] const PipelineConfig& config() const { return m_config; }
+  /// Loads a PNG, JPEG or SVG floor plan and the calibration saved beside it.
+  bool openPlan(const QString& path);
+  /// The calibration window for the loaded plan (nullptr without a plan).
+  PlanCalibrationDialog* calibratePlan();
+  void setPlanCalibration(const PlanCalibration& cal);
+  [[nodiscard]] const PlanCalibration& planCalibration() const { return m_cal; }
+  [[nodiscard]] const QString& planPath() const { return m_planPath; }
+  bool openCheckpoints(const QString& path);
+  bool saveCheckpoints(const QString& path);
+  /// Ctrl+click adds a checkpoint there, Ctrl+Shift+click removes the nearest.
+  void editCheckpointAt(const QPointF& world, bool remove);
+  [[nodiscard]] const CheckpointEditor& checkpointEditor() const { return m_checkpoints; }
+  /// Each checkpoint's distance (m) to the OEKF track, as the plan labels them.
+  [[nodiscard]] const std::vector<double>& checkpointDistances() const { return m_cpDistances; }
+  [[nodiscard]] QMenu* exportMenu() const { return m_exportMenu; }
+
   [[nodiscard]] app::WorkerHost* host() const { return m_host.get(); }
   [[nodiscard]] std::shared_ptr<app::Walk> walk() const { return m_walk; }
   [[nodiscard]] std::shared_ptr<app::Run> run() const { return m_run; }
@@ -78,6 +114,8 @@ class MainWindow : public QMainWindow {
  signals:
   void loadFinished(bool ok, const QString& message);
   void refreshed();
+  void exportFinished(bool ok, const QString& message);
+  void rerunFinished(bool ok, const QString& message);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -100,6 +138,22 @@ class MainWindow : public QMainWindow {
   void updateStatusBar();
   void showOpenDialog();
   void updateTitle();
+  void buildExportMenu(QMenu* file);
+  void buildPlanMenu(QMenu* file);
+  struct ExportOutcome {
+    bool ok = false;
+    QString message;
+  };
+  void runExport(std::function<ExportOutcome()> job);
+  void reportExport(bool ok, const QString& message);
+  void askTrackExport(app::TrackFormat format);
+  void askScreenshot(QWidget* widget, const QString& what);
+  void onRerunFinished(bool ok, const QString& message);
+  void onLanguageChanged(const QString& code);
+  void applyPlan();
+  void updateCheckpoints();
+  void loadSavedConfig();
+  void warn(const QString& text, bool error = false);
 
   std::unique_ptr<app::WorkerHost> m_host;
   app::AppSettings m_settings;
@@ -115,6 +169,15 @@ class MainWindow : public QMainWindow {
   quint64 m_frame = 0;
   QString m_currentFile;
   bool m_demo = false;
+  PipelineConfig m_config;
+  QString m_planPath;
+  QImage m_planImage;  // SVG plans rendered at their default size
+  PlanCalibration m_cal;
+  CheckpointEditor m_checkpoints;
+  bool m_checkpointsFromFile = false;  // opened or edited: kept across walks
+  std::vector<double> m_cpDistances;
+  QMenu* m_exportMenu = nullptr;
+  int m_exportsRunning = 0;
 
   RawPanel* m_raw = nullptr;
   AttitudePanel* m_attitude = nullptr;
