@@ -47,6 +47,9 @@ const QString kPlanKey = QStringLiteral("plan/path");
 const QString kCalibrationKey = QStringLiteral("plan/calibration");
 const QString kConfigKey = QStringLiteral("pipeline/config");
 
+/// The store app::AppSettings and ui/i18n use (organization and application "footnav").
+QSettings store() { return QSettings(QStringLiteral("footnav"), QStringLiteral("footnav")); }
+
 /// A run's tracks, decimated to 2 cm, for the faint "before" tracks.
 std::array<QPolygonF, kEstimatorCount> runTracks(const app::Run& run) {
   std::array<QPolygonF, kEstimatorCount> out;
@@ -227,7 +230,7 @@ void MainWindow::restoreLayout() {
   const QByteArray state = m_settings.windowState();
   if (!geo.isEmpty()) restoreGeometry(geo);
   if (!state.isEmpty()) restoreState(state);
-  const QString plan = QSettings().value(kPlanKey).toString();
+  const QString plan = store().value(kPlanKey).toString();
   if (!plan.isEmpty() && QFileInfo::exists(plan)) openPlan(plan);
   m_bannerBar->setVisible(m_banner->isActive());
 }
@@ -694,7 +697,7 @@ app::ImageExportResult MainWindow::exportScreenshotTo(QWidget* widget, const QSt
 // ----- Tuning ----------------------------------------------------------------
 
 void MainWindow::loadSavedConfig() {
-  const QString text = QSettings().value(kConfigKey).toString();
+  const QString text = store().value(kConfigKey).toString();
   if (!text.isEmpty()) {
     try {
       m_config = configFromJson(nlohmann::json::parse(text.toStdString()));
@@ -719,7 +722,7 @@ SettingsDialog* MainWindow::openSettings() {
 
 void MainWindow::applyConfig(const PipelineConfig& cfg) {
   m_config = cfg;
-  QSettings().setValue(kConfigKey, QString::fromStdString(toJson(cfg).dump()));
+  store().setValue(kConfigKey, QString::fromStdString(toJson(cfg).dump()));
   if (!m_walk || m_walk->samples.empty()) {
     m_host->setConfig(cfg);
     statusBar()->showMessage(tr("Parameters saved; they apply to the next walk."), 8000);
@@ -799,7 +802,7 @@ bool MainWindow::openPlan(const QString& path) {
   m_planImage = img;
   m_cal = cal.value_or(PlanCalibration{});
   m_cal.imageSize = img.size();
-  QSettings settings;
+  QSettings settings(QStringLiteral("footnav"), QStringLiteral("footnav"));
   settings.setValue(kPlanKey, m_planPath);
   settings.setValue(kCalibrationKey, PlanCalibration::sidecarPath(m_planPath));
   applyPlan();
