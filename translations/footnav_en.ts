@@ -14,7 +14,7 @@
         <translation>This walk has no anchor on the globe, so only local metres can be exported (the track CSV); set the floor plan&apos;s latitude, longitude and heading to export GeoJSON, GPX or KML.</translation>
     </message>
     <message>
-        <location line="+248"/>
+        <location line="+260"/>
         <source>There is no track to export yet: load or record a walk first.</source>
         <translation>There is no track to export yet: load or record a walk first.</translation>
     </message>
@@ -40,6 +40,14 @@
         <location line="+16"/>
         <source>Wrote %1 (%2).</source>
         <translation>Wrote %1 (%2).</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%n point(s) without a finite position were left out.</source>
+        <translation>
+            <numerusform>%n point without a finite position was left out.</numerusform>
+            <numerusform>%n points without a finite position were left out.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -151,7 +159,7 @@
         <translation>No track.</translation>
     </message>
     <message>
-        <location line="+71"/>
+        <location line="+75"/>
         <source>%1 m  (grid %2 m)</source>
         <translation>%1 m  (grid %2 m)</translation>
     </message>
@@ -831,7 +839,17 @@
         <translation>Show the whole walk (double-click the plan does the same)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+7"/>
+        <source>Dismiss before</source>
+        <translation>Dismiss before</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hide the faint tracks of the run before the last Apply</source>
+        <translation>Hide the faint tracks of the run before the last Apply</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>OEKF  x %1  y %2 m  yaw %3°</source>
         <translation>OEKF  x %1  y %2 m  yaw %3°</translation>
     </message>
@@ -839,12 +857,17 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+36"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+37"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</translation>
     </message>
     <message>
-        <location line="+362"/>
+        <location line="+353"/>
+        <source>%1 (%2 m)</source>
+        <translation>%1 (%2 m)</translation>
+    </message>
+    <message>
+        <location line="+83"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -877,12 +900,12 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+56"/>
+        <location filename="../ui/main_window.cpp" line="+123"/>
         <source>Messages</source>
         <translation>Messages</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+68"/>
         <source>Raw sensors</source>
         <translation>Raw sensors</translation>
     </message>
@@ -907,7 +930,7 @@
         <translation>Errors and OEKF internals</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+47"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
@@ -927,12 +950,27 @@
         <translation>Start the &amp;demo</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Edit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Settings…</source>
+        <translation>&amp;Settings…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Dismiss the &quot;before&quot; tracks</source>
+        <translation>Dismiss the &quot;before&quot; tracks</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;View</source>
         <translation>&amp;View</translation>
     </message>
@@ -1037,7 +1075,7 @@
         <translation>Reading %p%</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+47"/>
         <source>Record the walk to</source>
         <translation>Record the walk to</translation>
     </message>
@@ -1047,7 +1085,7 @@
         <translation>footnav walk log (*.csv)</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+43"/>
         <source>%1 %p%</source>
         <translation>%1 %p%</translation>
     </message>
@@ -1092,9 +1130,218 @@
         <translation>CRC errors %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>stance %1 %</source>
         <translation>stance %1 %</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>&amp;Export</source>
+        <translation>&amp;Export</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tracks (CSV)…</source>
+        <translation>Tracks (CSV)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>GeoJSON…</source>
+        <translation>GeoJSON…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>GPX…</source>
+        <translation>GPX…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>KML…</source>
+        <translation>KML…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Report (PDF)…</source>
+        <translation>Report (PDF)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the report</source>
+        <translation>Save the report</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF document (*.pdf)</source>
+        <translation>PDF document (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Screenshot of the window…</source>
+        <translation>Screenshot of the window…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the window</source>
+        <translation>the window</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Screenshot of panel</source>
+        <translation>Screenshot of panel</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Folder for the track files</source>
+        <translation>Folder for the track files</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Export the tracks</source>
+        <translation>Export the tracks</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 files (*.%2)</source>
+        <translation>%1 files (*.%2)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Save a screenshot of %1</source>
+        <translation>Save a screenshot of %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG image (*.png);;SVG drawing (*.svg)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Exporting…</source>
+        <translation>Exporting…</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+14"/>
+        <source>There is no walk to export.</source>
+        <translation>There is no walk to export.</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>The saved parameters could not be read (%1); the defaults are used.</source>
+        <translation>The saved parameters could not be read (%1); the defaults are used.</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Parameters saved; they apply to the next walk.</source>
+        <translation>Parameters saved; they apply to the next walk.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Re-running %p%</source>
+        <translation>Re-running %p%</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>The language applies when footnav starts again.</source>
+        <translation>The language applies when footnav starts again.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Open &amp;floor plan…</source>
+        <translation>Open &amp;floor plan…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open a floor plan</source>
+        <translation>Open a floor plan</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Floor plans (*.png *.jpg *.jpeg *.svg);;All files (*)</source>
+        <translation>Floor plans (*.png *.jpg *.jpeg *.svg);;All files (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Calibrate floor plan…</source>
+        <translation>&amp;Calibrate floor plan…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Check&amp;points</source>
+        <translation>Check&amp;points</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open…</source>
+        <translation>Open…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open checkpoints</source>
+        <translation>Open checkpoints</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Checkpoints (*.csv);;All files (*)</source>
+        <translation>Checkpoints (*.csv);;All files (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save…</source>
+        <translation>Save…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save checkpoints</source>
+        <translation>Save checkpoints</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Checkpoints (*.csv)</source>
+        <translation>Checkpoints (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Ctrl+click on the plan adds one, Ctrl+Shift+click removes one</source>
+        <translation>Ctrl+click on the plan adds one, Ctrl+Shift+click removes one</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Could not read the floor plan %1 (PNG, JPEG or SVG).</source>
+        <translation>Could not read the floor plan %1 (PNG, JPEG or SVG).</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The plan is not calibrated: shown at 1 px = 1 cm. Use File ▸ Calibrate floor plan.</source>
+        <translation>The plan is not calibrated: shown at 1 px = 1 cm. Use File ▸ Calibrate floor plan.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Open a floor plan first (File ▸ Open floor plan).</source>
+        <translation>Open a floor plan first (File ▸ Open floor plan).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Calibrate %1</source>
+        <translation>Calibrate %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Plan scale %1 m/px</source>
+        <translation>Plan scale %1 m/px</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+13"/>
+        <source>%n checkpoint(s) from %1</source>
+        <translation>
+            <numerusform>%n checkpoint from %1</numerusform>
+            <numerusform>%n checkpoints from %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Checkpoints saved to %1</source>
+        <translation>Checkpoints saved to %1</translation>
     </message>
 </context>
 <context>
@@ -2522,7 +2769,7 @@ Profile key: %4</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/main.cpp" line="+24"/>
+        <location filename="../ui/main.cpp" line="+28"/>
         <source>Ground station for foot-mounted inertial navigation.</source>
         <translation>Ground station for foot-mounted inertial navigation.</translation>
     </message>

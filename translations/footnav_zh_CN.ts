@@ -14,7 +14,7 @@
         <translation>此行走记录没有地理锚点，只能导出本地米制坐标（轨迹 CSV）；请设置平面图的纬度、经度和航向后再导出 GeoJSON、GPX 或 KML。</translation>
     </message>
     <message>
-        <location line="+248"/>
+        <location line="+260"/>
         <source>There is no track to export yet: load or record a walk first.</source>
         <translation>还没有可导出的轨迹：请先加载或录制一段行走记录。</translation>
     </message>
@@ -39,6 +39,13 @@
         <location line="+16"/>
         <source>Wrote %1 (%2).</source>
         <translation>已写入 %1（%2）。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>%n point(s) without a finite position were left out.</source>
+        <translation>
+            <numerusform>已略去 %n 个位置无效（非有限值）的点。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -150,7 +157,7 @@
         <translation>无轨迹。</translation>
     </message>
     <message>
-        <location line="+71"/>
+        <location line="+75"/>
         <source>%1 m  (grid %2 m)</source>
         <translation>%1 m  （网格 %2 m）</translation>
     </message>
@@ -829,7 +836,17 @@
         <translation>显示整段行走（双击平面图效果相同）</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+7"/>
+        <source>Dismiss before</source>
+        <translation>清除之前轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hide the faint tracks of the run before the last Apply</source>
+        <translation>隐藏上次“应用”之前那次运行的淡色轨迹</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>OEKF  x %1  y %2 m  yaw %3°</source>
         <translation>OEKF  x %1  y %2 m  偏航 %3°</translation>
     </message>
@@ -837,12 +854,17 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+36"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+37"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
     <message>
-        <location line="+362"/>
+        <location line="+353"/>
+        <source>%1 (%2 m)</source>
+        <translation>%1（%2 m）</translation>
+    </message>
+    <message>
+        <location line="+83"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -875,12 +897,12 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+56"/>
+        <location filename="../ui/main_window.cpp" line="+123"/>
         <source>Messages</source>
         <translation>消息</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+68"/>
         <source>Raw sensors</source>
         <translation>原始传感器</translation>
     </message>
@@ -905,7 +927,7 @@
         <translation>误差与 OEKF 内部量</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+47"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -925,12 +947,27 @@
         <translation>启动演示(&amp;D)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Settings…</source>
+        <translation>设置(&amp;S)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Dismiss the &quot;before&quot; tracks</source>
+        <translation>清除“之前”的轨迹</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
@@ -1035,7 +1072,7 @@
         <translation>读取中 %p%</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+47"/>
         <source>Record the walk to</source>
         <translation>将行走录制到</translation>
     </message>
@@ -1045,7 +1082,7 @@
         <translation>footnav 行走日志 (*.csv)</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+43"/>
         <source>%1 %p%</source>
         <translation>%1 %p%</translation>
     </message>
@@ -1090,9 +1127,217 @@
         <translation>CRC 错误 %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>stance %1 %</source>
         <translation>支撑相 %1 %</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>&amp;Export</source>
+        <translation>导出(&amp;E)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tracks (CSV)…</source>
+        <translation>轨迹 (CSV)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>GeoJSON…</source>
+        <translation>GeoJSON…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>GPX…</source>
+        <translation>GPX…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>KML…</source>
+        <translation>KML…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Report (PDF)…</source>
+        <translation>报告 (PDF)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the report</source>
+        <translation>保存报告</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF document (*.pdf)</source>
+        <translation>PDF 文档 (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Screenshot of the window…</source>
+        <translation>窗口截图…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the window</source>
+        <translation>窗口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Screenshot of panel</source>
+        <translation>面板截图</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Folder for the track files</source>
+        <translation>轨迹文件的保存文件夹</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Export the tracks</source>
+        <translation>导出轨迹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 files (*.%2)</source>
+        <translation>%1 文件 (*.%2)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Save a screenshot of %1</source>
+        <translation>保存%1的截图</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG 图像 (*.png);;SVG 矢量图 (*.svg)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Exporting…</source>
+        <translation>正在导出…</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+14"/>
+        <source>There is no walk to export.</source>
+        <translation>没有可导出的行走记录。</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>The saved parameters could not be read (%1); the defaults are used.</source>
+        <translation>无法读取已保存的参数（%1）；将使用默认值。</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Parameters saved; they apply to the next walk.</source>
+        <translation>参数已保存；将应用于下一段行走。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Re-running %p%</source>
+        <translation>重新运行中 %p%</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>The language applies when footnav starts again.</source>
+        <translation>语言设置将在 footnav 重新启动后生效。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Open &amp;floor plan…</source>
+        <translation>打开平面图(&amp;F)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open a floor plan</source>
+        <translation>打开平面图</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Floor plans (*.png *.jpg *.jpeg *.svg);;All files (*)</source>
+        <translation>平面图 (*.png *.jpg *.jpeg *.svg);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Calibrate floor plan…</source>
+        <translation>标定平面图(&amp;C)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Check&amp;points</source>
+        <translation>检查点(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open…</source>
+        <translation>打开…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open checkpoints</source>
+        <translation>打开检查点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Checkpoints (*.csv);;All files (*)</source>
+        <translation>检查点 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save…</source>
+        <translation>保存…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save checkpoints</source>
+        <translation>保存检查点</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Checkpoints (*.csv)</source>
+        <translation>检查点 (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Ctrl+click on the plan adds one, Ctrl+Shift+click removes one</source>
+        <translation>在平面图上 Ctrl+单击添加一个，Ctrl+Shift+单击删除一个</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Could not read the floor plan %1 (PNG, JPEG or SVG).</source>
+        <translation>无法读取平面图 %1（支持 PNG、JPEG 或 SVG）。</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The plan is not calibrated: shown at 1 px = 1 cm. Use File ▸ Calibrate floor plan.</source>
+        <translation>平面图尚未标定：按 1 px = 1 cm 显示。请使用“文件 ▸ 标定平面图”。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Open a floor plan first (File ▸ Open floor plan).</source>
+        <translation>请先打开平面图（文件 ▸ 打开平面图）。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Calibrate %1</source>
+        <translation>标定 %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Plan scale %1 m/px</source>
+        <translation>平面图比例尺 %1 m/px</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+13"/>
+        <source>%n checkpoint(s) from %1</source>
+        <translation>
+            <numerusform>来自 %1 的 %n 个检查点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Checkpoints saved to %1</source>
+        <translation>检查点已保存到 %1</translation>
     </message>
 </context>
 <context>
@@ -2520,7 +2765,7 @@ Profile key: %4</source>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/main.cpp" line="+24"/>
+        <location filename="../ui/main.cpp" line="+28"/>
         <source>Ground station for foot-mounted inertial navigation.</source>
         <translation>足部惯性导航地面站。</translation>
     </message>
