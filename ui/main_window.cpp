@@ -673,6 +673,15 @@ void MainWindow::exportReportTo(const QString& path) {
   if (!m_planImage.isNull() && m_cal.isCalibrated()) {
     opt.plan = m_planImage;
     opt.planToLocal = m_cal.imageToLocal();
+  } else if (m_planPath.isEmpty() && m_demo) {
+    // The demo's plan spans demoPlanWorldRect(): its pixels map there, y up.
+    opt.plan = readPlanImage(kDemoPlanPath);
+    const QRectF world = demoPlanWorldRect();
+    if (!opt.plan.isNull()) {
+      opt.planToLocal =
+          QTransform(world.width() / opt.plan.width(), 0, 0, -world.height() / opt.plan.height(),
+                     world.left(), world.top() + world.height());
+    }
   }
   runExport([walk = m_walk, path, opt] {
     const app::WalkExportData data = app::exportDataFromWalk(*walk);

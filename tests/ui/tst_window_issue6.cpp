@@ -97,6 +97,7 @@ class TstWindowIssue6 : public QObject {
     store().clear();
   }
   void exportsThroughTheWindowWriteFilesThatParse();
+  void demoReportCarriesTheDemoPlan();
   void applyingAThresholdChangesTheTrackAndKeepsTheBefore();
   void calibrationClicksGiveTheScaleAndAreReused();
   void ctrlClickAddsACheckpointWithItsDistance();
@@ -180,6 +181,21 @@ void TstWindowIssue6::exportsThroughTheWindowWriteFilesThatParse() {
   shot = w->exportScreenshotTo(w->docks()[3]->widget(), svg);
   QVERIFY2(shot.ok, qPrintable(shot.message));
   QCOMPARE(xmlCount(svg, "svg"), 1);
+}
+
+void TstWindowIssue6::demoReportCarriesTheDemoPlan() {
+  QTemporaryDir dir;
+  auto w = makeWindow();
+  w->startDemo(100.0, 4.0);
+  QTRY_VERIFY_WITH_TIMEOUT(w->exportMenu()->isEnabled() && w->status().samples > 300, 10000);
+  const QString pdf = dir.filePath("demo.pdf");
+  const auto r = waitExport(*w, [&] { w->exportReportTo(pdf); });
+  QVERIFY2(r.first, qPrintable(r.second));
+  QFile pf(pdf);
+  QVERIFY(pf.open(QIODevice::ReadOnly));
+  QCOMPARE(pf.read(4), QByteArray("%PDF"));
+  QVERIFY(pf.size() > 20000);  // the plan image is embedded
+  w->disconnectSource();
 }
 
 void TstWindowIssue6::applyingAThresholdChangesTheTrackAndKeepsTheBefore() {
