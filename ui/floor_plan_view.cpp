@@ -376,7 +376,17 @@ void FloorPlanView::paintCheckpoints(QPainter& p) const {
   f.setPointSizeF(f.pointSizeF() - 1);
   f.setBold(true);
   p.setFont(f);
+  // A point the walk passes again (a looped route) is drawn and labelled once.
+  auto revisit = [&cps](std::size_t i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (std::hypot(cps[j].x - cps[i].x, cps[j].y - cps[i].y) < 0.05 &&
+          cps[j].label == cps[i].label)
+        return true;
+    }
+    return false;
+  };
   for (std::size_t i = 0; i < cps.size(); ++i) {
+    if (revisit(i)) continue;
     const QPointF s = worldToScreen({cps[i].x, cps[i].y});
     p.setPen(QPen(theme::truthColor(), 1.5));
     p.setBrush(QColor(255, 255, 255, 220));
