@@ -859,7 +859,7 @@
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
     <message>
-        <location line="+353"/>
+        <location line="+363"/>
         <source>%1 (%2 m)</source>
         <translation>%1（%2 m）</translation>
     </message>
