@@ -95,22 +95,6 @@ class LiveRun {
   std::chrono::duration<double> m_busy{0};
 };
 
-QString parseFilters(const QString& list, RunSetup& setup) {
-  setup.filters = {false, false, false};
-  for (const QString& f : list.split(',', Qt::SkipEmptyParts)) {
-    const QString n = f.trimmed().toLower();
-    if (n == "ins")
-      setup.filters[0] = true;
-    else if (n == "kf")
-      setup.filters[1] = true;
-    else if (n == "oekf")
-      setup.filters[2] = true;
-    else
-      return QStringLiteral("unknown filter '%1' (use ins, kf, oekf)").arg(n);
-  }
-  return {};
-}
-
 void printSummary(const nlohmann::json& m) {
   const auto& log = m["log"];
   std::printf("log: %lld samples, %.2f s at %.1f Hz, %lld lost\n", log["samples"].get<long long>(),
@@ -149,7 +133,7 @@ int run(const QStringList& args) {
 
   RunSetup setup;
   setup.logName = o.port.toStdString();
-  if (const QString e = parseFilters(p.value(filters), setup); !e.isEmpty())
+  if (const QString e = parseFilterList(p.value(filters), setup.filters); !e.isEmpty())
     return usageError(cmd, e);
   if (p.isSet(heading)) {
     bool ok = false;

@@ -94,17 +94,8 @@ int run(const QStringList& args) {
   const QString fl = p.value(foot).toLower();
   if (fl != "left" && fl != "right") return usageError(cmd, "--foot takes left or right");
   const io::Foot whichFoot = fl == "right" ? io::Foot::Right : io::Foot::Left;
-  setup.filters = {false, false, false};
-  for (const QString& f : p.value(filters).split(',', Qt::SkipEmptyParts)) {
-    const QString n = f.trimmed().toLower();
-    if (n == "ins")
-      setup.filters[0] = true;
-    else if (n == "kf")
-      setup.filters[1] = true;
-    else if (n == "oekf")
-      setup.filters[2] = true;
-    else
-      return usageError(cmd, QString("unknown filter '%1' (use ins, kf, oekf)").arg(n));
+  if (const QString err = parseFilterList(p.value(filters), setup.filters); !err.isEmpty()) {
+    return usageError(cmd, err);
   }
   if (p.isSet(heading)) {
     bool ok = false;

@@ -7,6 +7,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <array>
 #include <cstdio>
 #include <optional>
 
@@ -42,6 +43,25 @@ namespace footnav::cli {
   std::fprintf(stderr, "footnav-cli %s: %s\nTry 'footnav-cli %s --help'.\n", qPrintable(command),
                qPrintable(message), qPrintable(command));
   return kExitUsage;
+}
+
+/// --filters ins,kf,oekf: sets `filters` (in EstimatorId order); returns an
+/// error sentence, empty when the list is good.
+[[nodiscard]] inline QString parseFilterList(const QString& list, std::array<bool, 3>& filters) {
+  filters = {false, false, false};
+  for (const QString& f : list.split(',', Qt::SkipEmptyParts)) {
+    const QString n = f.trimmed().toLower();
+    if (n == "ins") {
+      filters[0] = true;
+    } else if (n == "kf") {
+      filters[1] = true;
+    } else if (n == "oekf") {
+      filters[2] = true;
+    } else {
+      return QStringLiteral("unknown filter '%1' (use ins, kf, oekf)").arg(n);
+    }
+  }
+  return {};
 }
 
 [[nodiscard]] inline int inputError(const QString& command, const std::string& message) {
