@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName(QStringLiteral("footnav"));
   QApplication::setOrganizationName(QStringLiteral("footnav"));
   QApplication::setApplicationVersion(QStringLiteral(FOOTNAV_VERSION));
-  QApplication::setDesktopFileName(QStringLiteral("io.github.footnav"));
+  QApplication::setDesktopFileName(QStringLiteral("io.github.footnav.Footnav"));
 
   // Before any widget exists, so every tr() of the window sees the language (issue 6).
   footnav::ui::installTranslations(app, footnav::ui::savedLanguage());

@@ -35,13 +35,19 @@ bool load(WorkerHost& host, const QString& path, Loaded& out) {
     ++out.statuses;
   });
   QObject::connect(w, &Worker::notice, &ctx, [&](const Notice& n) { out.notices << n; });
-  QSignalSpy done(w, &Worker::loadFinished);
+  // Received in this (the main) thread through a queued connection: a
+  // QSignalSpy on the worker-thread object would append in the worker thread
+  // while this thread reads it (a data race TSan reports).
+  bool finished = false;
+  QObject::connect(w, &Worker::loadFinished, &ctx, [&](bool ok, const QString& message) {
+    out.ok = ok;
+    out.message = message;
+    finished = true;
+  });
   LoadRequest req;
   req.path = path;
   host.openFile(req);
-  if (!done.wait(60000)) return false;
-  out.ok = done.at(0).at(0).toBool();
-  out.message = done.at(0).at(1).toString();
+  if (!QTest::qWaitFor([&] { return finished; }, 60000)) return false;
   QTest::qWait(50);  // the status published after the load
   return true;
 }
@@ -119,12 +125,17 @@ void TstWorker::rerunMakesANewRunForTheSameSamples() {
   std::shared_ptr<Run> next;
   QObject ctx;
   connect(host.worker(), &Worker::runStarted, &ctx, [&](std::shared_ptr<Run> r) { next = r; });
-  QSignalSpy done(host.worker(), &Worker::rerunFinished);
+  bool finished = false;
+  bool ok = false;
+  connect(host.worker(), &Worker::rerunFinished, &ctx, [&](bool k, const QString&) {
+    ok = k;
+    finished = true;
+  });
   PipelineConfig cfg;
   cfg.detector.gyroMax = 0.05;  // a much stricter stance test
   host.rerun(cfg);
-  QVERIFY(done.wait(60000));
-  QVERIFY(done.at(0).at(0).toBool());
+  QVERIFY(QTest::qWaitFor([&] { return finished; }, 60000));
+  QVERIFY(ok);
   QVERIFY(next && next != l.run);
   QCOMPARE(l.walk->samples.size(), samples);
   QCOMPARE(l.walk->run(), next);
