@@ -4,6 +4,10 @@
 
 namespace footnav::ui {
 
+void ConnectionBar::setBaud(qint32 baud) {
+  if (baud > 0) m_baud->setCurrentText(QString::number(baud));
+}
+
 namespace {
 constexpr int kHotplugMs = 1500;
 const QString kDemo = QStringLiteral("demo:");

@@ -24,6 +24,8 @@ class ConnectionBar : public QToolBar {
   /// Selects a port by path or name (adds it when the enumerator does not list it, e.g. a pty).
   void selectPort(const QString& port);
   void selectDemo();
+  /// Shows `baud` in the baud box (the last one used, restored at start).
+  void setBaud(qint32 baud);
   void setStatus(const app::WorkerStatus& status);
   void refreshPorts();
   [[nodiscard]] QComboBox* sourceBox() const { return m_source; }

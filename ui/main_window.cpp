@@ -230,6 +230,7 @@ void MainWindow::restoreLayout() {
   const QByteArray state = m_settings.windowState();
   if (!geo.isEmpty()) restoreGeometry(geo);
   if (!state.isEmpty()) restoreState(state);
+  m_connection->setBaud(m_settings.lastBaud());
   const QString plan = store().value(kPlanKey).toString();
   if (!plan.isEmpty() && QFileInfo::exists(plan)) openPlan(plan);
   m_bannerBar->setVisible(m_banner->isActive());
