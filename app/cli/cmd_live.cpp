@@ -136,10 +136,8 @@ int run(const QStringList& args) {
   if (const QString e = parseFilterList(p.value(filters), setup.filters); !e.isEmpty())
     return usageError(cmd, e);
   if (p.isSet(heading)) {
-    bool ok = false;
-    const double h = p.value(heading).toDouble(&ok);
-    if (!ok || !std::isfinite(h)) return usageError(cmd, "--heading takes a number of degrees");
-    setup.headingDeg = h;
+    if (const QString e = parseHeading(p.value(heading), setup.headingDeg); !e.isEmpty())
+      return usageError(cmd, e);
   }
   if (p.isSet(config)) {
     try {

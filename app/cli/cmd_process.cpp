@@ -98,10 +98,8 @@ int run(const QStringList& args) {
     return usageError(cmd, err);
   }
   if (p.isSet(heading)) {
-    bool ok = false;
-    const double h = p.value(heading).toDouble(&ok);
-    if (!ok || !std::isfinite(h)) return usageError(cmd, "--heading takes a number of degrees");
-    setup.headingDeg = h;
+    if (const QString e = parseHeading(p.value(heading), setup.headingDeg); !e.isEmpty())
+      return usageError(cmd, e);
   }
   io::ReadOptions ro;
   try {

@@ -8,6 +8,7 @@
 #include <QStringList>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -61,6 +62,15 @@ namespace footnav::cli {
       return QStringLiteral("unknown filter '%1' (use ins, kf, oekf)").arg(n);
     }
   }
+  return {};
+}
+
+/// --heading DEG: a finite number of degrees; returns an error sentence, empty when good.
+[[nodiscard]] inline QString parseHeading(const QString& value, std::optional<double>& heading) {
+  bool ok = false;
+  const double h = value.toDouble(&ok);
+  if (!ok || !std::isfinite(h)) return QStringLiteral("--heading takes a number of degrees");
+  heading = h;
   return {};
 }
 

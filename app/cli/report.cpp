@@ -84,8 +84,8 @@ double RunCollector::stationaryFraction() const {
 RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& stats) {
   const auto t0 = std::chrono::steady_clock::now();
   RunCollector run(setup.filters);
-  for (auto& rows : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
-    run.rows(rows).reserve(log.samples.size());
+  for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
+    run.rows(id).reserve(log.samples.size());
   }
   // A recorded walk is denoised whole, offline (the live variant's delay is
   // for streams); the pipeline then runs without its own prefilter.

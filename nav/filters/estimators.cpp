@@ -22,6 +22,21 @@ EstimatorState initialState(const EstimatorInit& init) {
 }
 
 double nis3(const Vec3& v, const Mat3& s) { return v.dot(s.ldlt().solve(v)); }
+
+/// Activation weights of eqs. 18-21 [I-8]: component i is normal while
+/// M_i = v_i^2 <= G_i + eps_i, with G_i = S_ii and eps_i = (kappa^2 - 1) G_i;
+/// otherwise f_i = sqrt(G_i + eps_i) / sqrt(M_i), which clips f_i v_i to
+/// kappa sqrt(S_ii) (a Huber limiter, 6.3).
+Vec3 activationWeights(const Vec3& v, const Mat3& s, double kappa) {
+  Vec3 f = Vec3::Ones();
+  for (int i = 0; i < 3; ++i) {
+    const double g = s(i, i);
+    const double eps = (kappa * kappa - 1.0) * g;
+    const double mi = v(i) * v(i);
+    if (mi > g + eps) f(i) = std::sqrt(g + eps) / std::sqrt(mi);
+  }
+  return f;
+}
 }  // namespace
 
 // ---------------------------------------------------------------- INS
@@ -75,12 +90,7 @@ void KfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& /*ctx*/)
   const Mat3 r = Mat3::Identity() * (m_kf.sigmaZupt * m_kf.sigmaZupt);
   Vec3 w = Vec3::Ones();
   const Mat3 s = m_core.hpht<3>(kVel) + r;
-  if (m_kf.innovationClip > 0.0) {
-    for (int i = 0; i < 3; ++i) {
-      const double gate = m_kf.innovationClip * std::sqrt(s(i, i));
-      if (std::abs(v(i)) > gate) w(i) = gate / std::abs(v(i));
-    }
-  }
+  if (m_kf.innovationClip > 0.0) w = activationWeights(v, s, m_kf.innovationClip);
   m_info.nis = nis3(v, s);
   m_core.update<3>(v, kVel, r, w);
   m_info.updated = true;
@@ -145,14 +155,7 @@ void OekfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& ctx) {
   const Vec3 v = -m_core.state().v;     // 6: z = v (reset form)
   Mat3 s = m_core.hpht<3>(kVel) + m_r;  // 7
   Vec3 f = Vec3::Ones();                // 8: eqs. 18-21 [I-8]
-  if (m_oekf.outlierTest) {
-    for (int i = 0; i < 3; ++i) {
-      const double g = s(i, i);  // G_i = S_ii
-      const double eps = (m_oekf.kappa * m_oekf.kappa - 1.0) * g;
-      const double mi = v(i) * v(i);  // M_i = v_i^2
-      if (mi > g + eps) f(i) = std::sqrt(g + eps) / std::sqrt(mi);
-    }
-  }
+  if (m_oekf.outlierTest) f = activationWeights(v, s, m_oekf.kappa);
   const Vec3 vw = f.cwiseProduct(v);  // v~ = F v
   const bool outlier = (f.array() < 1.0).any();
   if (!m_haveV) {  // 9

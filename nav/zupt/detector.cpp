@@ -18,13 +18,11 @@ ZuptDetector::ZuptDetector(const DetectorConfig& cfg, double gravity, double rat
       m_gravity(gravity),
       m_varHalf(halfWindow(cfg.varianceWindow, rateHz, 1)),
       m_shoeHalf(halfWindow(cfg.shoeWindow, rateHz, 0)),
-      m_half(cfg.type == DetectorType::Shoe ? m_shoeHalf : m_varHalf),
+      // The variance is plotted for both detectors: look ahead far enough for it.
+      m_half(std::max(m_varHalf, m_shoeHalf)),
       m_medianHalf(halfWindow(cfg.medianWindow, rateHz, 0)),
-      m_minRun(
-          std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(cfg.minStance * rateHz)))) {
-  // The variance is plotted for both detectors, so keep enough look-ahead for it.
-  m_half = std::max(m_varHalf, m_shoeHalf);
-}
+      m_minRun(std::max<std::size_t>(
+          1, static_cast<std::size_t>(std::lround(cfg.minStance * rateHz)))) {}
 
 void ZuptDetector::push(const ImuSample& s) {
   m_in.push_back(Input{s.acc, s.gyr, s.acc.norm()});
