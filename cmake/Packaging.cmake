@@ -78,5 +78,12 @@ The package holds the Qt window (footnav) and the batch tool footnav-cli.")
 # plugin at run time, which no ELF dependency reveals, so it is named here.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "hicolor-icon-theme, shared-mime-info, desktop-file-utils")
+# The triggers of the first three refresh the icon, MIME and desktop caches.
+# The window speaks Simplified Chinese, and a Debian system without a CJK font
+# shows it as boxes: WenQuanYi Micro Hei (1.6 MB) has every character of
+# translations/footnav_zh_CN.ts but ᵀ ▸ ⚠, which DejaVu (Qt's fallback,
+# installed with fontconfig) has; Noto Sans CJK (56 MB, what Debian's Chinese
+# desktop task installs) satisfies it too (docs/packaging.md).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
+    "hicolor-icon-theme, shared-mime-info, desktop-file-utils, fonts-wqy-microhei | fonts-noto-cjk")
 include(CPack)
