@@ -14,6 +14,9 @@ function(footnav_nav_library name)
                         PRIVATE footnav_warnings)
   target_compile_definitions(${name} PUBLIC EIGEN_MPL2_ONLY)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # sqrt and friends never set errno here (nothing reads it), so GCC may inline
+  # them as single instructions: results are unchanged, the hot loops faster.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
 endfunction()
 
 footnav_nav_library(footnav_nav_io DIRS io)

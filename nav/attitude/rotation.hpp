@@ -12,12 +12,17 @@ namespace footnav {
 
 /// Exp(theta) = [cos(|theta|/2); sin(|theta|/2) theta/|theta|] (1.2).
 [[nodiscard]] inline Quat quatExp(const Vec3& theta) {
-  const double a = theta.norm();
-  if (a < 1e-8) {
-    Quat q(1.0, 0.5 * theta.x(), 0.5 * theta.y(), 0.5 * theta.z());
-    q.normalize();
-    return q;
+  const double a2 = theta.squaredNorm();
+  if (a2 < 4e-4) {
+    // |theta| < 0.02 rad (every stance sample, most swing samples at 100 Hz):
+    // the series of cos(a/2) and sin(a/2)/a to (a/2)^6; the first term left
+    // out is below 3e-21, far under double precision, and no sin/cos is called.
+    const double x2 = 0.25 * a2;  // (a/2)^2
+    const double c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0));
+    const double s = 0.5 * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+    return Quat(c, s * theta.x(), s * theta.y(), s * theta.z());
   }
+  const double a = std::sqrt(a2);
   const double s = std::sin(0.5 * a) / a;
   return Quat(std::cos(0.5 * a), s * theta.x(), s * theta.y(), s * theta.z());
 }

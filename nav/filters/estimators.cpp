@@ -21,7 +21,9 @@ EstimatorState initialState(const EstimatorInit& init) {
   return x;
 }
 
-double nis3(const Vec3& v, const Mat3& s) { return v.dot(s.ldlt().solve(v)); }
+// S is SPD (3x3): the closed-form inverse is exact enough and far cheaper than a
+// pivoting factorization.
+double nis3(const Vec3& v, const Mat3& s) { return v.dot(s.inverse() * v); }
 
 /// Activation weights of eqs. 18-21 [I-8]: component i is normal while
 /// M_i = v_i^2 <= G_i + eps_i, with G_i = S_ii and eps_i = (kappa^2 - 1) G_i;
@@ -50,8 +52,12 @@ void InsEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
   m_info = UpdateInfo{};
   // Attitude from the fusion filter (option A, 3.5); specific force rotated
   // at mid-interval (2.1); the only correction is the ZUPT velocity reset.
-  const Quat qMid = ctx.fusionBefore.slerp(0.5, ctx.fusionAfter);
-  integrateVelocityPosition(m_x.p, m_x.v, qMid * s.acc, dt, m_gravity);
+  // slerp at t = 1/2 is the normalized sum of the two (sign-aligned) quaternions.
+  const Quat& q1 = ctx.fusionAfter;
+  const double sign = ctx.fusionBefore.dot(q1) < 0.0 ? -1.0 : 1.0;
+  const Quat qMid(ctx.fusionBefore.coeffs() + sign * q1.coeffs());
+  const Quat qMidN = qMid.normalized();
+  integrateVelocityPosition(m_x.p, m_x.v, qMidN * s.acc, dt, m_gravity);
   m_x.q = ctx.fusionAfter;
   if (ctx.stance) {
     m_info.innovation = -m_x.v;
@@ -167,8 +173,8 @@ void OekfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& ctx) {
   double mu = 1.0;
   const bool diverged =
       m_oekf.divergenceTest && vw.squaredNorm() > m_oekf.lambda * s.trace();  // 10
-  if (diverged) {                                                  // 11: eqs. 24-27 [I-10]
-    const Mat3 a = m_core.propagated().block<3, 3>(kIdxV, kIdxV);  // H A H^T
+  if (diverged) {                                // 11: eqs. 24-27 [I-10]
+    const Mat3 a = m_core.propagatedVelocity();  // H A H^T
     const Mat3 hqh = m_core.processNoise().segment<3>(kIdxV).asDiagonal();
     const double num = (m_v - hqh - m_oekf.beta * m_r).trace();
     const double den = a.trace();

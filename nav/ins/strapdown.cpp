@@ -5,9 +5,12 @@
 namespace footnav {
 
 void propagateAttitude(Quat& q, const Vec3& w, double dt, Quat* qMid) {
-  const Vec3 dtheta = w * dt;
-  if (qMid != nullptr) *qMid = (q * quatExp(0.5 * dtheta)).normalized();
-  q = (q * quatExp(dtheta)).normalized();
+  // Constant rate over the step: exp(dtheta) = exp(dtheta/2)^2, so the
+  // mid-interval attitude and the full step share one exponential.
+  const Quat half = quatExp(0.5 * w * dt);
+  const Quat mid = (q * half).normalized();
+  if (qMid != nullptr) *qMid = mid;
+  q = (mid * half).normalized();
 }
 
 MechanizationStep mechanize(Vec3& p, Vec3& v, Quat& q, const Vec3& f, const Vec3& w, double dt,

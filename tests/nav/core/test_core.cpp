@@ -227,7 +227,7 @@ TEST(Oekf, OutlierWeightClipsAnInjectedVelocityOutlier) {
       EXPECT_DOUBLE_EQ(o.weights.y(), 1.0);
       // f_i v_i is the innovation clipped to kappa sqrt(S_ii) (6.3), S from R_{k-1}.
       const double sxx =
-          oekf.core().propagated()(3, 3) + oekf.core().processNoise()(3) + o.rDiag.x();
+          oekf.core().propagatedVelocity()(0, 0) + oekf.core().processNoise()(3) + o.rDiag.x();
       EXPECT_NEAR(std::abs(o.weights.x() * o.innovation.x()), 3.0 * std::sqrt(sxx), 1e-9);
       EXPECT_NEAR(o.innovation.x(), -0.8, 0.01);
       EXPECT_FALSE(o.diverged);
