@@ -21,8 +21,11 @@ QFont smallFont(int delta = 0, bool bold = false) {
 }  // namespace
 
 TimeChart::TimeChart(const QString& title, const QString& yLabel, QWidget* parent)
-    : QChartView(parent), m_axisX(new QValueAxis), m_axisY(new QValueAxis) {
-  auto* c = new QChart;
+    // Our chart goes in through the constructor: QChartView(QWidget*) makes a
+    // default chart, and setChart() releases it without deleting it (Qt docs),
+    // which LeakSanitizer showed as a leaked chart per panel.
+    : QChartView(new QChart, parent), m_axisX(new QValueAxis), m_axisY(new QValueAxis) {
+  QChart* c = chart();
   c->setTitle(title);
   c->setTitleFont(smallFont(0, true));
   c->setMargins(QMargins(2, 0, 2, 0));
@@ -47,7 +50,6 @@ TimeChart::TimeChart(const QString& title, const QString& yLabel, QWidget* paren
   m_axisY->setTitleText(yLabel);
   c->addAxis(m_axisX, Qt::AlignBottom);
   c->addAxis(m_axisY, Qt::AlignLeft);
-  setChart(c);
   // Aliased lines: software antialiasing of thousands of segments per frame
   // costs more than the whole decimation (measured in bench_window).
   setRenderHint(QPainter::Antialiasing, false);
