@@ -4,6 +4,7 @@
 #include "nav/config_json.hpp"
 
 #include <cstdio>
+#include <future>
 #include <string>
 
 namespace footnav::cli {
@@ -115,8 +116,16 @@ int run(const QStringList& args) {
       setup.config = loadConfigFile(p.value(config).toStdString());
       setup.configSource = p.value(config).toStdString();
     }
+    // The truth is parsed on a second thread while the log is (both are text
+    // of tens of MB for an hour's walk); a log error still comes first.
+    std::future<std::vector<TruthPoint>> truthRead;
+    if (p.isSet(truth)) {
+      truthRead = std::async(std::launch::async, [path = p.value(truth).toStdString(), whichFoot] {
+        return io::readTruth(path, whichFoot);
+      });
+    }
     log = io::readLog(setup.logName, ro);
-    if (p.isSet(truth)) setup.truth = io::readTruth(p.value(truth).toStdString(), whichFoot);
+    if (truthRead.valid()) setup.truth = truthRead.get();
     if (p.isSet(checkpoints))
       setup.checkpoints = io::readCheckpoints(p.value(checkpoints).toStdString());
   } catch (const io::InputError& e) {
@@ -130,10 +139,18 @@ int run(const QStringList& args) {
   RunStats stats;
   RunCollector run = runLog(log, setup, stats);
   const bool aligned = alignHeadingsIfNeeded(run, setup, log.hasMag);
-  const nlohmann::json metrics = metricsJson(run, setup, stats, aligned);
+  // The track files are written while the metrics are computed: both only read `run`.
+  std::future<void> written;
   if (p.isSet(out)) {
+    written =
+        std::async(std::launch::async, [&run, &setup, aligned, dir = p.value(out).toStdString()] {
+          writeOutputs(dir, run, setup, aligned);
+        });
+  }
+  const nlohmann::json metrics = metricsJson(run, setup, stats, aligned);
+  if (written.valid()) {
     try {
-      writeOutputs(p.value(out).toStdString(), run, setup, aligned);
+      written.get();
     } catch (const std::exception& e) {
       return inputError(cmd, e.what());
     }

@@ -6,8 +6,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <future>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace footnav::cli {
 namespace {
@@ -27,6 +33,37 @@ nlohmann::json axisJson(const eval::AxisError& a) {
           {"rmse_m", round6(a.rmse)},
           {"residual_rate_pct", round6(a.residualRatePct)},
           {"confidence_pct", round6(a.confidencePct)}};
+}
+
+/// The metrics of one filter's track (cli.md `process`, "filters.<name>").
+nlohmann::json filterMetrics(const std::vector<io::TrackRow>& rows, const RunSetup& setup,
+                             bool headingAligned) {
+  const auto pts = trackPoints(rows);
+  nlohmann::json f;
+  const Vec3& last = rows.back().p;
+  f["final"] = {round6(last.x()), round6(last.y()), round6(last.z())};
+  f["distance_m"] = round6(eval::pathLength(pts));
+  if (!setup.truth.empty()) {
+    const eval::TrackErrors e = eval::errorsAgainstTruth(pts, setup.truth);
+    f["error"] = {{"east", axisJson(e.east)},
+                  {"north", axisJson(e.north)},
+                  {"rmse_2d_m", round6(e.rmse2d)},
+                  {"max_2d_m", round6(e.max2d)},
+                  {"mean_2d_m", round6(e.mean2d)},
+                  {"final_m", round6(e.final)},
+                  {"final_pct_distance", round6(e.finalPctDistance)},
+                  {"cep50_m", round6(e.cep50)},
+                  {"cep95_m", round6(e.cep95)}};
+    if (headingAligned) f["aligned"] = "heading@1m";
+  } else if (!setup.checkpoints.empty()) {
+    const eval::CheckpointErrors e = eval::errorsAgainstCheckpoints(pts, setup.checkpoints);
+    nlohmann::json cps = nlohmann::json::array();
+    for (double d : e.nearest) cps.push_back(round6(d));
+    f["error"] = {{"final_m", round6(e.final)},
+                  {"final_pct_distance", round6(e.finalPctDistance)},
+                  {"checkpoints_m", cps}};
+  }
+  return f;
 }
 
 }  // namespace
@@ -99,15 +136,56 @@ RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& sta
     cfg.prefilter.enabled = false;
   }
   Pipeline pipeline(cfg, startPose(setup, log.hasMag), log.rateHz);
+  // Two stages on two threads: this one runs the pipeline, a second turns
+  // epochs into track rows (attitude to roll/pitch/yaw, the stance intervals).
+  // Epochs travel in batches; spent batches come back for reuse, so the
+  // hand-over allocates nothing after the first few.
+  constexpr std::size_t kBatch = 2048;
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<std::vector<NavEpoch>> full;
+  std::vector<std::vector<NavEpoch>> spare;
+  bool done = false;
+  std::thread collector([&] {
+    std::vector<NavEpoch> batch;
+    for (;;) {
+      {
+        std::unique_lock lock(mutex);
+        if (!batch.empty()) {
+          batch.clear();
+          spare.push_back(std::move(batch));
+        }
+        ready.wait(lock, [&] { return done || !full.empty(); });
+        if (full.empty()) return;
+        batch = std::move(full.front());
+        full.pop_front();
+      }
+      run.addAll(batch);
+    }
+  });
+  auto handOver = [&](std::vector<NavEpoch>& epochs, bool last) {
+    {
+      std::lock_guard lock(mutex);
+      if (!epochs.empty()) full.push_back(std::move(epochs));
+      done = last;
+      epochs.clear();
+      if (!spare.empty()) {
+        epochs = std::move(spare.back());
+        spare.pop_back();
+      }
+    }
+    ready.notify_one();
+    if (epochs.capacity() < kBatch + 64) epochs.reserve(kBatch + 64);
+  };
   std::vector<NavEpoch> epochs;
-  epochs.reserve(64);
+  epochs.reserve(kBatch + 64);
   for (const ImuSample& s : *samples) {
     pipeline.push(s, epochs);
-    run.addAll(epochs);
-    epochs.clear();
+    if (epochs.size() >= kBatch) handOver(epochs, false);
   }
   pipeline.finish(epochs);
-  run.addAll(epochs);
+  handOver(epochs, true);
+  collector.join();
   run.close();
   stats.log = log.stats;
   stats.samples = log.samples.size();
@@ -154,36 +232,19 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
   j["alignment"] = {{"seconds", round6(stats.alignment.seconds)},
                     {"heading_deg", round6(stats.alignment.headingDeg)},
                     {"heading_source", stats.alignment.headingSource}};
-  nlohmann::json filters = nlohmann::json::object();
+  // The three filters' metrics are independent: one task each.
+  std::vector<std::future<nlohmann::json>> tasks;
   for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
-    const auto& rows = run.rows(id);
-    if (!setup.filters[static_cast<std::size_t>(id)] || rows.empty()) continue;
-    const auto pts = trackPoints(rows);
-    nlohmann::json f;
-    const Vec3& last = rows.back().p;
-    f["final"] = {round6(last.x()), round6(last.y()), round6(last.z())};
-    f["distance_m"] = round6(eval::pathLength(pts));
-    if (!setup.truth.empty()) {
-      const eval::TrackErrors e = eval::errorsAgainstTruth(pts, setup.truth);
-      f["error"] = {{"east", axisJson(e.east)},
-                    {"north", axisJson(e.north)},
-                    {"rmse_2d_m", round6(e.rmse2d)},
-                    {"max_2d_m", round6(e.max2d)},
-                    {"mean_2d_m", round6(e.mean2d)},
-                    {"final_m", round6(e.final)},
-                    {"final_pct_distance", round6(e.finalPctDistance)},
-                    {"cep50_m", round6(e.cep50)},
-                    {"cep95_m", round6(e.cep95)}};
-      if (headingAligned) f["aligned"] = "heading@1m";
-    } else if (!setup.checkpoints.empty()) {
-      const eval::CheckpointErrors e = eval::errorsAgainstCheckpoints(pts, setup.checkpoints);
-      nlohmann::json cps = nlohmann::json::array();
-      for (double d : e.nearest) cps.push_back(round6(d));
-      f["error"] = {{"final_m", round6(e.final)},
-                    {"final_pct_distance", round6(e.finalPctDistance)},
-                    {"checkpoints_m", cps}};
-    }
-    filters[estimatorName(id)] = f;
+    if (!setup.filters[static_cast<std::size_t>(id)] || run.rows(id).empty()) continue;
+    tasks.push_back(std::async(std::launch::async, [&run, &setup, id, headingAligned] {
+      return filterMetrics(run.rows(id), setup, headingAligned);
+    }));
+  }
+  nlohmann::json filters = nlohmann::json::object();
+  std::size_t next = 0;
+  for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
+    if (!setup.filters[static_cast<std::size_t>(id)] || run.rows(id).empty()) continue;
+    filters[estimatorName(id)] = tasks[next++].get();
   }
   j["filters"] = filters;
   j["processing"] = {
@@ -200,6 +261,9 @@ void writeOutputs(const std::string& dir, const RunCollector& run, const RunSetu
   if (ec)
     throw std::runtime_error(dir + ": cannot create the output folder (" + ec.message() + ")");
   const std::string config = toJson(setup.config).dump();
+  // One writer per track file (each formats ~30 MB an hour); errors come back
+  // through the futures, the first one thrown after every writer has ended.
+  std::vector<std::future<void>> writers;
   for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
     if (!setup.filters[static_cast<std::size_t>(id)]) continue;
     Metadata comments = {{"footnav track", "v1"},
@@ -209,8 +273,19 @@ void writeOutputs(const std::string& dir, const RunCollector& run, const RunSetu
                          {"config_source", setup.configSource},
                          {"config", config}};
     if (headingAligned) comments.emplace_back("aligned", "heading@1m");
-    io::writeTrackFile(dir + "/track_" + estimatorName(id) + ".csv", run.rows(id), comments);
+    writers.push_back(std::async(std::launch::async, [&run, &dir, id, comments] {
+      io::writeTrackFile(dir + "/track_" + estimatorName(id) + ".csv", run.rows(id), comments);
+    }));
   }
+  std::exception_ptr failed;
+  for (auto& w : writers) {
+    try {
+      w.get();
+    } catch (...) {
+      if (!failed) failed = std::current_exception();
+    }
+  }
+  if (failed) std::rethrow_exception(failed);
   const std::string zpath = dir + "/zupt.csv";
   std::FILE* f = std::fopen(zpath.c_str(), "w");
   if (f == nullptr) throw std::runtime_error(zpath + ": cannot write");

@@ -6,13 +6,18 @@
 
 namespace footnav::eval {
 namespace {
-double percentile(std::vector<double> v, double q) {
+/// Linear-interpolated percentile (the sorted-array definition) by selection:
+/// the lo-th order statistic, then the smallest value above it. O(n); `v` is
+/// reordered.
+double percentile(std::vector<double>& v, double q) {
   if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
   const double pos = q * static_cast<double>(v.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  const auto nth = v.begin() + static_cast<std::ptrdiff_t>(lo);
+  std::nth_element(v.begin(), nth, v.end());
+  const double a = *nth;
+  const double b = lo + 1 < v.size() ? *std::min_element(nth + 1, v.end()) : a;
+  return a + (pos - static_cast<double>(lo)) * (b - a);
 }
 
 AxisError axisError(const std::vector<double>& e, const std::vector<double>& ref) {
@@ -37,11 +42,30 @@ AxisError axisError(const std::vector<double>& e, const std::vector<double>& ref
 }  // namespace
 
 Vec3 interpolate(const std::vector<TruthPoint>& truth, double t) {
+  std::size_t hint = 0;
+  return interpolate(truth, t, hint);
+}
+
+Vec3 interpolate(const std::vector<TruthPoint>& truth, double t, std::size_t& hint) {
   if (truth.empty()) return Vec3::Zero();
   if (t <= truth.front().t) return truth.front().p;
   if (t >= truth.back().t) return truth.back().p;
-  const auto it = std::lower_bound(truth.begin(), truth.end(), t,
-                                   [](const TruthPoint& p, double x) { return p.t < x; });
+  // The first point at or after t: a short walk forward from the hint when t
+  // rose a little since the last call, else a binary search.
+  auto it = truth.begin() + static_cast<std::ptrdiff_t>(std::min(hint, truth.size() - 1));
+  const bool near = it == truth.begin() || (it - 1)->t < t;
+  int steps = 0;
+  if (near) {
+    while (it != truth.end() && it->t < t && steps < 8) {
+      ++it;
+      ++steps;
+    }
+  }
+  if (!near || (it != truth.end() && it->t < t)) {
+    it = std::lower_bound(truth.begin(), truth.end(), t,
+                          [](const TruthPoint& p, double x) { return p.t < x; });
+  }
+  hint = static_cast<std::size_t>(it - truth.begin());
   const TruthPoint& b = *it;
   const TruthPoint& a = *(it - 1);
   const double span = b.t - a.t;
@@ -78,9 +102,10 @@ TrackErrors errorsAgainstTruth(const std::vector<TrackPoint>& track,
   double sum2 = 0.0;
   double sum = 0.0;
   Vec3 lastErr = Vec3::Zero();
+  std::size_t hint = 0;  // track times rise: the search starts where the last ended
   for (const TrackPoint& tp : track) {
     if (tp.t < t0 - 1e-9 || tp.t > t1 + 1e-9) continue;
-    const Vec3 ref = interpolate(truth, tp.t);
+    const Vec3 ref = interpolate(truth, tp.t, hint);
     const Vec3 e = tp.p - ref;
     ee.push_back(e.x());
     en.push_back(e.y());
@@ -102,7 +127,7 @@ TrackErrors errorsAgainstTruth(const std::vector<TrackPoint>& track,
   out.final = lastErr.head<2>().norm();
   out.distance = pathLength(truth);
   out.finalPctDistance = out.distance > 0.0 ? 100.0 * out.final / out.distance : 0.0;
-  out.cep50 = percentile(radial, 0.5);
+  out.cep50 = percentile(radial, 0.5);  // reorders radial: its sums are taken
   out.cep95 = percentile(radial, 0.95);
   return out;
 }

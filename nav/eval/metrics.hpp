@@ -45,6 +45,9 @@ struct TrackErrors {
 
 /// Truth linearly interpolated at t (clamped to its ends).
 [[nodiscard]] Vec3 interpolate(const std::vector<TruthPoint>& truth, double t);
+/// The same, for rising t: `hint` (start at 0) keeps where the last search
+/// ended, so a whole track costs O(n) instead of O(n log n).
+[[nodiscard]] Vec3 interpolate(const std::vector<TruthPoint>& truth, double t, std::size_t& hint);
 
 /// Horizontal path length of a sequence of positions.
 [[nodiscard]] double pathLength(const std::vector<TrackPoint>& track);
