@@ -1,5 +1,7 @@
 #include "app/worker.hpp"
 
+#include "app/batch_handoff.hpp"
+
 #include "app/link/raw_capture.hpp"
 #include "app/reference.hpp"
 
@@ -74,13 +76,28 @@ class Worker::Processor {
   void push(const ImuSample& s) {
     m_out.clear();
     m_pipeline.push(s, m_out);
-    consume();
+    consume(m_out);
+  }
+
+  /// push() for samples 0..count-1 of a stored walk, with the records made on
+  /// a second thread while this one runs the pipeline (the two cost about the
+  /// same). `progress(i)` is asked every 1024 samples; false stops early.
+  /// On return every record is stored, as after the same push() calls.
+  bool pushStored(const ChunkedStore<SampleRec>& samples, std::size_t count,
+                  const std::function<bool(std::size_t)>& progress) {
+    BatchHandoff<NavEpoch> records([this](const std::vector<NavEpoch>& b) { consume(b); });
+    for (std::size_t i = 0; i < count; ++i) {
+      m_pipeline.push(toSample(samples[i]), records.buffer());
+      records.handOverIfFull();
+      if ((i & 1023) == 0 && !progress(i)) return false;  // records' destructor joins
+    }
+    return true;
   }
 
   void finish() {
     m_out.clear();
     m_pipeline.finish(m_out);
-    consume();
+    consume(m_out);
     m_final.clear();
     m_aligner.finish(m_final);
     store();
@@ -96,9 +113,9 @@ class Worker::Processor {
   }
 
  private:
-  void consume() {
+  void consume(const std::vector<NavEpoch>& out) {
     m_final.clear();
-    for (const NavEpoch& e : m_out) m_aligner.push(toRecord(e), m_final);
+    for (const NavEpoch& e : out) m_aligner.push(toRecord(e), m_final);
     store();
   }
 
@@ -174,6 +191,7 @@ void Worker::closeSource() {
 
 void Worker::startRun(const PipelineConfig& cfg) {
   m_run = std::make_shared<Run>(cfg);
+  ++m_runGeneration;
   m_walk->setRun(m_run);
   m_processor.reset();
   emit runStarted(m_run);
@@ -367,13 +385,12 @@ void Worker::openFile(const LoadRequest& req) {
 bool Worker::processStored(std::size_t count, double from, double to, const QString& stage) {
   const double rate = m_walk->rateHz > 0 ? m_walk->rateHz : 100.0;
   m_processor = std::make_unique<Processor>(*m_walk, m_run, rate);
-  for (std::size_t i = 0; i < count; ++i) {
-    m_processor->push(toSample(m_walk->samples[i]));
-    if ((i & 1023) == 0) {
-      if (m_cancel.load()) return false;
-      publishLoadProgress(from + (to - from) * double(i) / double(count), stage);
-    }
-  }
+  const bool done = m_processor->pushStored(m_walk->samples, count, [&](std::size_t i) {
+    if (m_cancel.load()) return false;
+    publishLoadProgress(from + (to - from) * double(i) / double(count), stage);
+    return true;
+  });
+  if (!done) return false;
   if (m_walk->origin() == Walk::Origin::File) m_processor->finish();
   return true;
 }
@@ -654,7 +671,21 @@ void Worker::publishStatus() {
   const std::size_t ne = m_run ? m_run->epochs.size() : 0;
   m_status.epochs = ne;
   if (m_run && ne > 0) {
-    m_status.stanceFraction = stanceFraction(*m_run, ne, live ? kStanceWindowS : 0.0);
+    if (live) {
+      m_status.stanceFraction = stanceFraction(*m_run, ne, kStanceWindowS);
+    } else {
+      // The whole walk: counted once, then only the epochs added since (a
+      // replayed hour would otherwise be scanned 30 times a second).
+      if (m_stanceCountRun != m_runGeneration || m_stanceCounted > ne) {
+        m_stanceCountRun = m_runGeneration;
+        m_stanceCounted = 0;
+        m_stanceCount = 0;
+      }
+      for (; m_stanceCounted < ne; ++m_stanceCounted) {
+        m_stanceCount += m_run->epochs[m_stanceCounted].has(kFlagStance) ? 1 : 0;
+      }
+      m_status.stanceFraction = double(m_stanceCount) / double(ne);
+    }
     const double tEnd = m_run->epochs[ne - 1].t;
     const double tStart = m_run->epochs[0].t;
     // The window is kLowStanceSeconds long, so a low fraction means "for that long".

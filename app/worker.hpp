@@ -144,6 +144,10 @@ class Worker : public QObject {
   QElapsedTimer m_progressClock;
   std::atomic<bool> m_cancel{false};
   WorkerStatus m_status;
+  std::uint64_t m_runGeneration = 0;   ///< +1 for every new Run
+  std::uint64_t m_stanceCountRun = 0;  ///< the run (generation) m_stanceCount counts
+  std::size_t m_stanceCounted = 0;     ///< epochs counted of it
+  std::size_t m_stanceCount = 0;       ///< of which in stance
   std::deque<std::pair<qint64, quint64>> m_rateWindow;  // (host ms, samples)
   QElapsedTimer m_hostClock;
   quint64 m_lastBad = 0;

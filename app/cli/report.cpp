@@ -1,19 +1,17 @@
 #include "app/cli/report.hpp"
 
+#include "app/batch_handoff.hpp"
+
 #include "nav/analysis/prefilter.hpp"
 #include "nav/attitude/rotation.hpp"
 #include "nav/config_json.hpp"
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <deque>
 #include <exception>
 #include <filesystem>
 #include <future>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace footnav::cli {
 namespace {
@@ -138,54 +136,13 @@ RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& sta
   Pipeline pipeline(cfg, startPose(setup, log.hasMag), log.rateHz);
   // Two stages on two threads: this one runs the pipeline, a second turns
   // epochs into track rows (attitude to roll/pitch/yaw, the stance intervals).
-  // Epochs travel in batches; spent batches come back for reuse, so the
-  // hand-over allocates nothing after the first few.
-  constexpr std::size_t kBatch = 2048;
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::deque<std::vector<NavEpoch>> full;
-  std::vector<std::vector<NavEpoch>> spare;
-  bool done = false;
-  std::thread collector([&] {
-    std::vector<NavEpoch> batch;
-    for (;;) {
-      {
-        std::unique_lock lock(mutex);
-        if (!batch.empty()) {
-          batch.clear();
-          spare.push_back(std::move(batch));
-        }
-        ready.wait(lock, [&] { return done || !full.empty(); });
-        if (full.empty()) return;
-        batch = std::move(full.front());
-        full.pop_front();
-      }
-      run.addAll(batch);
-    }
-  });
-  auto handOver = [&](std::vector<NavEpoch>& epochs, bool last) {
-    {
-      std::lock_guard lock(mutex);
-      if (!epochs.empty()) full.push_back(std::move(epochs));
-      done = last;
-      epochs.clear();
-      if (!spare.empty()) {
-        epochs = std::move(spare.back());
-        spare.pop_back();
-      }
-    }
-    ready.notify_one();
-    if (epochs.capacity() < kBatch + 64) epochs.reserve(kBatch + 64);
-  };
-  std::vector<NavEpoch> epochs;
-  epochs.reserve(kBatch + 64);
+  app::BatchHandoff<NavEpoch> rows([&run](const std::vector<NavEpoch>& b) { run.addAll(b); });
   for (const ImuSample& s : *samples) {
-    pipeline.push(s, epochs);
-    if (epochs.size() >= kBatch) handOver(epochs, false);
+    pipeline.push(s, rows.buffer());
+    rows.handOverIfFull();
   }
-  pipeline.finish(epochs);
-  handOver(epochs, true);
-  collector.join();
+  pipeline.finish(rows.buffer());
+  rows.close();
   run.close();
   stats.log = log.stats;
   stats.samples = log.samples.size();
