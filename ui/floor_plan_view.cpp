@@ -249,6 +249,8 @@ void FloorPlanView::updateLayer() {
     m_layer.setDevicePixelRatio(dpr);
     m_layerPoints.fill(0);
     m_layerStances = 0;
+    for (auto& set : m_layerSegments) set.clear();
+    for (auto& set : m_layerFootfalls) set.clear();
   }
   QPainter p(&m_layer);
   p.setRenderHint(QPainter::Antialiasing, true);
@@ -401,28 +403,62 @@ void FloorPlanView::paintCheckpoints(QPainter& p) const {
   }
 }
 
-void FloorPlanView::paintTracks(QPainter& p,
-                                const std::array<qsizetype, kEstimatorCount>& from) const {
+namespace {
+/// The pixel of a screen point, packed (pixels far off screen share the border key).
+std::uint64_t pixelKey(QPointF s) {
+  const auto clampPx = [](double v) {
+    return static_cast<std::uint32_t>(std::clamp(std::floor(v), -1.0e6, 1.0e6) + 1.0e6);
+  };
+  return (std::uint64_t{clampPx(s.x())} << 32) | clampPx(s.y());
+}
+/// An undirected pixel-to-pixel segment, packed.
+std::uint64_t segmentKey(std::uint64_t a, std::uint64_t b) {
+  if (b < a) std::swap(a, b);
+  return a * 0x9E3779B97F4A7C15ULL ^ (b + 0x7F4A7C159E3779B9ULL + (a << 6) + (a >> 2));
+}
+}  // namespace
+
+void FloorPlanView::paintTracks(QPainter& p, const std::array<qsizetype, kEstimatorCount>& from) {
   if (!m_state.run) return;
-  p.save();
-  p.setTransform(transform(), true);
+  const QTransform t = transform();
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
     const Track& tr = m_tracks[e];
     const qsizetype start = std::max<qsizetype>(0, from[e] - 1);  // join the drawn part
     if (!m_visible[e] || tr.world.size() - start < 2) continue;
     QPen pen(theme::estimatorColor(e), e == 2 ? 2.4 : 1.8);
-    pen.setCosmetic(true);
     pen.setJoinStyle(Qt::RoundJoin);
     pen.setCapStyle(Qt::RoundCap);
     p.setPen(pen);
-    p.drawPolyline(tr.world.constData() + start, static_cast<int>(tr.world.size() - start));
+    // Runs of segments not yet on the layer, drawn as polylines in screen
+    // coordinates; a segment between two pixels already joined is skipped.
+    auto& drawn = m_layerSegments[e];
+    QPolygonF run;
+    auto flush = [&] {
+      if (run.size() >= 2) p.drawPolyline(run);
+      run.clear();
+    };
+    QPointF prev = t.map(tr.world[start]);
+    std::uint64_t prevKey = pixelKey(prev);
+    for (qsizetype i = start + 1; i < tr.world.size(); ++i) {
+      const QPointF s = t.map(tr.world[i]);
+      const std::uint64_t key = pixelKey(s);
+      if (key != prevKey && !drawn.insert(segmentKey(prevKey, key)).second) {
+        flush();  // this pixel step is on the layer already
+      } else {
+        if (run.isEmpty()) run.append(prev);
+        run.append(s);
+      }
+      prev = s;
+      prevKey = key;
+    }
+    flush();
   }
-  p.restore();
 }
 
-void FloorPlanView::paintFootfalls(QPainter& p, std::size_t from, std::size_t to) const {
+void FloorPlanView::paintFootfalls(QPainter& p, std::size_t from, std::size_t to) {
   if (!m_state.run || to <= from) return;
   const auto& st = m_state.run->stances;
+  const QTransform t = transform();
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
     if (!m_visible[e]) continue;
     QColor c = theme::estimatorColor(e);
@@ -430,11 +466,14 @@ void FloorPlanView::paintFootfalls(QPainter& p, std::size_t from, std::size_t to
     c.setAlpha(170);
     p.setBrush(c);
     const double r = e == 2 ? 3.2 : 2.4;
+    auto& drawn = m_layerFootfalls[e];
     for (std::size_t k = from; k < to; ++k) {
       const app::StanceRec& s = st[k];
       if (s.last >= m_state.epochs) break;
       const std::size_t mid = (static_cast<std::size_t>(s.first) + s.last) / 2;
-      p.drawEllipse(worldToScreen(worldPos(m_state.run->epochs[mid].est[e])), r, r);
+      const QPointF at = t.map(worldPos(m_state.run->epochs[mid].est[e]));
+      if (!drawn.insert(pixelKey(at)).second) continue;  // a footfall on that pixel already
+      p.drawEllipse(at, r, r);
     }
   }
 }

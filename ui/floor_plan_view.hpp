@@ -16,6 +16,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <unordered_set>
 #include <vector>
 
 namespace footnav::ui {
@@ -89,8 +90,8 @@ class FloorPlanView : public QWidget {
   void paintTruth(QPainter& p) const;
   void paintCheckpoints(QPainter& p) const;
   /// Draws points [from, end) of each visible track, and stances [from, end).
-  void paintTracks(QPainter& p, const std::array<qsizetype, kEstimatorCount>& from) const;
-  void paintFootfalls(QPainter& p, std::size_t from, std::size_t to) const;
+  void paintTracks(QPainter& p, const std::array<qsizetype, kEstimatorCount>& from);
+  void paintFootfalls(QPainter& p, std::size_t from, std::size_t to);
   /// Brings the cached layer (everything but the markers) up to date:
   /// rebuilt when the view changes, extended when the walk grows.
   void updateLayer();
@@ -139,6 +140,12 @@ class FloorPlanView : public QWidget {
   LayerKey m_layerKey;
   std::array<qsizetype, kEstimatorCount> m_layerPoints{};
   std::size_t m_layerStances = 0;
+  // What the layer already shows, per estimator: pixel-to-pixel segments of
+  // the track and pixels holding a footfall. A walk that loops over the same
+  // route for an hour passes the same pixels again and again; each is drawn
+  // once (the picture is the same, the cost bounded by what is visible).
+  std::array<std::unordered_set<std::uint64_t>, kEstimatorCount> m_layerSegments;
+  std::array<std::unordered_set<std::uint64_t>, kEstimatorCount> m_layerFootfalls;
   qsizetype m_imageId = 0;
 };
 

@@ -68,20 +68,17 @@ std::array<QPolygonF, kEstimatorCount> runTracks(const app::Run& run) {
   return out;
 }
 
-/// The OEKF track of a run as track rows (positions only) for checkpoint distances.
-std::vector<io::TrackRow> oekfRows(const app::Run& run) {
-  std::vector<io::TrackRow> rows;
+/// The OEKF track of a run (time, position) for checkpoint distances.
+std::vector<eval::TrackPoint> oekfPoints(const app::Run& run) {
+  std::vector<eval::TrackPoint> pts;
   const std::size_t n = run.epochs.size();
-  rows.reserve(n);
+  pts.reserve(n);
   const auto k = static_cast<std::size_t>(EstimatorId::Oekf);
   for (std::size_t i = 0; i < n; ++i) {
     const app::EpochRec& r = run.epochs[i];
-    io::TrackRow row;
-    row.t = r.t;
-    row.p = Vec3(r.est[k].p[0], r.est[k].p[1], r.est[k].p[2]);
-    rows.push_back(row);
+    pts.push_back({r.t, Vec3(r.est[k].p[0], r.est[k].p[1], r.est[k].p[2])});
   }
-  return rows;
+  return pts;
 }
 
 QImage readPlanImage(const QString& path) {
@@ -903,8 +900,10 @@ void MainWindow::editCheckpointAt(const QPointF& world, bool remove) {
 }
 
 void MainWindow::updateCheckpoints() {
-  m_cpDistances = m_run ? m_checkpoints.distancesToTrack(oekfRows(*m_run))
-                        : std::vector<double>(m_checkpoints.checkpoints().size(), NAN);
+  // No checkpoints, nothing to measure (and no copy of an hour's track made).
+  m_cpDistances = m_run && !m_checkpoints.checkpoints().empty()
+                      ? m_checkpoints.distancesToTrack(oekfPoints(*m_run))
+                      : std::vector<double>(m_checkpoints.checkpoints().size(), NAN);
   m_floor->view()->setEditedCheckpoints(m_checkpoints.checkpoints(), m_cpDistances);
 }
 

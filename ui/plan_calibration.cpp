@@ -273,12 +273,9 @@ bool CheckpointEditor::save(const QString& path, QString* error) {
 }
 
 std::vector<double> CheckpointEditor::distancesToTrack(
-    const std::vector<io::TrackRow>& track) const {
+    const std::vector<eval::TrackPoint>& track) const {
   if (track.empty()) return std::vector<double>(m_cps.size(), kNaN);
-  std::vector<eval::TrackPoint> pts;
-  pts.reserve(track.size());
-  for (const auto& r : track) pts.push_back({r.t, r.p});
-  return eval::errorsAgainstCheckpoints(pts, m_cps).nearest;
+  return eval::errorsAgainstCheckpoints(track, m_cps).nearest;
 }
 
 // --- PlanCalibrationDialog --------------------------------------------------

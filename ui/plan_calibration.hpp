@@ -8,6 +8,7 @@
 #pragma once
 
 #include "app/export/geo_export.hpp"
+#include "nav/eval/metrics.hpp"
 #include "nav/io/log_io.hpp"
 #include "nav/types.hpp"
 
@@ -100,7 +101,8 @@ class CheckpointEditor {
   bool save(const QString& path, QString* error);
 
   /// Each checkpoint's distance (m) to the nearest point of the track.
-  [[nodiscard]] std::vector<double> distancesToTrack(const std::vector<io::TrackRow>& track) const;
+  [[nodiscard]] std::vector<double> distancesToTrack(
+      const std::vector<eval::TrackPoint>& track) const;
 
  private:
   std::vector<Checkpoint> m_cps;

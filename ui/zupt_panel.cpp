@@ -41,6 +41,29 @@ void LaneStrip::setCursorTime(double t) {
   update();
 }
 
+const std::vector<std::uint8_t>& LaneStrip::columnBits(int columns) {
+  const bool data = m_state && m_state->run && m_state->epochs > 0 && m_t1 > m_t0;
+  const BitsKey key{data ? m_state->epochs : 0, m_t0, m_t1, columns};
+  const std::shared_ptr<const app::Run> run = data ? m_state->run : nullptr;
+  if (key == m_bitsKey && m_bitsRun.lock() == run &&
+      m_bits.size() == static_cast<std::size_t>(columns)) {
+    return m_bits;
+  }
+  m_bitsKey = key;
+  m_bitsRun = run;
+  m_bits.assign(static_cast<std::size_t>(columns), 0);
+  if (data) {
+    const auto& ep = m_state->run->epochs;
+    const auto [first, last] = visibleRange(ep, m_state->epochs, m_t0, m_t1, epochTime);
+    for (std::size_t i = first; i < last; ++i) {
+      const double x = (ep[i].t - m_t0) / (m_t1 - m_t0) * columns;
+      if (x < 0 || x >= columns) continue;
+      m_bits[static_cast<std::size_t>(x)] |= static_cast<std::uint8_t>(ep[i].flags & 0x1F);
+    }
+  }
+  return m_bits;
+}
+
 void LaneStrip::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), palette().base());
@@ -48,16 +71,7 @@ void LaneStrip::paintEvent(QPaintEvent*) {
   f.setPointSizeF(f.pointSizeF() - 2);
   p.setFont(f);
   const int columns = std::max(1, static_cast<int>(m_width));
-  std::vector<std::uint8_t> bits(static_cast<std::size_t>(columns), 0);
-  if (m_state && m_state->run && m_state->epochs > 0 && m_t1 > m_t0) {
-    const auto& ep = m_state->run->epochs;
-    const auto [first, last] = visibleRange(ep, m_state->epochs, m_t0, m_t1, epochTime);
-    for (std::size_t i = first; i < last; ++i) {
-      const double x = (ep[i].t - m_t0) / (m_t1 - m_t0) * columns;
-      if (x < 0 || x >= columns) continue;
-      bits[static_cast<std::size_t>(x)] |= static_cast<std::uint8_t>(ep[i].flags & 0x1F);
-    }
-  }
+  const std::vector<std::uint8_t>& bits = columnBits(columns);
   for (int l = 0; l < 5; ++l) {
     const double y = 2 + l * kLaneHeight;
     p.setPen(palette().color(QPalette::WindowText));

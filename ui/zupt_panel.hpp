@@ -8,6 +8,10 @@
 
 #include <QLabel>
 
+#include <cstdint>
+#include <memory>
+#include <vector>
+
 namespace footnav::ui {
 
 /// Logic-analyser lanes of the detector's binary decisions, x-aligned with a chart.
@@ -23,8 +27,21 @@ class LaneStrip : public QWidget {
   void paintEvent(QPaintEvent* event) override;
 
  private:
+  /// The lanes' bits per pixel column, for the current data and span.
+  const std::vector<std::uint8_t>& columnBits(int columns);
+
   const ViewState* m_state = nullptr;
   double m_t0 = 0, m_t1 = 1, m_left = 40, m_width = 200, m_cursor = 0;
+  // Kept between paints: a cursor move repaints the strip, the bits stay.
+  struct BitsKey {
+    std::size_t epochs = 0;
+    double t0 = 0, t1 = 0;
+    int columns = 0;
+    bool operator==(const BitsKey&) const = default;
+  };
+  BitsKey m_bitsKey;
+  std::weak_ptr<const app::Run> m_bitsRun;  // weak: a later run never matches a freed one
+  std::vector<std::uint8_t> m_bits;
 };
 
 class ZuptPanel : public Panel {

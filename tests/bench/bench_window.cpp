@@ -187,11 +187,16 @@ void BM_OpenHourAndScrub(benchmark::State& state) {
     w.openFile(hourWalkPath());
     while (!done) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
     state.counters["peak_rss_before_draw_mb"] = double(peakRssKb()) / 1024.0;
+    const double loadedS = double(clock.nsecsElapsed()) / 1e9;
     w.refreshNow();
+    const double refreshedS = double(clock.nsecsElapsed()) / 1e9;
     w.repaint();  // every dock painted now
     for (QDockWidget* d : w.docks()) d->widget()->repaint();
     QCoreApplication::processEvents();
     const double openS = double(clock.nsecsElapsed()) / 1e9;
+    state.counters["open_loaded_s"] = loadedS;                // read + processed (worker)
+    state.counters["open_refresh_s"] = refreshedS - loadedS;  // panels take the data
+    state.counters["open_paint_s"] = openS - refreshedS;      // every dock painted
     state.counters["open_process_draw_s"] = openS;
     state.counters["samples"] = double(w.status().samples);
     state.counters["peak_rss_mb"] = double(peakRssKb()) / 1024.0;

@@ -215,13 +215,8 @@ class TestPlanCalibration : public QObject {
     ed.add({0, 0});
     ed.add({5, 1});
     ed.add({10, -2});
-    std::vector<io::TrackRow> track;
-    for (int i = 0; i <= 100; ++i) {
-      io::TrackRow r;
-      r.t = i * 0.1;
-      r.p = Vec3(0.1 * i, 0.0, 0.0);
-      track.push_back(r);
-    }
+    std::vector<eval::TrackPoint> track;
+    for (int i = 0; i <= 100; ++i) track.push_back({i * 0.1, Vec3(0.1 * i, 0.0, 0.0)});
     const auto d = ed.distancesToTrack(track);
     QCOMPARE(d.size(), std::size_t{3});
     QVERIFY(std::abs(d[0]) < 1e-9);
