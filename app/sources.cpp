@@ -3,6 +3,9 @@
 #include "app/link/serial_source.hpp"
 #include "app/link/virtual_module.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace footnav::app {
 
 sim::SimConfig demoSimConfig(double rateHz) {
@@ -10,9 +13,13 @@ sim::SimConfig demoSimConfig(double rateHz) {
   cfg.route = "paper";
   cfg.rateHz = rateHz;
   cfg.seed = 1;
-  // Back and forth along the open route for about 15 minutes before the demo
-  // loops, so the module never jumps from the route's end to its start.
-  cfg.laps = 40;
+  // Back and forth along the open route (an even number of laps) for about 15
+  // minutes at 100 Hz before the demo loops, so the module rarely jumps from
+  // the route's end to its start. The walk is simulated up front, so at higher
+  // rates it gets fewer laps and stays near 90 000 samples: a 1 kHz demo loops
+  // after 90 s instead of holding 900 000 samples (~300 MB at its peak).
+  const double laps = 40.0 * 100.0 / std::max(rateHz, 1.0);
+  cfg.laps = std::clamp(2 * static_cast<int>(std::lround(laps / 2.0)), 2, 40);
   return cfg;
 }
 

@@ -67,6 +67,15 @@ void FloorPlanView::extendTracks() {
         const QPointF d = p - tr.world.back();
         if (d.x() * d.x() + d.y() * d.y() < tol2) continue;
       }
+      if (tr.world.isEmpty()) {
+        tr.minX = tr.maxX = p.x();
+        tr.minY = tr.maxY = p.y();
+      } else {
+        tr.minX = std::min(tr.minX, p.x());
+        tr.maxX = std::max(tr.maxX, p.x());
+        tr.minY = std::min(tr.minY, p.y());
+        tr.maxY = std::max(tr.maxY, p.y());
+      }
       tr.world.append(p);
       tr.index.push_back(static_cast<std::uint32_t>(i));
     }
@@ -183,21 +192,32 @@ void FloorPlanView::clearPlanImage() {
   update();
 }
 
-QRectF FloorPlanView::dataBounds() const {
+QRectF FloorPlanView::dataBounds() {
   QRectF b;
   auto add = [&b](QPointF p) {
     b = b.isNull() ? QRectF(p, QSizeF(1e-3, 1e-3)) : b.united(QRectF(p, QSizeF(1e-3, 1e-3)));
   };
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
-    if (!m_visible[e]) continue;
-    const QRectF r = m_tracks[e].world.boundingRect();
-    if (!m_tracks[e].world.isEmpty()) {
-      add(r.topLeft());
-      add(r.bottomRight());
-    }
+    const Track& tr = m_tracks[e];
+    if (!m_visible[e] || tr.world.isEmpty()) continue;
+    add({tr.minX, tr.minY});
+    add({tr.maxX, tr.maxY});
   }
   if (m_state.walk) {
-    for (const TruthPoint& t : m_state.walk->truth) add({t.p.x(), t.p.y()});
+    const auto& truth = m_state.walk->truth;
+    if (m_truthBoundsWalk.lock() != m_state.walk || m_truthBoundsCount != truth.size()) {
+      m_truthBoundsWalk = m_state.walk;
+      m_truthBoundsCount = truth.size();
+      m_truthBounds = QRectF();
+      for (const TruthPoint& t : truth) {
+        const QRectF r(QPointF(t.p.x(), t.p.y()), QSizeF(1e-3, 1e-3));
+        m_truthBounds = m_truthBounds.isNull() ? r : m_truthBounds.united(r);
+      }
+    }
+    if (!m_truthBounds.isNull()) {
+      add(m_truthBounds.topLeft());
+      add(m_truthBounds.bottomRight());
+    }
     if (!m_editedCps)
       for (const Checkpoint& c : m_state.walk->checkpoints) add({c.x, c.y});
   }

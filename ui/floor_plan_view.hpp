@@ -77,9 +77,10 @@ class FloorPlanView : public QWidget {
 
  private:
   struct Track {
-    QPolygonF world;                   // decimated positions (m)
-    std::vector<std::uint32_t> index;  // epoch index of each point
-    std::size_t consumed = 0;          // epochs looked at
+    QPolygonF world;                                // decimated positions (m)
+    std::vector<std::uint32_t> index;               // epoch index of each point
+    std::size_t consumed = 0;                       // epochs looked at
+    double minX = 0, maxX = 0, minY = 0, maxY = 0;  // bounds of `world` (kept as it grows)
   };
   void resetTracks();
   void extendTracks();
@@ -98,7 +99,7 @@ class FloorPlanView : public QWidget {
   void paintMarkers(QPainter& p) const;
   void paintOverlay(QPainter& p) const;
   [[nodiscard]] QTransform transform() const;
-  [[nodiscard]] QRectF dataBounds() const;
+  [[nodiscard]] QRectF dataBounds();
   void followCursor();
 
   ViewState m_state;
@@ -147,6 +148,10 @@ class FloorPlanView : public QWidget {
   std::array<std::unordered_set<std::uint64_t>, kEstimatorCount> m_layerSegments;
   std::array<std::unordered_set<std::uint64_t>, kEstimatorCount> m_layerFootfalls;
   qsizetype m_imageId = 0;
+  // Bounds of the walk's truth (fit-all runs every frame of a live walk).
+  std::weak_ptr<const app::Walk> m_truthBoundsWalk;
+  std::size_t m_truthBoundsCount = 0;
+  QRectF m_truthBounds;
 };
 
 }  // namespace footnav::ui
