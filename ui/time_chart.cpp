@@ -3,17 +3,28 @@
 #include "ui/decimate.hpp"
 #include "ui/theme.hpp"
 
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QLegendMarker>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QStringList>
+
+#include <vector>
 
 namespace footnav::ui {
 
 namespace {
+/// Chart text is mostly numbers and units: it is set in a Latin face first and
+/// the system font after it (CJK characters still fall back glyph by glyph).
+/// A CJK system font (Noto Sans CJK) has a line height that, in these short
+/// charts, left no room for the y tick labels: Qt Charts drew them as "...".
 QFont smallFont(int delta = 0, bool bold = false) {
   QFont f;
+  QStringList families{QStringLiteral("DejaVu Sans"), QStringLiteral("Liberation Sans")};
+  families.append(f.families().isEmpty() ? QStringList{f.family()} : f.families());
+  f.setFamilies(families);
   f.setPointSizeF(std::max(6.0, f.pointSizeF() - 1.5 + delta));
   f.setBold(bold);
   return f;
@@ -213,6 +224,8 @@ void TimeChart::drawBackground(QPainter* painter, const QRectF& rect) {
                         theme::stanceColor());
   }
   painter->setFont(smallFont(-2));
+  const QFontMetricsF fm(painter->font());
+  std::vector<QRectF> labels;  // drawn so far: a label that would overlap one moves right
   for (const HLine& h : m_hlines) {
     QValueAxis* a = h.secondary && m_axisY2 ? m_axisY2 : m_axisY;
     if (h.value < a->min() || h.value > a->max()) continue;
@@ -221,7 +234,19 @@ void TimeChart::drawBackground(QPainter* painter, const QRectF& rect) {
     painter->setPen(pen);
     painter->drawLine(QPointF(plot.left(), y), QPointF(plot.right(), y));
     if (!h.label.isEmpty()) {
-      painter->drawText(QPointF(plot.left() + 4, y - 2), h.label);
+      QRectF r = fm.boundingRect(h.label);
+      r.moveBottomLeft(QPointF(plot.left() + 4, y - 2));
+      for (bool moved = true; moved;) {
+        moved = false;
+        for (const QRectF& o : labels) {
+          if (r.intersects(o)) {
+            r.moveLeft(o.right() + 8);
+            moved = true;
+          }
+        }
+      }
+      labels.push_back(r);
+      painter->drawText(r.bottomLeft() + QPointF(0, -fm.descent()), h.label);
     }
   }
   painter->restore();
