@@ -86,7 +86,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+12"/>
+        <location filename="../ui/connection_bar.cpp" line="+16"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -411,7 +411,7 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+215"/>
+        <location filename="../app/worker.cpp" line="+233"/>
         <source>%1 ends in a cut-off record; every complete record before it was read.</source>
         <translation>%1 ends in a cut-off record; every complete record before it was read.</translation>
     </message>
@@ -464,7 +464,7 @@
         <translation>%1: processing cancelled</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+20"/>
         <source>There is no walk to re-run.</source>
         <translation>There is no walk to re-run.</translation>
     </message>
@@ -487,6 +487,107 @@
         <location line="+223"/>
         <source>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</source>
         <translation>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</translation>
+    </message>
+</context>
+<context>
+    <name>footnav::link::SerialSource</name>
+    <message>
+        <location filename="../app/link/serial_source.cpp" line="+99"/>
+        <source>The port %1 does not exist: is the module plugged in and switched on?</source>
+        <translation>The port %1 does not exist: is the module plugged in and switched on?</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The port %1 is busy: another program has it open (close it, or another footnav window).</source>
+        <translation>The port %1 is busy: another program has it open (close it, or another footnav window).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Permission denied on %1. On Linux, add yourself to the &apos;dialout&apos; group (sudo usermod -aG dialout $USER), then log out and in again.</source>
+        <translation>Permission denied on %1. On Linux, add yourself to the &apos;dialout&apos; group (sudo usermod -aG dialout $USER), then log out and in again.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cannot open the port %1: %2.</source>
+        <translation>Cannot open the port %1: %2.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>(none)</source>
+        <translation>(none)</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>Connected to %1 at %2 baud.</source>
+        <translation>Connected to %1 at %2 baud.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Closed %1.</source>
+        <translation>Closed %1.</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>Error on %1: %2.</source>
+        <translation>Error on %1: %2.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Lost the connection to %1: the cable was unplugged or the module hung up. Waiting for it to come back.</source>
+        <translation>Lost the connection to %1: the cable was unplugged or the module hung up. Waiting for it to come back.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Lost the connection to %1: the cable was unplugged or the module hung up.</source>
+        <translation>Lost the connection to %1: the cable was unplugged or the module hung up.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Lost the connection to %1: the cable was unplugged or the module hung up (%2). Waiting for it to come back.</source>
+        <translation>Lost the connection to %1: the cable was unplugged or the module hung up (%2). Waiting for it to come back.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Lost the connection to %1: the cable was unplugged or the module hung up (%2).</source>
+        <translation>Lost the connection to %1: the cable was unplugged or the module hung up (%2).</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Reconnected to %1.</source>
+        <translation>Reconnected to %1.</translation>
+    </message>
+</context>
+<context>
+    <name>footnav::link::VirtualModuleSource</name>
+    <message>
+        <location filename="../app/link/virtual_module.cpp" line="+228"/>
+        <source>virtual module (%1, %2 Hz)</source>
+        <translation>virtual module (%1, %2 Hz)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The virtual module has no samples to send.</source>
+        <translation>The virtual module has no samples to send.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Connected to the %1.</source>
+        <translation>Connected to the %1.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Closed the virtual module.</source>
+        <translation>Closed the virtual module.</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The virtual module was unplugged (injected fault).</source>
+        <translation>The virtual module was unplugged (injected fault).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The virtual module is back (injected fault ended).</source>
+        <translation>The virtual module is back (injected fault ended).</translation>
     </message>
 </context>
 <context>
@@ -862,12 +963,12 @@
         <translation>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</translation>
     </message>
     <message>
-        <location line="+363"/>
+        <location line="+385"/>
         <source>%1 (%2 m)</source>
         <translation>%1 (%2 m)</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+120"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -898,9 +999,22 @@
     </message>
 </context>
 <context>
+    <name>footnav::ui::LaneStrip</name>
+    <message>
+        <location filename="../ui/zupt_panel.cpp" line="+22"/>
+        <source>raw</source>
+        <translation>raw</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stance</source>
+        <translation>stance</translation>
+    </message>
+</context>
+<context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+123"/>
+        <location filename="../ui/main_window.cpp" line="+120"/>
         <source>Messages</source>
         <translation>Messages</translation>
     </message>
@@ -930,7 +1044,7 @@
         <translation>Errors and OEKF internals</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+48"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
@@ -1407,7 +1521,7 @@
         <translation>Could not save the checkpoints to %1: %2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+19"/>
         <source>Calibrate floor plan</source>
         <translation>Calibrate floor plan</translation>
     </message>
@@ -2691,7 +2805,7 @@ Profile key: %4</translation>
 <context>
     <name>footnav::ui::ZuptPanel</name>
     <message>
-        <location filename="../ui/zupt_panel.cpp" line="+90"/>
+        <location filename="../ui/zupt_panel.cpp" line="+83"/>
         <source>Stance: –</source>
         <translation>Stance: –</translation>
     </message>

@@ -84,7 +84,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+12"/>
+        <location filename="../ui/connection_bar.cpp" line="+16"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -409,7 +409,7 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+215"/>
+        <location filename="../app/worker.cpp" line="+233"/>
         <source>%1 ends in a cut-off record; every complete record before it was read.</source>
         <translation>%1 以一条截断的记录结尾；此前所有完整记录均已读取。</translation>
     </message>
@@ -461,7 +461,7 @@
         <translation>%1：处理已取消</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+20"/>
         <source>There is no walk to re-run.</source>
         <translation>没有可重新运行的行走记录。</translation>
     </message>
@@ -484,6 +484,107 @@
         <location line="+223"/>
         <source>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</source>
         <translation>链路上有错误数据：迄今 %1 个 CRC 错误，%2 行无法解析，%3 个样本被拒绝。请检查波特率和编码。</translation>
+    </message>
+</context>
+<context>
+    <name>footnav::link::SerialSource</name>
+    <message>
+        <location filename="../app/link/serial_source.cpp" line="+99"/>
+        <source>The port %1 does not exist: is the module plugged in and switched on?</source>
+        <translation>端口 %1 不存在：模块是否已插好并开机？</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The port %1 is busy: another program has it open (close it, or another footnav window).</source>
+        <translation>端口 %1 正被占用：另一个程序（或另一个 footnav 窗口）已打开它，请先将其关闭。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Permission denied on %1. On Linux, add yourself to the &apos;dialout&apos; group (sudo usermod -aG dialout $USER), then log out and in again.</source>
+        <translation>无权访问 %1。在 Linux 上请把自己加入 &apos;dialout&apos; 组（sudo usermod -aG dialout $USER），然后注销并重新登录。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cannot open the port %1: %2.</source>
+        <translation>无法打开端口 %1：%2。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>Connected to %1 at %2 baud.</source>
+        <translation>已连接到 %1，波特率 %2。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Closed %1.</source>
+        <translation>已关闭 %1。</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>Error on %1: %2.</source>
+        <translation>%1 出错：%2。</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Lost the connection to %1: the cable was unplugged or the module hung up. Waiting for it to come back.</source>
+        <translation>与 %1 的连接已断开：线缆被拔出或模块已挂断。正在等待其恢复。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Lost the connection to %1: the cable was unplugged or the module hung up.</source>
+        <translation>与 %1 的连接已断开：线缆被拔出或模块已挂断。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Lost the connection to %1: the cable was unplugged or the module hung up (%2). Waiting for it to come back.</source>
+        <translation>与 %1 的连接已断开：线缆被拔出或模块已挂断（%2）。正在等待其恢复。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Lost the connection to %1: the cable was unplugged or the module hung up (%2).</source>
+        <translation>与 %1 的连接已断开：线缆被拔出或模块已挂断（%2）。</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Reconnected to %1.</source>
+        <translation>已重新连接到 %1。</translation>
+    </message>
+</context>
+<context>
+    <name>footnav::link::VirtualModuleSource</name>
+    <message>
+        <location filename="../app/link/virtual_module.cpp" line="+228"/>
+        <source>virtual module (%1, %2 Hz)</source>
+        <translation>虚拟模块（%1，%2 Hz）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The virtual module has no samples to send.</source>
+        <translation>虚拟模块没有可发送的样本。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Connected to the %1.</source>
+        <translation>已连接到%1。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Closed the virtual module.</source>
+        <translation>已关闭虚拟模块。</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>The virtual module was unplugged (injected fault).</source>
+        <translation>虚拟模块已被拔出（注入的故障）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The virtual module is back (injected fault ended).</source>
+        <translation>虚拟模块已恢复（注入的故障结束）。</translation>
     </message>
 </context>
 <context>
@@ -859,12 +960,12 @@
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
     <message>
-        <location line="+363"/>
+        <location line="+385"/>
         <source>%1 (%2 m)</source>
         <translation>%1（%2 m）</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+120"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -895,9 +996,22 @@
     </message>
 </context>
 <context>
+    <name>footnav::ui::LaneStrip</name>
+    <message>
+        <location filename="../ui/zupt_panel.cpp" line="+22"/>
+        <source>raw</source>
+        <translation>原始</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stance</source>
+        <translation>支撑相</translation>
+    </message>
+</context>
+<context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+123"/>
+        <location filename="../ui/main_window.cpp" line="+120"/>
         <source>Messages</source>
         <translation>消息</translation>
     </message>
@@ -927,7 +1041,7 @@
         <translation>误差与 OEKF 内部量</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+48"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1403,7 +1517,7 @@
         <translation>无法将检查点保存到 %1：%2</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+19"/>
         <source>Calibrate floor plan</source>
         <translation>标定平面图</translation>
     </message>
@@ -2687,7 +2801,7 @@ Profile key: %4</source>
 <context>
     <name>footnav::ui::ZuptPanel</name>
     <message>
-        <location filename="../ui/zupt_panel.cpp" line="+90"/>
+        <location filename="../ui/zupt_panel.cpp" line="+83"/>
         <source>Stance: –</source>
         <translation>支撑相：–</translation>
     </message>

@@ -14,11 +14,13 @@ struct Lane {
   const char* name;
   app::EpochFlag flag;
 };
-constexpr Lane kLanes[] = {{"C1 |a|", app::kFlagC1},
-                           {"C2 σa", app::kFlagC2},
-                           {"C3 |ω|", app::kFlagC3},
-                           {"raw", app::kFlagRaw},
-                           {"stance", app::kFlagStance}};
+// Names in the context of LaneStrip (translated when drawn).
+constexpr Lane kLanes[] = {
+    {"C1 |a|", app::kFlagC1},
+    {"C2 σa", app::kFlagC2},
+    {"C3 |ω|", app::kFlagC3},
+    {QT_TRANSLATE_NOOP("footnav::ui::LaneStrip", "raw"), app::kFlagRaw},
+    {QT_TRANSLATE_NOOP("footnav::ui::LaneStrip", "stance"), app::kFlagStance}};
 }  // namespace
 
 LaneStrip::LaneStrip(QWidget* parent) : QWidget(parent) {
@@ -76,7 +78,7 @@ void LaneStrip::paintEvent(QPaintEvent*) {
     const double y = 2 + l * kLaneHeight;
     p.setPen(palette().color(QPalette::WindowText));
     p.drawText(QRectF(0, y, m_left - 4, kLaneHeight), Qt::AlignRight | Qt::AlignVCenter,
-               QString::fromUtf8(kLanes[l].name));
+               tr(kLanes[l].name));
     p.fillRect(QRectF(m_left, y + 1, m_width, kLaneHeight - 2), QColor(0xF3, 0xF4, 0xF6));
     const QColor on = l == 4 ? theme::estimatorColor(2) : QColor(0x5A, 0x6B, 0x7D);
     int run0 = -1;

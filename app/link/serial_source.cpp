@@ -96,20 +96,17 @@ QString SerialSource::description() const {
 QString SerialSource::openErrorSentence(PortError e, const QString& path, const QString& detail) {
   switch (e) {
     case PortError::Missing:
-      return QStringLiteral("The port %1 does not exist: is the module plugged in and switched on?")
-          .arg(path);
+      return tr("The port %1 does not exist: is the module plugged in and switched on?").arg(path);
     case PortError::Busy:
-      return QStringLiteral(
-                 "The port %1 is busy: another program has it open (close it, or "
-                 "another footnav window).")
+      return tr("The port %1 is busy: another program has it open (close it, or "
+                "another footnav window).")
           .arg(path);
     case PortError::PermissionDenied:
-      return QStringLiteral(
-                 "Permission denied on %1. On Linux, add yourself to the 'dialout' "
-                 "group (sudo usermod -aG dialout $USER), then log out and in again.")
+      return tr("Permission denied on %1. On Linux, add yourself to the 'dialout' "
+                "group (sudo usermod -aG dialout $USER), then log out and in again.")
           .arg(path);
     case PortError::Other:
-      return QStringLiteral("Cannot open the port %1: %2.").arg(path, detail);
+      return tr("Cannot open the port %1: %2.").arg(path, detail);
     case PortError::None:
       break;
   }
@@ -120,7 +117,7 @@ bool SerialSource::tryOpen(const QString& path, QString* sentence) {
   dropPort();
   if (path.isEmpty() || !QFileInfo::exists(path)) {
     m_lastError = PortError::Missing;
-    *sentence = openErrorSentence(m_lastError, path.isEmpty() ? QStringLiteral("(none)") : path);
+    *sentence = openErrorSentence(m_lastError, path.isEmpty() ? tr("(none)") : path);
     return false;
   }
   m_port = new QSerialPort(this);
@@ -168,8 +165,8 @@ bool SerialSource::open() {
   ++m_connections;
   m_errorReported = false;
   m_connected.store(true);  // published only now: the port is open and configured
-  emit connectionChanged(
-      true, QStringLiteral("Connected to %1 at %2 baud.").arg(description()).arg(m_settings.baud));
+  emit connectionChanged(true,
+                         tr("Connected to %1 at %2 baud.").arg(description()).arg(m_settings.baud));
   sendConnectCommands();
   return true;
 }
@@ -178,7 +175,7 @@ void SerialSource::close() {
   m_reconnectTimer.stop();
   const bool was = m_connected.exchange(false);
   dropPort();
-  if (was) emit connectionChanged(false, QStringLiteral("Closed %1.").arg(description()));
+  if (was) emit connectionChanged(false, tr("Closed %1.").arg(description()));
 }
 
 void SerialSource::dropPort() {
@@ -241,7 +238,7 @@ void SerialSource::onPortError(QSerialPort::SerialPortError error) {
     onHangup(detail);
     return;
   }
-  reportError(QStringLiteral("Error on %1: %2.").arg(description(), detail));
+  reportError(tr("Error on %1: %2.").arg(description(), detail));
 }
 
 void SerialSource::onHangup(const QString& why) {
@@ -250,13 +247,25 @@ void SerialSource::onHangup(const QString& why) {
   if (m_port != nullptr && m_port->bytesAvailable() > 0) onReadyRead();
   dropPort();
   if (was) {
-    QString msg = QStringLiteral(
-                      "Lost the connection to %1: the cable was unplugged or the module "
-                      "hung up")
-                      .arg(description());
-    if (!why.isEmpty()) msg += QStringLiteral(" (%1)").arg(why);
-    msg += m_settings.reconnect ? QStringLiteral(". Waiting for it to come back.")
-                                : QStringLiteral(".");
+    // Whole sentences, so a translation can order them as its language needs.
+    const QString d = description();
+    QString msg;
+    if (why.isEmpty()) {
+      msg = m_settings.reconnect
+                ? tr("Lost the connection to %1: the cable was unplugged or the module hung up. "
+                     "Waiting for it to come back.")
+                      .arg(d)
+                : tr("Lost the connection to %1: the cable was unplugged or the module hung up.")
+                      .arg(d);
+    } else {
+      msg = m_settings.reconnect
+                ? tr("Lost the connection to %1: the cable was unplugged or the module hung up "
+                     "(%2). Waiting for it to come back.")
+                      .arg(d, why)
+                : tr("Lost the connection to %1: the cable was unplugged or the module hung up "
+                     "(%2).")
+                      .arg(d, why);
+    }
     emit connectionChanged(false, msg);
   }
   if (m_settings.reconnect) m_reconnectTimer.start(std::max(20, m_settings.reconnectIntervalMs));
@@ -288,7 +297,7 @@ void SerialSource::onReconnectTick() {
   ++m_connections;
   m_errorReported = false;
   m_connected.store(true);
-  emit connectionChanged(true, QStringLiteral("Reconnected to %1.").arg(description()));
+  emit connectionChanged(true, tr("Reconnected to %1.").arg(description()));
   sendConnectCommands();
 }
 

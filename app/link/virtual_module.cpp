@@ -225,7 +225,7 @@ VirtualModuleSource* VirtualModuleSource::demo(QObject* parent) {
 }
 
 QString VirtualModuleSource::description() const {
-  return QStringLiteral("virtual module (%1, %2 Hz)")
+  return tr("virtual module (%1, %2 Hz)")
       .arg(QString::fromStdString(metaValue(m_module.deviceInfo(), "source")))
       .arg(m_module.rateHz());
 }
@@ -233,7 +233,7 @@ QString VirtualModuleSource::description() const {
 bool VirtualModuleSource::open() {
   if (m_open) return true;
   if (m_module.walk().samples.empty()) {
-    emit errorOccurred(QStringLiteral("The virtual module has no samples to send."));
+    emit errorOccurred(tr("The virtual module has no samples to send."));
     return false;
   }
   m_open = true;
@@ -241,7 +241,7 @@ bool VirtualModuleSource::open() {
   m_lastUs = monotonicUs();
   m_pending.clear();
   m_module.connectionStarted(m_pending);
-  emit connectionChanged(true, QStringLiteral("Connected to the %1.").arg(description()));
+  emit connectionChanged(true, tr("Connected to the %1.").arg(description()));
   m_timer.start(5);
   return true;
 }
@@ -250,7 +250,7 @@ void VirtualModuleSource::close() {
   if (!m_open) return;
   m_timer.stop();
   m_open = false;
-  if (!m_unplugged) emit connectionChanged(false, QStringLiteral("Closed the virtual module."));
+  if (!m_unplugged) emit connectionChanged(false, tr("Closed the virtual module."));
   m_unplugged = false;
 }
 
@@ -276,12 +276,10 @@ void VirtualModuleSource::tick() {
     flushPending(now);
     m_unplugged = true;
     m_module.countUnplug();
-    emit connectionChanged(false,
-                           QStringLiteral("The virtual module was unplugged (injected fault)."));
+    emit connectionChanged(false, tr("The virtual module was unplugged (injected fault)."));
   } else if (!unplugged && m_unplugged) {
     m_unplugged = false;
-    emit connectionChanged(true,
-                           QStringLiteral("The virtual module is back (injected fault ended)."));
+    emit connectionChanged(true, tr("The virtual module is back (injected fault ended)."));
   }
   if (m_unplugged) {
     m_pending.clear();  // host replies meanwhile go nowhere
