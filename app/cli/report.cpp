@@ -5,6 +5,7 @@
 #include "nav/analysis/prefilter.hpp"
 #include "nav/attitude/rotation.hpp"
 #include "nav/config_json.hpp"
+#include "nav/io/file_util.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -18,7 +19,7 @@ namespace {
 
 std::vector<eval::TrackPoint> trackPoints(const std::vector<io::TrackRow>& rows) {
   std::vector<eval::TrackPoint> pts;
-  pts.reserve(rows.size());
+  io::detail::reserveHuge(pts, rows.size());
   for (const auto& r : rows) pts.push_back({r.t, r.p});
   return pts;
 }
@@ -120,7 +121,8 @@ RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& sta
   const auto t0 = std::chrono::steady_clock::now();
   RunCollector run(setup.filters);
   for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
-    run.rows(id).reserve(log.samples.size());
+    if (setup.filters[static_cast<std::size_t>(id)])
+      io::detail::reserveHuge(run.rows(id), log.samples.size());
   }
   // A recorded walk is denoised whole, offline (the live variant's delay is
   // for streams); the pipeline then runs without its own prefilter.

@@ -1,6 +1,7 @@
 // Walk-log reader: footnav CSV v1 (log-format.md section 1) and the foreign
 // layouts cli.md names (x-io NGIMU CSV, UCR imuMeas*.csv), converted to SI
 // units and the footnav body frame on the way in.
+#include "nav/io/file_util.hpp"
 #include "nav/io/log_io.hpp"
 #include "nav/io/text_util.hpp"
 
@@ -409,9 +410,9 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
   const auto expected =
       std::min(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1,
                text.size() / kShortestRow + 1);
-  log.samples.reserve(expected);
+  detail::reserveHuge(log.samples, expected);
   std::vector<std::size_t> sampleLines;
-  sampleLines.reserve(expected);
+  detail::reserveHuge(sampleLines, expected);
   std::vector<std::string_view> cells;
   cells.reserve(map.columns + 2);
   std::size_t firstDup = 0, firstNonInc = 0, zeroVelRows = 0, zeroVelOn = 0;
