@@ -65,9 +65,10 @@ void adviseHugePages(void* p, std::size_t bytes) {
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   if (p == nullptr || bytes < 2 * kHuge) return;
   // The whole 2 MB pages inside the block (madvise wants page-aligned ranges).
-  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  const std::uintptr_t head = (kHuge - reinterpret_cast<std::uintptr_t>(p) % kHuge) % kHuge;
+  if (bytes <= head) return;
+  const std::size_t length = (bytes - head) & ~(kHuge - 1);
+  if (length > 0) madvise(static_cast<char*>(p) + head, length, MADV_HUGEPAGE);
 #else
   (void)p;
   (void)bytes;
