@@ -95,20 +95,6 @@ class LiveRun {
   std::chrono::duration<double> m_busy{0};
 };
 
-void printSummary(const nlohmann::json& m) {
-  const auto& log = m["log"];
-  std::printf("log: %lld samples, %.2f s at %.1f Hz, %lld lost\n", log["samples"].get<long long>(),
-              log["duration_s"].get<double>(), log["rate_hz"].get<double>(),
-              log["lost_samples"].get<long long>());
-  for (const char* name : {"ins", "kf", "oekf"}) {
-    if (!m["filters"].contains(name)) continue;
-    const auto& f = m["filters"][name];
-    const auto& p = f["final"];
-    std::printf("%-5s final position (%.3f, %.3f, %.3f) m after %.2f m\n", name, p[0].get<double>(),
-                p[1].get<double>(), p[2].get<double>(), f["distance_m"].get<double>());
-  }
-}
-
 int run(const QStringList& args) {
   QCommandLineParser p;
   const link::CaptureCliOptions linkOpts;
@@ -195,7 +181,7 @@ int run(const QStringList& args) {
   if (p.isSet(json)) {
     std::printf("%s\n", metrics.dump(2).c_str());
   } else {
-    printSummary(metrics);
+    printMetricsTable(metrics);  // what `process` prints (cli.md)
   }
   return link::captureFailedOnDevice(r) ? kExitDevice : kExitOk;
 }

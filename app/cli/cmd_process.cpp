@@ -10,60 +10,6 @@
 namespace footnav::cli {
 namespace {
 
-void printTable(const nlohmann::json& m) {
-  const auto& log = m["log"];
-  std::printf("log: %lld samples, %.2f s at %.1f Hz, %lld lost, %lld rows skipped\n",
-              log["samples"].get<long long>(), log["duration_s"].get<double>(),
-              log["rate_hz"].get<double>(), log["lost_samples"].get<long long>(),
-              log["skipped_rows"].get<long long>());
-  std::printf("zupt: %lld stationary intervals, %.1f %% of samples stationary\n",
-              m["zupt"]["intervals"].get<long long>(),
-              100.0 * m["zupt"]["stationary_fraction"].get<double>());
-  std::printf("heading: %.2f deg from %s\n\n", m["alignment"]["heading_deg"].get<double>(),
-              m["alignment"]["heading_source"].get<std::string>().c_str());
-  std::printf("%-5s %10s %10s %10s %10s %10s %10s %9s %9s %9s\n", "", "E min", "E max", "E RMSE",
-              "N min", "N max", "N RMSE", "2D RMSE", "final", "dist");
-  for (const char* name : {"ins", "kf", "oekf"}) {
-    if (!m["filters"].contains(name)) continue;
-    const auto& f = m["filters"][name];
-    if (f.contains("error") && f["error"].contains("east")) {
-      const auto& e = f["error"];
-      std::printf("%-5s %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f %9.4f %9.4f %9.2f\n", name,
-                  e["east"]["min_m"].get<double>(), e["east"]["max_m"].get<double>(),
-                  e["east"]["rmse_m"].get<double>(), e["north"]["min_m"].get<double>(),
-                  e["north"]["max_m"].get<double>(), e["north"]["rmse_m"].get<double>(),
-                  e["rmse_2d_m"].get<double>(), e["final_m"].get<double>(),
-                  f["distance_m"].get<double>());
-    } else if (f.contains("error")) {
-      std::printf("%-5s final error %.4f m (%.2f %% of %.2f m)\n", name,
-                  f["error"]["final_m"].get<double>(),
-                  f["error"]["final_pct_distance"].get<double>(), f["distance_m"].get<double>());
-    } else {
-      const auto& p = f["final"];
-      std::printf("%-5s final position (%.3f, %.3f, %.3f) m after %.2f m\n", name,
-                  p[0].get<double>(), p[1].get<double>(), p[2].get<double>(),
-                  f["distance_m"].get<double>());
-    }
-  }
-  bool residual = false;
-  for (const char* name : {"ins", "kf", "oekf"}) {
-    if (!m["filters"].contains(name) || !m["filters"][name].contains("error") ||
-        !m["filters"][name]["error"].contains("east"))
-      continue;
-    if (!residual) {
-      std::printf("\n%-5s %14s %14s %14s %14s\n", "", "E residual %", "E confidence %",
-                  "N residual %", "N confidence %");
-      residual = true;
-    }
-    const auto& e = m["filters"][name]["error"];
-    std::printf(
-        "%-5s %14.4f %14.4f %14.4f %14.4f\n", name, e["east"]["residual_rate_pct"].get<double>(),
-        e["east"]["confidence_pct"].get<double>(), e["north"]["residual_rate_pct"].get<double>(),
-        e["north"]["confidence_pct"].get<double>());
-  }
-  std::printf("\nprocessed in %.3f s\n", m["processing"]["seconds"].get<double>());
-}
-
 int run(const QStringList& args) {
   QCommandLineParser p;
   const QCommandLineOption truth(
@@ -158,7 +104,7 @@ int run(const QStringList& args) {
   if (p.isSet(json)) {
     std::printf("%s\n", metrics.dump(2).c_str());
   } else {
-    printTable(metrics);
+    printMetricsTable(metrics);
   }
   return kExitOk;
 }

@@ -70,7 +70,9 @@ int run(const QStringList& args) {
       "outliers", "Faults, e.g. spikes=5,slips=3,lost=10,jitter=200,mag=2.", "SPEC");
   const QCommandLineOption running("running", "Run the middle third of the route.");
   const QCommandLineOption noMag("no-magnetometer", "Simulate a 6-axis IMU.");
-  const QCommandLineOption laps("laps", "Walk the route N times (closed routes loop, open ones go back and forth).", "N", "1");
+  const QCommandLineOption laps(
+      "laps", "Walk the route N times (closed routes loop, open ones go back and forth).", "N",
+      "1");
   p.addOptions({route, out, truth, rate, seed, still, noise, outliers, running, noMag, laps});
   if (auto rc = parseArgs(p, args, "Write a synthetic foot-mounted walk and its ground truth."))
     return *rc;
@@ -90,7 +92,8 @@ int run(const QStringList& args) {
   if (!ok || !(cfg.stillSeconds >= 0.5 && cfg.stillSeconds <= 3600.0))
     return usageError(cmd, "--duration-still takes seconds from 0.5 to 3600");
   cfg.laps = p.value(laps).toInt(&ok);
-  if (!ok || cfg.laps < 1 || cfg.laps > 100000) return usageError(cmd, "--laps takes a whole number from 1");
+  if (!ok || cfg.laps < 1 || cfg.laps > 100000)
+    return usageError(cmd, "--laps takes a whole number from 1");
   cfg.gait.running = p.isSet(running);
   cfg.magnetometer = !p.isSet(noMag);
   try {

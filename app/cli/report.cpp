@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <future>
@@ -251,6 +252,67 @@ void writeOutputs(const std::string& dir, const RunCollector& run, const RunSetu
   std::fprintf(f, "t0,t1\n");
   for (const auto& [a, b] : run.zupt()) std::fprintf(f, "%.6f,%.6f\n", a, b);
   if (std::fclose(f) != 0) throw std::runtime_error(zpath + ": write failed");
+}
+
+void printMetricsTable(const nlohmann::json& m) {
+  const auto& log = m["log"];
+  std::printf("log: %lld samples, %.2f s at %.1f Hz, %lld lost, %lld rows skipped\n",
+              log["samples"].get<long long>(), log["duration_s"].get<double>(),
+              log["rate_hz"].get<double>(), log["lost_samples"].get<long long>(),
+              log["skipped_rows"].get<long long>());
+  std::printf("zupt: %lld stationary intervals, %.1f %% of samples stationary\n",
+              m["zupt"]["intervals"].get<long long>(),
+              100.0 * m["zupt"]["stationary_fraction"].get<double>());
+  std::printf("heading: %.2f deg from %s\n\n", m["alignment"]["heading_deg"].get<double>(),
+              m["alignment"]["heading_source"].get<std::string>().c_str());
+  bool table = false;  // the Table 4 header only above rows that fill it
+  for (const char* name : {"ins", "kf", "oekf"}) {
+    table = table || (m["filters"].contains(name) && m["filters"][name].contains("error") &&
+                      m["filters"][name]["error"].contains("east"));
+  }
+  if (table) {
+    std::printf("%-5s %10s %10s %10s %10s %10s %10s %9s %9s %9s\n", "", "E min", "E max", "E RMSE",
+                "N min", "N max", "N RMSE", "2D RMSE", "final", "dist");
+  }
+  for (const char* name : {"ins", "kf", "oekf"}) {
+    if (!m["filters"].contains(name)) continue;
+    const auto& f = m["filters"][name];
+    if (f.contains("error") && f["error"].contains("east")) {
+      const auto& e = f["error"];
+      std::printf("%-5s %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f %9.4f %9.4f %9.2f\n", name,
+                  e["east"]["min_m"].get<double>(), e["east"]["max_m"].get<double>(),
+                  e["east"]["rmse_m"].get<double>(), e["north"]["min_m"].get<double>(),
+                  e["north"]["max_m"].get<double>(), e["north"]["rmse_m"].get<double>(),
+                  e["rmse_2d_m"].get<double>(), e["final_m"].get<double>(),
+                  f["distance_m"].get<double>());
+    } else if (f.contains("error")) {
+      std::printf("%-5s final error %.4f m (%.2f %% of %.2f m)\n", name,
+                  f["error"]["final_m"].get<double>(),
+                  f["error"]["final_pct_distance"].get<double>(), f["distance_m"].get<double>());
+    } else {
+      const auto& p = f["final"];
+      std::printf("%-5s final position (%.3f, %.3f, %.3f) m after %.2f m\n", name,
+                  p[0].get<double>(), p[1].get<double>(), p[2].get<double>(),
+                  f["distance_m"].get<double>());
+    }
+  }
+  bool residual = false;
+  for (const char* name : {"ins", "kf", "oekf"}) {
+    if (!m["filters"].contains(name) || !m["filters"][name].contains("error") ||
+        !m["filters"][name]["error"].contains("east"))
+      continue;
+    if (!residual) {
+      std::printf("\n%-5s %14s %14s %14s %14s\n", "", "E residual %", "E confidence %",
+                  "N residual %", "N confidence %");
+      residual = true;
+    }
+    const auto& e = m["filters"][name]["error"];
+    std::printf(
+        "%-5s %14.4f %14.4f %14.4f %14.4f\n", name, e["east"]["residual_rate_pct"].get<double>(),
+        e["east"]["confidence_pct"].get<double>(), e["north"]["residual_rate_pct"].get<double>(),
+        e["north"]["confidence_pct"].get<double>());
+  }
+  std::printf("\nprocessed in %.3f s\n", m["processing"]["seconds"].get<double>());
 }
 
 }  // namespace footnav::cli

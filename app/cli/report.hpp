@@ -84,6 +84,10 @@ bool alignHeadingsIfNeeded(RunCollector& run, const RunSetup& setup, bool logHas
 [[nodiscard]] nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup,
                                          const RunStats& stats, bool headingAligned);
 
+/// The text report of `process` (and, as cli.md asks, of `live`): log, ZUPT,
+/// heading, the Table 4 errors when a reference was given, final positions.
+void printMetricsTable(const nlohmann::json& m);
+
 /// Writes DIR/track_<filter>.csv and DIR/zupt.csv. Throws std::runtime_error.
 void writeOutputs(const std::string& dir, const RunCollector& run, const RunSetup& setup,
                   bool headingAligned);
