@@ -2,6 +2,7 @@
 
 #include <QIcon>
 
+#include <algorithm>
 #include <cmath>
 
 namespace footnav::ui {
@@ -88,7 +89,9 @@ void TimelineBar::setCursorTime(double t) {
     m_slider->setValue(std::clamp(v, 0, kSliderSteps));
     m_slider->blockSignals(false);
   }
-  m_time->setText(tr("%1 / %2 s").arg(t, 0, 'f', 2).arg(m_end, 0, 'f', 1));
+  // Live, the cursor follows samples newer than the last status's end: the
+  // total is never shown below the time, and both to the same digits.
+  m_time->setText(tr("%1 / %2 s").arg(t, 0, 'f', 2).arg(std::max(m_end, t), 0, 'f', 2));
 }
 
 void TimelineBar::setLiveFollowing(bool following) { m_live->setChecked(following); }
