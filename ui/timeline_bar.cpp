@@ -54,7 +54,10 @@ TimelineBar::TimelineBar(QWidget* parent) : QToolBar(tr("Timeline"), parent) {
   m_live->setText(tr("● Live"));
   m_live->setCheckable(true);
   m_live->setToolTip(tr("Follow the newest sample"));
-  addWidget(m_live);
+  // A widget in a QToolBar is shown and hidden through its action: the
+  // toolbar's layout overrides the widget's own setVisible (the button stayed
+  // on screen in a replay).
+  m_liveAction = addWidget(m_live);
   connect(m_live, &QToolButton::clicked, this, [this] {
     m_live->setChecked(true);
     emit followLiveRequested();
@@ -78,7 +81,7 @@ void TimelineBar::setStatus(const app::WorkerStatus& st) {
   m_slider->setEnabled(m_replay || live);
   m_play->setIcon(QIcon(m_playing ? QStringLiteral(":/footnav/icons/pause.svg")
                                   : QStringLiteral(":/footnav/icons/play.svg")));
-  m_live->setVisible(live);
+  m_liveAction->setVisible(live);
 }
 
 void TimelineBar::setCursorTime(double t) {

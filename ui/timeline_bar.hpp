@@ -5,6 +5,7 @@
 
 #include "app/worker.hpp"
 
+#include <QAction>
 #include <QComboBox>
 #include <QLabel>
 #include <QSlider>
@@ -40,6 +41,7 @@ class TimelineBar : public QToolBar {
   QSlider* m_slider;
   QLabel* m_time;
   QToolButton* m_live;
+  QAction* m_liveAction = nullptr;  ///< the toolbar's action for m_live
   double m_start = 0.0, m_end = 1.0, m_cursor = 0.0;
   bool m_playing = false;
   bool m_replay = false;
