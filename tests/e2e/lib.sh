@@ -40,3 +40,30 @@ wait_for_text() {
 counter() {
   grep '^counters:' "$1" | tail -1 | grep -o "[ :]$2=[0-9]*" | cut -d= -f2
 }
+
+# start_virtual_device ARGS...: `footnav-cli virtual-device ARGS` behind the
+# link $WORK/tty (its output in vd.out and vd.err); sets VD, waits for the pty.
+start_virtual_device() {
+  "$CLI" virtual-device "$@" --link "$WORK/tty" >"$WORK/vd.out" 2>"$WORK/vd.err" &
+  VD=$!
+  PIDS+=("$VD")
+  wait_for_path "$WORK/tty"
+}
+
+# start_record ARGS...: `footnav-cli record --port $WORK/tty ARGS` (stderr in
+# rec.err); sets REC.
+start_record() {
+  "$CLI" record --port "$WORK/tty" "$@" 2>"$WORK/rec.err" &
+  REC=$!
+  PIDS+=("$REC")
+}
+
+# stop_record_at_end_of_stream: once the virtual device says "end of stream",
+# SIGINT the record started by start_record; sets REC_STATUS to its exit status.
+stop_record_at_end_of_stream() {
+  wait_for_text "$WORK/vd.err" "end of stream" 30
+  sleep 0.5
+  kill -INT "$REC"
+  REC_STATUS=0
+  wait "$REC" || REC_STATUS=$?
+}

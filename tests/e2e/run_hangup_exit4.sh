@@ -3,14 +3,8 @@
 # its log valid (every sample equal to what was sent), waits its reconnect
 # timeout and exits 4.
 source "$(dirname "$0")/lib.sh"
-"$CLI" virtual-device --route paper --seed 2 --speed 2 --link "$WORK/tty" >"$WORK/vd.out" 2>"$WORK/vd.err" &
-VD=$!
-PIDS+=($VD)
-wait_for_path "$WORK/tty"
-"$CLI" record --port "$WORK/tty" --out "$WORK/rec.csv" --raw "$WORK/rec.raw" --reconnect-timeout 2 \
-  2>"$WORK/rec.err" &
-REC=$!
-PIDS+=($REC)
+start_virtual_device --route paper --seed 2 --speed 2
+start_record --out "$WORK/rec.csv" --raw "$WORK/rec.raw" --reconnect-timeout 2
 wait_for_text "$WORK/vd.err" "streaming" 10
 sleep 2
 kill "$VD"  # the module goes away mid-walk

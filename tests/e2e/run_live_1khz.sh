@@ -3,10 +3,7 @@
 # of the 60 s run in docs/link.md): zero samples lost. A correctness check,
 # not a speed assertion.
 source "$(dirname "$0")/lib.sh"
-"$CLI" virtual-device --route paper --rate 1000 --loop --link "$WORK/tty" >"$WORK/vd.out" 2>"$WORK/vd.err" &
-VD=$!
-PIDS+=($VD)
-wait_for_path "$WORK/tty"
+start_virtual_device --route paper --rate 1000 --loop
 "$CLI" live --port "$WORK/tty" --duration 5 --json --out "$WORK/out" >"$WORK/live.json" 2>"$WORK/live.err" \
   || fail "live failed"
 got=$(counter "$WORK/live.err" samples)

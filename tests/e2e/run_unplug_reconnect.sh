@@ -3,18 +3,10 @@
 # the same --link a second later): record reconnects by itself, the recording
 # goes on in the same file, and only the outage's samples are missing.
 source "$(dirname "$0")/lib.sh"
-"$CLI" virtual-device --route paper --seed 3 --speed 5 --faults unplug=3:1 --link "$WORK/tty" \
-  >"$WORK/vd.out" 2>"$WORK/vd.err" &
-VD=$!
-PIDS+=($VD)
-wait_for_path "$WORK/tty"
-"$CLI" record --port "$WORK/tty" --out "$WORK/rec.csv" --reconnect-timeout 5 2>"$WORK/rec.err" &
-REC=$!
-PIDS+=($REC)
-wait_for_text "$WORK/vd.err" "end of stream" 30
-sleep 0.5
-kill -INT "$REC"
-wait "$REC" || fail "record failed"
+start_virtual_device --route paper --seed 3 --speed 5 --faults unplug=3:1
+start_record --out "$WORK/rec.csv" --reconnect-timeout 5
+stop_record_at_end_of_stream
+[ "$REC_STATUS" -eq 0 ] || fail "record failed"
 grep -q "Reconnected" "$WORK/rec.err" || fail "record did not reconnect"
 sent=$(counter "$WORK/vd.err" samples_sent)
 outage=$(counter "$WORK/vd.err" unplugged_samples)

@@ -3,19 +3,10 @@
 # sample for sample; the counters of both ends agree; SIGINT ends record with
 # status 0 and clean files; the raw capture replays to the same log.
 source "$(dirname "$0")/lib.sh"
-"$CLI" virtual-device --route paper --rate 100 --seed 4 --speed 25 --link "$WORK/tty" \
-  >"$WORK/vd.out" 2>"$WORK/vd.err" &
-PIDS+=($!)
-VD=$!
-wait_for_path "$WORK/tty"
-"$CLI" record --port "$WORK/tty" --out "$WORK/rec.csv" --raw "$WORK/rec.raw" 2>"$WORK/rec.err" &
-REC=$!
-PIDS+=($REC)
-wait_for_text "$WORK/vd.err" "end of stream" 30
-sleep 0.5
-kill -INT "$REC"
-wait "$REC"; rc=$?
-[ "$rc" -eq 0 ] || fail "record exited $rc after SIGINT"
+start_virtual_device --route paper --rate 100 --seed 4 --speed 25
+start_record --out "$WORK/rec.csv" --raw "$WORK/rec.raw"
+stop_record_at_end_of_stream
+[ "$REC_STATUS" -eq 0 ] || fail "record exited $REC_STATUS after SIGINT"
 wait "$VD"; vrc=$?
 [ "$vrc" -eq 0 ] || fail "virtual-device exited $vrc"
 grep -q "stopped: interrupted" "$WORK/rec.err" || fail "record did not say why it stopped"
