@@ -1,5 +1,7 @@
 #include "app/reference.hpp"
 
+#include "nav/eval/metrics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,14 +15,7 @@ std::optional<Vec3> TruthInterpolator::at(double t) {
     if (t > tr.back().t) return tr.back().p;  // between the last truth row and the next pass
   }
   if (tr.empty() || t < tr.front().t || t > tr.back().t) return std::nullopt;
-  if (m_index >= tr.size() || tr[m_index].t > t) m_index = 0;
-  while (m_index + 1 < tr.size() && tr[m_index + 1].t < t) ++m_index;
-  if (m_index + 1 >= tr.size()) return tr.back().p;
-  const TruthPoint& a = tr[m_index];
-  const TruthPoint& b = tr[m_index + 1];
-  const double span = b.t - a.t;
-  const double u = span > 0 ? (t - a.t) / span : 0.0;
-  return a.p + u * (b.p - a.p);
+  return eval::interpolate(tr, t, m_index);  // walks on from the last call's place
 }
 
 bool needsHeadingAlignment(const Walk& walk) {

@@ -23,7 +23,7 @@ class TruthInterpolator {
  private:
   const std::vector<TruthPoint>* m_truth;
   double m_period;
-  std::size_t m_index = 0;
+  std::size_t m_index = 0;  ///< eval::interpolate's hint
 };
 
 /// True when the walk needs the heading@1m alignment: a timed truth, and

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <future>
 #include <stdexcept>
+#include <utility>
 
 namespace footnav::cli {
 namespace {
@@ -193,19 +194,15 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
                     {"heading_deg", round6(stats.alignment.headingDeg)},
                     {"heading_source", stats.alignment.headingSource}};
   // The three filters' metrics are independent: one task each.
-  std::vector<std::future<nlohmann::json>> tasks;
+  std::vector<std::pair<EstimatorId, std::future<nlohmann::json>>> tasks;
   for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
     if (!setup.filters[static_cast<std::size_t>(id)] || run.rows(id).empty()) continue;
-    tasks.push_back(std::async(std::launch::async, [&run, &setup, id, headingAligned] {
-      return filterMetrics(run.rows(id), setup, headingAligned);
-    }));
+    tasks.emplace_back(id, std::async(std::launch::async, [&run, &setup, id, headingAligned] {
+                         return filterMetrics(run.rows(id), setup, headingAligned);
+                       }));
   }
   nlohmann::json filters = nlohmann::json::object();
-  std::size_t next = 0;
-  for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
-    if (!setup.filters[static_cast<std::size_t>(id)] || run.rows(id).empty()) continue;
-    filters[estimatorName(id)] = tasks[next++].get();
-  }
+  for (auto& [id, task] : tasks) filters[estimatorName(id)] = task.get();
   j["filters"] = filters;
   j["processing"] = {
       {"seconds", round6(stats.seconds)},
