@@ -9,8 +9,21 @@
 // Scrub time is the cursor move plus the repaint of what it invalidated
 // (posted update requests processed until none is left).
 // Run: QT_QPA_PLATFORM=offscreen build/tests/bench_window
+// The open split: open_loaded_s ends when the worker signals the walk read and
+// processed (timed in the worker thread); open_refresh_s is from there until
+// the panels took the data (the window's own loadFinished handler refreshes
+// every panel and fits the floor plan); open_paint_s is the first full paint;
+// open_window_s is the two together. When the refresh timer fires between
+// the worker's signal and the window's handler, the paint happens inside
+// open_refresh_s: compare open_window_s.
+// Instruction counts of just the refresh and paint (the part the window owns):
+//   QT_QPA_PLATFORM=offscreen valgrind --tool=callgrind --instr-atstart=no
+//       build/tests/bench_window --benchmark_filter=OpenHour
+// (instrumentation starts when the worker signals the end of the load and
+// stops after the first paint).
 // The hour walk is simulated once by a child process (so its memory is not
 // counted here) into $TMPDIR/footnav_bench_hour.csv.
+#include "app/worker.hpp"
 #include "nav/io/log_io.hpp"
 #include "nav/sim/simulator.hpp"
 #include "ui/main_window.hpp"
@@ -29,8 +42,15 @@
 #include <QTimer>
 
 #include <benchmark/benchmark.h>
+#if __has_include(<valgrind/callgrind.h>)  // Debian's valgrind package; not a dependency
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -179,24 +199,39 @@ void BM_OpenHourAndScrub(benchmark::State& state) {
     const long baseKb = peakRssKb();
     QElapsedTimer clock;
     clock.start();
-    bool done = false;
+    // Wait in an event loop: processEvents(WaitForMoreEvents, ms) drops the
+    // wait flag and spun a whole core here while the worker's two threads
+    // wanted both.
+    QEventLoop loaded;
+    // The worker's own signal, in its thread: the moment the walk is processed.
+    std::atomic<qint64> workerDoneNs{0};
+    const QMetaObject::Connection workerDone = QObject::connect(
+        w.host()->worker(), &app::Worker::loadFinished, w.host()->worker(),
+        [&] {
+          workerDoneNs = clock.nsecsElapsed();
+          CALLGRIND_START_INSTRUMENTATION;
+        },
+        Qt::DirectConnection);
     QObject::connect(&w, &ui::MainWindow::loadFinished, [&](bool, const QString& msg) {
       std::fprintf(stderr, "bench_window: %s\n", qPrintable(msg));
-      done = true;
+      loaded.quit();
     });
     w.openFile(hourWalkPath());
-    while (!done) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+    loaded.exec();
+    QObject::disconnect(workerDone);
     state.counters["peak_rss_before_draw_mb"] = double(peakRssKb()) / 1024.0;
-    const double loadedS = double(clock.nsecsElapsed()) / 1e9;
-    w.refreshNow();
+    const double loadedS = double(workerDoneNs.load()) / 1e9;
+    w.refreshNow();  // nothing left to take: the window refreshed on loadFinished
     const double refreshedS = double(clock.nsecsElapsed()) / 1e9;
     w.repaint();  // every dock painted now
     for (QDockWidget* d : w.docks()) d->widget()->repaint();
     QCoreApplication::processEvents();
     const double openS = double(clock.nsecsElapsed()) / 1e9;
+    CALLGRIND_STOP_INSTRUMENTATION;
     state.counters["open_loaded_s"] = loadedS;                // read + processed (worker)
     state.counters["open_refresh_s"] = refreshedS - loadedS;  // panels take the data
     state.counters["open_paint_s"] = openS - refreshedS;      // every dock painted
+    state.counters["open_window_s"] = openS - loadedS;        // refresh + paint: the window's part
     state.counters["open_process_draw_s"] = openS;
     state.counters["samples"] = double(w.status().samples);
     state.counters["peak_rss_mb"] = double(peakRssKb()) / 1024.0;
