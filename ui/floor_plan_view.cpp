@@ -272,19 +272,24 @@ void FloorPlanView::updateLayer() {
     for (auto& set : m_layerSegments) set.clear();
     for (auto& set : m_layerFootfalls) set.clear();
   }
-  QPainter p(&m_layer);
-  p.setRenderHint(QPainter::Antialiasing, true);
   if (rebuild) {
+    QPainter p(&m_layer);
+    p.setRenderHint(QPainter::Antialiasing, true);
     p.fillRect(rect(), QColor(0xFA, 0xFA, 0xF8));
     paintBackground(p);
     paintGrid(p);
     paintReference(p);
   }
   // Only what arrived since the layer was drawn (a live walk grows at the end).
-  paintTracks(p, m_layerPoints);
+  // The tracks go straight into the layer's pixels, with no painter on it.
+  paintTracks(m_layerPoints);
   for (std::size_t e = 0; e < kEstimatorCount; ++e) m_layerPoints[e] = m_tracks[e].world.size();
   const std::size_t stances = m_state.stances;
-  if (m_footfalls) paintFootfalls(p, m_layerStances, stances);
+  if (m_footfalls && stances > m_layerStances) {
+    QPainter p(&m_layer);
+    p.setRenderHint(QPainter::Antialiasing, true);
+    paintFootfalls(p, m_layerStances, stances);
+  }
   m_layerStances = stances;
 }
 
@@ -438,40 +443,35 @@ std::uint64_t segmentKey(std::uint64_t a, std::uint64_t b) {
 }
 }  // namespace
 
-void FloorPlanView::paintTracks(QPainter& p, const std::array<qsizetype, kEstimatorCount>& from) {
+void FloorPlanView::paintTracks(const std::array<qsizetype, kEstimatorCount>& from) {
   if (!m_state.run) return;
   const QTransform t = transform();
+  const double dpr = m_layer.devicePixelRatio();
+  m_trackRaster.begin(&m_layer);
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
     const Track& tr = m_tracks[e];
     const qsizetype start = std::max<qsizetype>(0, from[e] - 1);  // join the drawn part
     if (!m_visible[e] || tr.world.size() - start < 2) continue;
-    QPen pen(theme::estimatorColor(e), e == 2 ? 2.4 : 1.8);
-    pen.setJoinStyle(Qt::RoundJoin);
-    pen.setCapStyle(Qt::RoundCap);
-    p.setPen(pen);
-    // Runs of segments not yet on the layer, drawn as polylines in screen
-    // coordinates; a segment between two pixels already joined is skipped.
+    // Round caps and joins, antialiased (TrackRaster): the look of a QPen
+    // of this width with Qt::RoundCap and Qt::RoundJoin.
+    const double width = (e == 2 ? 2.4 : 1.8) * dpr;
+    // Runs of segments not yet on the layer, in screen coordinates; a
+    // segment between two pixels already joined is skipped and ends a run.
     auto& drawn = m_layerSegments[e];
-    QPolygonF run;
-    auto flush = [&] {
-      if (run.size() >= 2) p.drawPolyline(run);
-      run.clear();
-    };
     QPointF prev = t.map(tr.world[start]);
     std::uint64_t prevKey = pixelKey(prev);
     for (qsizetype i = start + 1; i < tr.world.size(); ++i) {
       const QPointF s = t.map(tr.world[i]);
       const std::uint64_t key = pixelKey(s);
-      if (key != prevKey && !drawn.insert(segmentKey(prevKey, key)).second) {
-        flush();  // this pixel step is on the layer already
+      if (key == prevKey || drawn.insert(segmentKey(prevKey, key)).second) {
+        m_trackRaster.segment(prev * dpr, s * dpr, width);
       } else {
-        if (run.isEmpty()) run.append(prev);
-        run.append(s);
+        m_trackRaster.endRun();  // this pixel step is on the layer already
       }
       prev = s;
       prevKey = key;
     }
-    flush();
+    m_trackRaster.flush(theme::estimatorColor(e));
   }
 }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "ui/panel.hpp"
+#include "ui/track_raster.hpp"
 
 #include <QPixmap>
 #include <QPolygonF>
@@ -90,8 +91,8 @@ class FloorPlanView : public QWidget {
   void paintReference(QPainter& p) const;
   void paintTruth(QPainter& p) const;
   void paintCheckpoints(QPainter& p) const;
-  /// Draws points [from, end) of each visible track, and stances [from, end).
-  void paintTracks(QPainter& p, const std::array<qsizetype, kEstimatorCount>& from);
+  /// Draws points [from, end) of each visible track into m_layer (TrackRaster).
+  void paintTracks(const std::array<qsizetype, kEstimatorCount>& from);
   void paintFootfalls(QPainter& p, std::size_t from, std::size_t to);
   /// Brings the cached layer (everything but the markers) up to date:
   /// rebuilt when the view changes, extended when the walk grows.
@@ -147,6 +148,7 @@ class FloorPlanView : public QWidget {
   // once (the picture is the same, the cost bounded by what is visible).
   std::array<std::unordered_set<std::uint64_t>, kEstimatorCount> m_layerSegments;
   std::array<std::unordered_set<std::uint64_t>, kEstimatorCount> m_layerFootfalls;
+  TrackRaster m_trackRaster;  // draws the tracks into m_layer
   qsizetype m_imageId = 0;
   // Bounds of the walk's truth (fit-all runs every frame of a live walk).
   std::weak_ptr<const app::Walk> m_truthBoundsWalk;
