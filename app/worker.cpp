@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <span>
 
 namespace footnav::app {
 
@@ -86,10 +87,17 @@ class Worker::Processor {
   bool pushStored(const ChunkedStore<SampleRec>& samples, std::size_t count,
                   const std::function<bool(std::size_t)>& progress) {
     BatchHandoff<NavEpoch> records([this](const std::vector<NavEpoch>& b) { consume(b); });
-    for (std::size_t i = 0; i < count; ++i) {
-      m_pipeline.push(toSample(samples[i]), records.buffer());
+    // Blocks of 1024: over each the pipeline runs the KF on its own thread.
+    constexpr std::size_t kBlock = 1024;
+    std::vector<ImuSample> block;
+    block.reserve(kBlock);
+    for (std::size_t i = 0; i < count; i += kBlock) {
+      if (!progress(i)) return false;  // records' destructor joins
+      block.clear();
+      const std::size_t end = std::min(count, i + kBlock);
+      for (std::size_t k = i; k < end; ++k) block.push_back(toSample(samples[k]));
+      m_pipeline.push(std::span<const ImuSample>(block), records.buffer());
       records.handOverIfFull();
-      if ((i & 1023) == 0 && !progress(i)) return false;  // records' destructor joins
     }
     return true;
   }

@@ -23,7 +23,9 @@ footnav_nav_library(footnav_nav_io DIRS io)
 footnav_nav_library(footnav_nav_analysis DIRS analysis DEPS footnav_nav_io)
 footnav_nav_library(footnav_nav_sim DIRS sim DEPS footnav_nav_io)
 target_compile_definitions(footnav_nav_sim PRIVATE FOOTNAV_VERSION="${PROJECT_VERSION}")
-footnav_nav_library(footnav_nav_core DIRS . attitude zupt ins filters eval DEPS footnav_nav_analysis)
+find_package(Threads REQUIRED)  # Pipeline's second filter thread
+footnav_nav_library(footnav_nav_core DIRS . attitude zupt ins filters eval DEPS footnav_nav_analysis
+                    Threads::Threads)
 
 add_library(footnav_nav INTERFACE)
 target_link_libraries(footnav_nav INTERFACE footnav_nav_core footnav_nav_sim footnav_nav_analysis

@@ -107,6 +107,18 @@ struct OekfConfig {
   double muMax = 10.0;            ///< cap of the fading factor
   bool fadeVelocityOnly = true;   ///< fade the velocity block only (else p, v, roll, pitch)
   bool trustOnDivergence = true;  ///< on divergence use the unclipped innovation (weights 1)
+  /// Slide test (our addition, docs/decisions.md): a run of clipped
+  /// innovations that grew out of accepted ones, in a stance that began with
+  /// an accepted update, is the foot sliding, not the filter drifting. The
+  /// OEKF then rolls back to the run's start and coasts on the INS (no
+  /// zero-velocity update) until the innovation is back inside the gate.
+  bool slideTest = true;
+  double slideOnsetSeconds = 0.03;  ///< s, window n of the updates tested
+  /// Sum of the window's innovations, in its sigmas, that makes a slide. The
+  /// test runs at every stance sample, so it must be far above the gate.
+  double slideSigma = 6.0;
+  double slideMaxSeconds = 0.4;  ///< s, the longest coast; then updates resume
+  double slideAcc = 0.5;         ///< m/s^2, horizontal acceleration that shows the foot moving
 };
 
 /// Magnetometer heading aiding in stance for KF and OEKF (2.3), gated so that
@@ -131,6 +143,16 @@ struct PrefilterConfig {
   double blockSeconds = 2.56;  ///< s, sliding block of the live variant
 };
 
+/// Impulse rejection (nav/analysis/impulse.hpp): a sample between two still
+/// ones that stands off their mean by more than acc or gyro is a glitch.
+struct ImpulseConfig {
+  bool enabled = true;
+  double stillAcc = 1.0;   ///< m/s^2, | |a| - g | of a still neighbour
+  double stillGyro = 0.5;  ///< rad/s, |w| of a still neighbour
+  double acc = 5.0;        ///< m/s^2, departure that makes an impulse
+  double gyro = 1.0;       ///< rad/s
+};
+
 struct PipelineConfig {
   double gravity = kStandardGravity;  ///< m/s^2, same g in detector and mechanization
   AlignmentConfig alignment;
@@ -140,6 +162,7 @@ struct PipelineConfig {
   OekfConfig oekf;
   MagAidingConfig magAiding;
   PrefilterConfig prefilter;
+  ImpulseConfig impulse;
   /// A step whose dt lies outside [dtMinFactor, dtMaxFactor] x the nominal
   /// period is counted as irregular (jitter, lost samples). It is integrated
   /// with the dt the module's clock gives: lost samples widen dt, they are

@@ -28,14 +28,18 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(KfConfig, noise, initial, sigmaZ
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(OekfConfig, sageHusa, b, rMin, rMax,
                                                 skipFirstUpdates, outlierTest, inflateNoise, kappa,
                                                 divergenceTest, lambda, rho, beta, muMax,
-                                                fadeVelocityOnly, trustOnDivergence)
+                                                fadeVelocityOnly, trustOnDivergence, slideTest,
+                                                slideOnsetSeconds, slideSigma, slideMaxSeconds,
+                                                slideAcc)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MagAidingConfig, enabled, sigmaDeg, fieldTolerance,
                                                 dipToleranceDeg, innovationGateDeg,
                                                 minStanceSeconds)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PrefilterConfig, enabled, wavelet, level, threshold,
                                                 soft, scaling, blockSeconds)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ImpulseConfig, enabled, stillAcc, stillGyro, acc,
+                                                gyro)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PipelineConfig, gravity, alignment, fusion,
-                                                detector, kf, oekf, magAiding, prefilter,
+                                                detector, kf, oekf, magAiding, prefilter, impulse,
                                                 dtMinFactor, dtMaxFactor, maxStepSeconds)
 
 namespace {

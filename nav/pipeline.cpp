@@ -1,5 +1,6 @@
 #include "nav/pipeline.hpp"
 
+#include "nav/analysis/impulse.hpp"
 #include "nav/analysis/prefilter.hpp"
 #include "nav/attitude/alignment.hpp"
 #include "nav/attitude/fusion.hpp"
@@ -8,7 +9,10 @@
 
 #include <algorithm>
 #include <deque>
+#include <future>
 #include <optional>
+#include <thread>
+#include <utility>
 
 namespace footnav {
 
@@ -33,13 +37,21 @@ struct Pipeline::Impl {
         fusion(c.fusion, c.gravity),
         ins(c.gravity),
         kf(c.kf, c.magAiding, c.gravity),
-        oekf(c.kf, c.oekf, c.magAiding, c.gravity) {
+        oekf(c.kf, c.oekf, c.magAiding, c.gravity),
+        impulses(c.impulse, c.gravity) {
     if (c.prefilter.enabled) denoiser.emplace(c.prefilter, rateHz);
   }
 
   /// The prefilter (live variant, fixed delay) feeds the detector; results
   /// carry the delayed samples' own t, so nothing is mixed (issue: prefilter).
+  /// Impulse rejection first (one sample of delay), then the denoiser.
   void feed(const ImuSample& s, std::vector<NavEpoch>& out) {
+    cleaned.clear();
+    impulses.push(s, cleaned);
+    for (const ImuSample& c : cleaned) denoise(c, out);
+  }
+
+  void denoise(const ImuSample& s, std::vector<NavEpoch>& out) {
     if (!denoiser) {
       detectAndRun(s, out);
       return;
@@ -56,6 +68,9 @@ struct Pipeline::Impl {
   }
 
   void finish(std::vector<NavEpoch>& out) {
+    cleaned.clear();
+    impulses.finish(cleaned);
+    for (const ImuSample& c : cleaned) denoise(c, out);
     if (denoiser) {
       filtered.clear();
       denoiser->finish(filtered);
@@ -131,20 +146,56 @@ struct Pipeline::Impl {
     ctx.fusionAfter = fusion.attitude();
 
     ins.step(s, dt, ctx);
-    kf.step(s, dt, ctx);
-    oekf.step(s, dt, ctx);
 
     NavEpoch& e = out.emplace_back();  // filled in place: an epoch is ~700 bytes
     e.t = s.t;
     e.detector = st;
     e.fusion = ctx.fusionAfter;
     e.est[0] = ins.state();
-    e.est[1] = kf.state();
-    e.est[2] = oekf.state();
     e.info[0] = ins.info();
-    e.info[1] = kf.info();
-    e.info[2] = oekf.info();
     e.dtClamped = irregular;
+    staged.push_back({s, dt, ctx});  // the KF and OEKF columns: flush()
+  }
+
+  /// Runs the KF and the OEKF over the staged steps, whose epochs are the
+  /// last staged.size() of `out`. Given the detector and fusion outputs the
+  /// two filters share nothing, so over a long block the KF runs on a second
+  /// thread; each filter sees its steps in order, so the result is the same.
+  void flush(std::vector<NavEpoch>& out) {
+    const std::size_t n = staged.size();
+    if (n == 0) return;
+    NavEpoch* epochs = out.data() + (out.size() - n);
+    const auto runFilter = [this, epochs, n](KfEstimator& est, std::size_t column) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const Staged& st = staged[i];
+        est.step(st.sample, st.dt, st.ctx);
+        epochs[i].est[column] = est.state();
+        epochs[i].info[column] = est.info();
+      }
+    };
+    if (parallel && n >= kParallelBlock) {
+      // The KF's results go to a buffer of their own and are copied after:
+      // written straight into the epochs, the cache lines the two columns
+      // share would bounce between the cores at every epoch.
+      kfOut.resize(n);
+      auto side = std::async(std::launch::async, [this, n] {
+        for (std::size_t i = 0; i < n; ++i) {
+          const Staged& st = staged[i];
+          kf.step(st.sample, st.dt, st.ctx);
+          kfOut[i] = {kf.state(), kf.info()};
+        }
+      });
+      runFilter(oekf, 2);
+      side.get();
+      for (std::size_t i = 0; i < n; ++i) {
+        epochs[i].est[1] = kfOut[i].first;
+        epochs[i].info[1] = kfOut[i].second;
+      }
+    } else {
+      runFilter(kf, 1);
+      runFilter(oekf, 2);
+    }
+    staged.clear();
   }
 
   PipelineConfig cfg;
@@ -156,7 +207,9 @@ struct Pipeline::Impl {
   KfEstimator kf;
   OekfEstimator oekf;
   Alignment alignment;
+  analysis::ImpulseFilter impulses;
   std::optional<analysis::SlidingDenoiser> denoiser;
+  std::vector<ImuSample> cleaned;
   std::vector<ImuSample> filtered;
   std::deque<ImuSample> pending;
   std::vector<std::pair<ImuSample, DetectorStats>> held;
@@ -166,6 +219,18 @@ struct Pipeline::Impl {
   bool prevStance = false;
   std::size_t stanceSamples = 0;
   std::size_t clamped = 0;
+
+  struct Staged {
+    ImuSample sample;
+    double dt;
+    StepContext ctx;
+  };
+  /// Below this a second thread costs more than it saves (~20 us to start,
+  /// ~0.4 us of filter per sample).
+  static constexpr std::size_t kParallelBlock = 256;
+  std::vector<Staged> staged;
+  std::vector<std::pair<EstimatorState, UpdateInfo>> kfOut;
+  bool parallel = std::thread::hardware_concurrency() > 1;
 };
 
 Pipeline::Pipeline(const PipelineConfig& cfg, const StartPose& start, double nominalRateHz)
@@ -173,15 +238,30 @@ Pipeline::Pipeline(const PipelineConfig& cfg, const StartPose& start, double nom
 
 Pipeline::~Pipeline() = default;
 
-void Pipeline::push(const ImuSample& s, std::vector<NavEpoch>& out) { m_impl->feed(s, out); }
+void Pipeline::push(const ImuSample& s, std::vector<NavEpoch>& out) {
+  m_impl->feed(s, out);
+  m_impl->flush(out);
+}
 
-void Pipeline::finish(std::vector<NavEpoch>& out) { m_impl->finish(out); }
+void Pipeline::push(std::span<const ImuSample> samples, std::vector<NavEpoch>& out) {
+  for (const ImuSample& s : samples) m_impl->feed(s, out);
+  m_impl->flush(out);
+}
+
+void Pipeline::finish(std::vector<NavEpoch>& out) {
+  m_impl->finish(out);
+  m_impl->flush(out);
+}
+
+void Pipeline::setParallel(bool on) { m_impl->parallel = on; }
 
 const PipelineConfig& Pipeline::config() const { return m_impl->cfg; }
 const Alignment& Pipeline::alignment() const { return m_impl->alignment; }
 std::size_t Pipeline::latencySamples() const {
-  return m_impl->detector.latency() + (m_impl->denoiser ? m_impl->denoiser->delaySamples() : 0);
+  return m_impl->detector.latency() + (m_impl->denoiser ? m_impl->denoiser->delaySamples() : 0) +
+         (m_impl->cfg.impulse.enabled ? 1 : 0);
 }
+std::size_t Pipeline::impulsesReplaced() const { return m_impl->impulses.replaced(); }
 std::size_t Pipeline::clampedSteps() const { return m_impl->clamped; }
 
 }  // namespace footnav

@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,7 @@ struct UpdateInfo {
   bool outlier = false;
   bool diverged = false;
   bool headingAided = false;  ///< a magnetometer heading update ran
+  bool sliding = false;       ///< OEKF: coasting through a foot slide, no ZUPT (slide test)
   double nis = 0.0;           ///< normalised innovation squared
 };
 
@@ -91,14 +93,25 @@ class Pipeline {
   /// Feeds one sample; appends the epochs that became final (the detector
   /// looks ahead a few samples, alignment waits for the still start).
   void push(const ImuSample& s, std::vector<NavEpoch>& out);
+  /// push() for each sample of a block, with the same epochs bit for bit.
+  /// Over a long enough block the KF runs on a second thread while this one
+  /// runs the OEKF (the two are independent given the detector and fusion
+  /// outputs), unless setParallel(false).
+  void push(std::span<const ImuSample> samples, std::vector<NavEpoch>& out);
   /// End of stream: flushes every sample still held.
   void finish(std::vector<NavEpoch>& out);
+
+  /// Whether a block push may use a second thread (default: when the machine
+  /// has more than one core). Results never depend on it.
+  void setParallel(bool on);
 
   [[nodiscard]] const PipelineConfig& config() const;
   [[nodiscard]] const Alignment& alignment() const;
   /// Samples held back by the detector's look-ahead once aligned.
   [[nodiscard]] std::size_t latencySamples() const;
   [[nodiscard]] std::size_t clampedSteps() const;
+  /// Samples the impulse rejection replaced (PipelineConfig::impulse).
+  [[nodiscard]] std::size_t impulsesReplaced() const;
 
  private:
   struct Impl;

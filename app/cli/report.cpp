@@ -7,12 +7,14 @@
 #include "nav/config_json.hpp"
 #include "nav/io/file_util.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <future>
+#include <span>
 #include <stdexcept>
 #include <utility>
 
@@ -141,8 +143,11 @@ RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& sta
   // Two stages on two threads: this one runs the pipeline, a second turns
   // epochs into track rows (attitude to roll/pitch/yaw, the stance intervals).
   app::BatchHandoff<NavEpoch> rows([&run](const std::vector<NavEpoch>& b) { run.addAll(b); });
-  for (const ImuSample& s : *samples) {
-    pipeline.push(s, rows.buffer());
+  // Blocks of 2048: over each the KF runs on its own thread (Pipeline::push).
+  const std::span<const ImuSample> all(*samples);
+  constexpr std::size_t kBlock = 2048;
+  for (std::size_t i = 0; i < all.size(); i += kBlock) {
+    pipeline.push(all.subspan(i, std::min(kBlock, all.size() - i)), rows.buffer());
     rows.handOverIfFull();
   }
   pipeline.finish(rows.buffer());

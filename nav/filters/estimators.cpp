@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace footnav {
 namespace {
@@ -154,6 +155,136 @@ void OekfEstimator::reset(const EstimatorInit& init) {
   m_v.setZero();
   m_haveV = false;
   m_kR = 0;
+  m_slide = Slide{};
+  m_window.clear();
+  m_slideSamples.clear();
+  m_slideOnset = std::max<std::size_t>(
+      2, static_cast<std::size_t>(std::lround(m_oekf.slideOnsetSeconds * init.rateHz)));
+  m_slideMax = std::max<std::size_t>(
+      m_slideOnset, static_cast<std::size_t>(std::lround(m_oekf.slideMaxSeconds * init.rateHz)));
+  m_window.reserve(m_slideOnset);
+  m_slideSamples.reserve(2 * m_slideOnset + 1);
+}
+
+void OekfEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
+  m_info = UpdateInfo{};
+  m_core.predict(s, dt, m_kf.noise, m_gravity);
+  if (!ctx.stance) {
+    m_slide = Slide{};
+    return;
+  }
+  if (m_oekf.slideTest && m_oekf.outlierTest && slideTest(s, dt, ctx)) return;
+  zuptUpdate(s, ctx);
+  stancePseudoMeasurements(s, ctx);
+  headingUpdate(s, ctx);
+}
+
+bool OekfEstimator::slideTest(const ImuSample& s, double dt, const StepContext& ctx) {
+  // A foot that slides while the detector says stance (algorithms.md 8.1)
+  // makes the zero-velocity measurement wrong, not the state. An optimal
+  // filter's innovations are white (orthogonal, 6.1); a slide makes them
+  // point one way sample after sample as the INS follows the foot. So the
+  // test is on the window of the last n updates (slideOnsetSeconds): their
+  // sum against its standard deviation sqrt(sum S_ii), which does not depend
+  // on the sample rate as a per-sample gate does. Two more things tell a
+  // slide from a filter that drifted (a velocity left wrong by the swing, a
+  // sensor spike): the innovation did not get there in a jump, and the IMU
+  // itself sees the foot accelerate, which a drifted state does not need.
+  // Then the OEKF rolls back to before the window and coasts on the INS
+  // until the foot is still again.
+  const Vec3 v = -m_core.state().v;
+  const Mat3 sv = m_core.hpht<3>(kVel) + m_r;
+  const Vec3 sd = sv.diagonal();
+  // The raw specific force in n: the bias estimate is what a drifted filter
+  // gets wrong, so it must not make the foot look as if it moved.
+  const bool moving = (m_core.lastStep().cMid * s.acc).head<2>().norm() > m_oekf.slideAcc;
+  Slide& sl = m_slide;
+  const auto coast = [&] {
+    m_info.innovation = v;
+    m_info.weights.setZero();  // the measurement is not used
+    m_info.outlier = true;
+    m_info.sliding = true;
+    m_info.rDiag = m_r.diagonal();
+    m_info.nis = nis3(v, sv);
+    return true;
+  };
+  if (sl.coasting) {
+    // The foot is still again when the innovation is back inside the gate
+    // the slide began with, or the IMU has seen no acceleration for n samples.
+    ++sl.coasted;
+    sl.still = moving ? 0 : sl.still + 1;
+    bool inside = true;
+    for (int i = 0; i < 3; ++i) inside = inside && std::abs(v(i)) <= sl.gate(i);
+    if (!inside && sl.still < m_slideOnset && sl.coasted < m_slideMax) return coast();
+    // Updates resume (a residual velocity is the state's error now), and the
+    // test starts afresh from here.
+    sl = Slide{};
+    sl.prevV = v;
+    m_window.clear();
+    m_slideOlder = m_core;
+    m_slideNewer = m_core;
+    m_slideSamples.clear();
+    return false;
+  }
+  const std::size_t n = m_slideOnset;
+  // Rollback points: the stance's first sample, then every n samples.
+  if (ctx.stanceSamples == 0) {
+    sl = Slide{};
+    m_window.clear();
+    m_slideOlder = m_core;  // after predict, before this sample's update
+    m_slideNewer = m_core;
+    m_slideSamples.clear();
+  } else {
+    m_slideSamples.emplace_back(s, dt);
+    if (++sl.sinceNewer >= n) {
+      m_slideSamples.erase(m_slideSamples.begin(),
+                           m_slideSamples.begin() + static_cast<std::ptrdiff_t>(sl.olderToNewer));
+      std::swap(m_slideOlder, m_slideNewer);  // one copy, not two
+      m_slideNewer = m_core;
+      sl.olderToNewer = sl.sinceNewer;
+      sl.sinceNewer = 0;
+    }
+  }
+  // The window: a jump is an innovation 2 kappa sigma from the one before
+  // (from zero at the stance's first update).
+  WindowEntry w{v, sd, moving, false};
+  const Vec3 dv = v - sl.prevV;
+  for (int i = 0; i < 3; ++i)
+    w.jump = w.jump || std::abs(dv(i)) > 2.0 * m_oekf.kappa * std::sqrt(sd(i));
+  sl.prevV = v;
+  if (m_window.size() < n) {
+    m_window.push_back(w);
+  } else {
+    const WindowEntry& old = m_window[sl.updates % n];
+    sl.sumV -= old.v;
+    sl.sumS -= old.s;
+    m_window[sl.updates % n] = w;
+  }
+  ++sl.updates;
+  sl.sumV += v;
+  sl.sumS += sd;
+  if (m_window.size() < n) return false;
+  bool off = false;
+  for (int i = 0; i < 3; ++i)
+    off = off || std::abs(sl.sumV(i)) > m_oekf.slideSigma * std::sqrt(sl.sumS(i));
+  if (!off) return false;
+  bool moved = false;
+  bool jumped = false;
+  for (const WindowEntry& e : m_window) {
+    moved = moved || e.moving;
+    jumped = jumped || e.jump;
+  }
+  if (!moved || jumped) return false;
+  // A slide: back to the older point, then the INS alone through the samples
+  // since (this one included).
+  m_core = m_slideOlder;
+  for (const auto& [sample, step] : m_slideSamples)
+    m_core.predict(sample, step, m_kf.noise, m_gravity);
+  sl.coasting = true;
+  sl.coasted = 0;
+  sl.still = 0;
+  for (int i = 0; i < 3; ++i) sl.gate(i) = m_oekf.kappa * std::sqrt(sd(i));
+  return coast();
 }
 
 void OekfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& ctx) {

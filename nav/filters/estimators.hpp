@@ -14,6 +14,8 @@
 #include "nav/types.hpp"
 
 #include <cstddef>
+#include <utility>
+#include <vector>
 
 namespace footnav {
 
@@ -88,13 +90,44 @@ class OekfEstimator final : public KfEstimator {
   OekfEstimator(const KfConfig& kf, const OekfConfig& oekf, const MagAidingConfig& mag,
                 double gravity);
   void reset(const EstimatorInit& init) override;
+  void step(const ImuSample& s, double dt, const StepContext& ctx) override;
   [[nodiscard]] const Mat3& measurementNoise() const { return m_r; }
 
  protected:
   void zuptUpdate(const ImuSample& s, const StepContext& ctx) override;
 
  private:
+  /// The slide test (OekfConfig::slideTest) before this stance sample's
+  /// updates: true when the sample coasts (no update).
+  bool slideTest(const ImuSample& s, double dt, const StepContext& ctx);
+
   OekfConfig m_oekf;
+  // Slide test (see slideTest()): the innovations of the last n updates, and
+  // two rollback points at most 2n samples old with the samples since the
+  // older one, to re-run when the window is called a slide.
+  struct Slide {
+    std::size_t updates = 0;   ///< updates of this stance in the window test
+    Vec3 sumV = Vec3::Zero();  ///< sum of the window's innovations
+    Vec3 sumS = Vec3::Zero();  ///< and of their S_ii
+    Vec3 prevV = Vec3::Zero();
+    bool coasting = false;
+    std::size_t coasted = 0;       ///< samples coasted
+    std::size_t still = 0;         ///< consecutive coasted samples without acceleration
+    Vec3 gate = Vec3::Zero();      ///< kappa sqrt(S_ii) when the slide began
+    std::size_t sinceNewer = 0;    ///< samples since the newer rollback point
+    std::size_t olderToNewer = 0;  ///< samples from the older point to the newer
+  } m_slide;
+  struct WindowEntry {
+    Vec3 v;
+    Vec3 s;
+    bool moving;
+    bool jump;
+  };
+  std::vector<WindowEntry> m_window;  ///< ring of the last n updates
+  ErrorStateCore m_slideOlder, m_slideNewer;
+  std::vector<std::pair<ImuSample, double>> m_slideSamples;  ///< since the older point
+  std::size_t m_slideOnset = 3;                              ///< n
+  std::size_t m_slideMax = 40;
   Mat3 m_r = Mat3::Identity();  ///< R_{k-1}, adapted by Sage-Husa
   Mat3 m_v = Mat3::Zero();      ///< V_k, recursive innovation covariance (7.2)
   bool m_haveV = false;

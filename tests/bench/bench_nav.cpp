@@ -114,6 +114,30 @@ void BM_FullPipeline(benchmark::State& state) {
 }
 BENCHMARK(BM_FullPipeline);
 
+/// The pipeline fed in blocks of 2048 samples, as footnav-cli process and the
+/// window's replay feed it: range(0) = 1 lets the KF run on a second thread.
+/// Wall time (UseRealTime) is the figure; CPU time counts this thread only.
+void BM_FullPipelineBlocks(benchmark::State& state) {
+  const auto& s = walk();
+  const std::span<const ImuSample> all(s);
+  constexpr std::size_t kBlock = 2048;
+  std::vector<NavEpoch> out;
+  out.reserve(kBlock + 64);
+  for (auto _ : state) {
+    Pipeline p(PipelineConfig{}, StartPose{}, 100.0);
+    p.setParallel(state.range(0) != 0);
+    for (std::size_t i = 0; i < all.size(); i += kBlock) {
+      p.push(all.subspan(i, std::min(kBlock, all.size() - i)), out);
+      benchmark::DoNotOptimize(out.data());
+      out.clear();
+    }
+    p.finish(out);
+    out.clear();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.size()));
+}
+BENCHMARK(BM_FullPipelineBlocks)->Arg(0)->Arg(1)->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();

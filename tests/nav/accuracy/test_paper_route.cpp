@@ -14,11 +14,12 @@ struct Summary {
   std::array<std::vector<double>, kEstimatorCount> east, north, rmse2d, final;
 };
 
-Summary runSeeds(const sim::FaultConfig& faults, int seeds, bool print) {
+Summary runSeeds(const sim::FaultConfig& faults, int seeds, bool print, double rateHz = 100.0) {
   Summary s;
   for (int seed = 1; seed <= seeds; ++seed) {
     sim::SimConfig cfg;
     cfg.seed = static_cast<std::uint64_t>(seed);
+    cfg.rateHz = rateHz;
     cfg.faults = faults;
     const sim::SimResult r = sim::simulate(cfg);
     const auto e = testing::scoreSim(r, PipelineConfig{});
@@ -59,26 +60,51 @@ TEST(PaperRoute, OekfWithinFivePercentOfKfWithoutOutliers) {
 
 // Skids: the foot slides a few cm just after heel strike while the detector
 // still declares stance, a wrong zero-velocity measurement (algorithms.md
-// 8.1). The OEKF's outlier weight lets the state follow; the KF pins it.
+// 8.1). The KF pins the foot; the OEKF's slide test (OekfConfig::slideTest)
+// sees the run of clipped innovations the IMU's own acceleration explains,
+// rolls back and coasts through the slide on the INS.
 TEST(PaperRoute, OekfBeatsKfWithSkids) {
   const Summary s = runSeeds(sim::FaultConfig::parse("skids=4"), 10, true);
   const double kf = median(s.rmse2d[static_cast<std::size_t>(EstimatorId::Kf)]);
   const double oekf = median(s.rmse2d[static_cast<std::size_t>(EstimatorId::Oekf)]);
-  // Issue target: <= 0.7 x KF. Measured 0.90 x KF (README "Accuracy"): a slide
-  // the detector calls stance shows as only a*dt per ZUPT update.
-  EXPECT_LE(oekf, 0.95 * kf);
+  EXPECT_LE(oekf, 0.7 * kf);  // issue target; measured 0.18 x KF (README "Accuracy")
 }
 
-// Spikes (single-sample sensor glitches in stance) are process outliers: the
-// velocity they leave is real and must be corrected, so the OEKF can only
-// match the KF there (algorithms.md 8.1 puts them in the prefilter).
+// The slide test sums its window's innovations (slideOnsetSeconds), so it
+// sees a skid at any rate: a per-sample gate never fires at 1 kHz, where
+// each update sees only a*dt.
+TEST(PaperRoute, OekfBeatsKfWithSkidsAtHigherRates) {
+  for (const double rate : {400.0, 1000.0}) {
+    const Summary s = runSeeds(sim::FaultConfig::parse("skids=4"), 10, false, rate);
+    const double kf = median(s.rmse2d[static_cast<std::size_t>(EstimatorId::Kf)]);
+    const double oekf = median(s.rmse2d[static_cast<std::size_t>(EstimatorId::Oekf)]);
+    std::printf("skids=4 at %.0f Hz: median 2D RMSE kf %.4f oekf %.4f m (%.2f x)\n", rate, kf, oekf,
+                oekf / kf);
+    EXPECT_LE(oekf, 0.7 * kf) << rate << " Hz";  // measured 0.18 x (400 Hz), 0.26 x (1 kHz)
+  }
+}
+
+// Spikes (single-sample sensor glitches in stance) are removed before any
+// estimator sees them (PipelineConfig::impulse): left in, they break the
+// detector's stance and leave a velocity error no update corrects. What
+// remains between KF and OEKF is the skids.
 TEST(PaperRoute, OekfWithSpikesAndSkids) {
   const Summary s = runSeeds(sim::FaultConfig::parse("spikes=6,skids=4"), 10, true);
   const double kf = median(s.rmse2d[static_cast<std::size_t>(EstimatorId::Kf)]);
   const double oekf = median(s.rmse2d[static_cast<std::size_t>(EstimatorId::Oekf)]);
-  // Issue target: <= 0.7 x KF, not reached (measured 1.03 x KF).
-  EXPECT_LE(oekf, 1.06 * kf);
-  EXPECT_LT(oekf, 0.5);  // and it stays bounded (the clipped OEKF reached metres)
+  EXPECT_LE(oekf, 0.7 * kf);  // issue target; measured 0.20 x KF
+  EXPECT_LT(oekf, 0.05);
+}
+
+// Spikes alone: the impulse rejection serves every estimator alike, so the
+// OEKF stays with the KF, and both stay near the clean walk's error.
+TEST(PaperRoute, SpikesAreRejectedBeforeTheFilters) {
+  const Summary s = runSeeds(sim::FaultConfig::parse("spikes=6"), 10, false);
+  const double kf = median(s.rmse2d[static_cast<std::size_t>(EstimatorId::Kf)]);
+  const double oekf = median(s.rmse2d[static_cast<std::size_t>(EstimatorId::Oekf)]);
+  std::printf("spikes=6: median 2D RMSE kf %.4f oekf %.4f m\n", kf, oekf);
+  EXPECT_LE(oekf, 1.05 * kf);
+  EXPECT_LT(oekf, 0.03);
 }
 
 }  // namespace

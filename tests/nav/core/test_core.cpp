@@ -11,7 +11,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <random>
+#include <span>
 
 namespace footnav {
 namespace {
@@ -193,6 +195,45 @@ TEST(Pipeline, IsDeterministic) {
   }
 }
 
+// A block push (the KF on a second thread, or not) gives the epochs of the
+// same samples pushed one by one, bit for bit, blocks of any length.
+TEST(Pipeline, BlockPushMatchesSamplePush) {
+  PipelineConfig cfg;
+  std::vector<ImuSample> samples;
+  for (int i = 0; i < 3000; ++i) {
+    ImuSample s = stillSample(i * 0.01, Quat::Identity());
+    if (i > 300 && (i / 50) % 2 == 0) {
+      s.gyr = Vec3(0.0, 2.0 * std::sin(i * 0.2), 0.1);
+      s.acc += Vec3(3.0 * std::sin(i * 0.1), 0.0, 1.0);
+    }
+    samples.push_back(s);
+  }
+  Pipeline one(cfg, StartPose{}, 100.0);
+  const auto ref = runAll(one, samples);
+  for (const bool parallel : {false, true}) {
+    for (const std::size_t block : {std::size_t{7}, std::size_t{300}, std::size_t{1024}}) {
+      Pipeline p(cfg, StartPose{}, 100.0);
+      p.setParallel(parallel);
+      std::vector<NavEpoch> out;
+      const std::span<const ImuSample> all(samples);
+      for (std::size_t i = 0; i < all.size(); i += block)
+        p.push(all.subspan(i, std::min(block, all.size() - i)), out);
+      p.finish(out);
+      ASSERT_EQ(out.size(), ref.size()) << "block " << block;
+      for (std::size_t k = 0; k < ref.size(); ++k) {
+        for (std::size_t i = 0; i < kEstimatorCount; ++i) {
+          ASSERT_EQ(out[k].est[i].p, ref[k].est[i].p) << "block " << block << " epoch " << k;
+          ASSERT_EQ(out[k].est[i].v, ref[k].est[i].v);
+          ASSERT_EQ(out[k].est[i].q.coeffs(), ref[k].est[i].q.coeffs());
+          ASSERT_EQ(out[k].info[i].innovation, ref[k].info[i].innovation);
+          ASSERT_EQ(out[k].info[i].fading, ref[k].info[i].fading);
+        }
+        ASSERT_EQ(out[k].t, ref[k].t);
+      }
+    }
+  }
+}
+
 // OEKF internals ----------------------------------------------------------
 
 struct FilterHarness {
@@ -235,6 +276,66 @@ TEST(Oekf, OutlierWeightClipsAnInjectedVelocityOutlier) {
       EXPECT_DOUBLE_EQ(kf.info().weights.x(), 1.0);
     }
   }
+}
+
+// A foot that skids 3 cm over 0.2 s (minimum jerk) while the detector says
+// stance: the KF pins it, the OEKF's slide test coasts through it.
+TEST(Oekf, SlideTestCoastsThroughASkid) {
+  FilterHarness h;
+  KfEstimator kf(h.kf, h.mag, kG);
+  OekfEstimator oekf(h.kf, h.oekf, h.mag, kG);
+  kf.reset(h.init);
+  oekf.reset(h.init);
+  StepContext ctx;
+  ctx.stance = true;
+  constexpr double kD = 0.03, kT = 0.2, kT0 = 0.3;
+  int sliding = 0;
+  for (int i = 0; i < 100; ++i) {
+    const double t = i * 0.01;
+    ImuSample s = stillSample(t, Quat::Identity());
+    const double tau = (t - kT0) / kT;
+    if (tau > 0.0 && tau < 1.0)
+      s.acc.x() += kD / (kT * kT) * (60 * tau - 180 * tau * tau + 120 * tau * tau * tau);
+    ctx.stanceSamples = static_cast<std::size_t>(i);
+    kf.step(s, 0.01, ctx);
+    oekf.step(s, 0.01, ctx);
+    sliding += oekf.info().sliding ? 1 : 0;
+  }
+  EXPECT_GT(sliding, 5);
+  EXPECT_LT(sliding, 25);  // and it ends with the slide
+  EXPECT_NEAR(oekf.state().p.x(), kD, 0.005);
+  EXPECT_LT(kf.state().p.x(), 0.5 * kD);
+  EXPECT_LT(oekf.state().v.norm(), 0.01);
+}
+
+// A velocity left wrong by the swing (a biased accelerometer) is the state's
+// error, not a slide: the OEKF still corrects it at the stance, exactly as
+// it would without the slide test.
+TEST(Oekf, SlideTestLeavesADriftedVelocityToTheUpdate) {
+  FilterHarness h;
+  OekfEstimator oekf(h.kf, h.oekf, h.mag, kG);
+  h.oekf.slideTest = false;
+  OekfEstimator plain(h.kf, h.oekf, h.mag, kG);
+  oekf.reset(h.init);
+  plain.reset(h.init);
+  StepContext ctx;
+  int sliding = 0;
+  for (int i = 0; i < 150; ++i) {
+    ImuSample s = stillSample(i * 0.01, Quat::Identity());
+    ctx.stance = i >= 50;
+    if (!ctx.stance) s.acc.x() += 2.0;  // 1 m/s of false velocity by the stance
+    ctx.stanceSamples = ctx.stance ? static_cast<std::size_t>(i - 50) : 0;
+    oekf.step(s, 0.01, ctx);
+    plain.step(s, 0.01, ctx);
+    sliding += oekf.info().sliding ? 1 : 0;
+    if (i == 50) {
+      EXPECT_TRUE(oekf.info().outlier);  // the first update is clipped
+    }
+  }
+  EXPECT_EQ(sliding, 0);
+  EXPECT_EQ(oekf.state().v, plain.state().v);
+  EXPECT_EQ(oekf.state().p, plain.state().p);
+  EXPECT_LT(oekf.state().v.norm(), 0.05);  // from 1 m/s
 }
 
 TEST(Oekf, FadingFactorRisesWhenTheModelIsWrong) {
