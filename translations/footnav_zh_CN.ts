@@ -409,7 +409,7 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+233"/>
+        <location filename="../app/worker.cpp" line="+241"/>
         <source>%1 ends in a cut-off record; every complete record before it was read.</source>
         <translation>%1 以一条截断的记录结尾；此前所有完整记录均已读取。</translation>
     </message>
@@ -960,12 +960,12 @@
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
     <message>
-        <location line="+385"/>
+        <location line="+390"/>
         <source>%1 (%2 m)</source>
         <translation>%1（%2 m）</translation>
     </message>
     <message>
-        <location line="+120"/>
+        <location line="+115"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -1764,11 +1764,14 @@ Profile key: %4</source>
         <location line="+4"/>
         <location line="+29"/>
         <location line="+43"/>
+        <location line="+108"/>
+        <location line="+39"/>
+        <location line="+8"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-161"/>
+        <location line="-316"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
     </message>
@@ -1811,13 +1814,15 @@ Profile key: %4</source>
         <location line="+12"/>
         <location line="+4"/>
         <location line="+5"/>
-        <location line="+161"/>
-        <location line="+38"/>
+        <location line="+143"/>
+        <location line="+8"/>
+        <location line="+31"/>
+        <location line="+60"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-301"/>
+        <location line="-344"/>
         <source>A longer gap (a pause, an unplugged cable) is integrated as this long.</source>
         <translation>更长的间断（暂停、拔线）按此时长积分。</translation>
     </message>
@@ -1858,11 +1863,13 @@ Profile key: %4</source>
         <location line="+47"/>
         <location line="+21"/>
         <location line="+62"/>
+        <location line="+128"/>
+        <location line="+8"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-159"/>
+        <location line="-295"/>
         <source>An angular rate above this ends the initial still period.</source>
         <translation>角速率超过此值即结束初始静止段。</translation>
     </message>
@@ -1884,14 +1891,14 @@ Profile key: %4</source>
     <message>
         <location line="+0"/>
         <location line="+126"/>
-        <location line="+102"/>
+        <location line="+123"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location line="-239"/>
+        <location line="-260"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>真北到磁北的夹角，东偏为正；用于将磁航向换算为真航向。</translation>
     </message>
@@ -2341,11 +2348,12 @@ Profile key: %4</source>
     <message>
         <location line="+0"/>
         <location line="+34"/>
+        <location line="+39"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location line="-33"/>
+        <location line="-72"/>
         <source>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</source>
         <translation>将 |v_i| 限制在 sqrt(S_ii) 的此倍数以内；0 表示不截断（即论文中的 KF）。</translation>
     </message>
@@ -2527,6 +2535,57 @@ Profile key: %4</source>
         <translation>发散时使用未截断的新息（所有权重为 1）。</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <location line="+1"/>
+        <source>Slide test</source>
+        <translation>滑动检验</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A foot sliding in stance: innovations that point one way while the IMU sees the foot accelerate. The OEKF then rolls back and coasts on the INS.</source>
+        <translation>支撑期内脚在滑动：新息持续指向同一方向，同时 IMU 测到脚在加速。此时 OEKF 回退并仅靠惯导推算。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Test window</source>
+        <translation>检验窗口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The innovations of this long a window are summed and tested together.</source>
+        <translation>对这一时长窗口内的新息求和后一起检验。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Slide threshold</source>
+        <translation>滑动阈值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The window&apos;s sum, in its standard deviations, that makes a slide.</source>
+        <translation>窗口新息和（以其标准差计）超过此值即判为滑动。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Longest coast</source>
+        <translation>最长推算时间</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After coasting this long the zero-velocity updates resume.</source>
+        <translation>推算超过此时长后恢复零速更新。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Acceleration of a moving foot</source>
+        <translation>脚运动的加速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Horizontal acceleration above this shows the foot moving.</source>
+        <translation>水平加速度高于此值表示脚在运动。</translation>
+    </message>
+    <message>
         <location line="+4"/>
         <source>Magnetometer</source>
         <translation>磁力计</translation>
@@ -2602,6 +2661,62 @@ Profile key: %4</source>
         <translation>预滤波</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Impulse rejection</source>
+        <translation>脉冲剔除</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reject impulses</source>
+        <translation>剔除脉冲</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A single sample between two still ones that stands off their mean is a glitch; it is replaced by that mean.</source>
+        <translation>两个静止样本之间偏离其均值的单个样本是毛刺，用该均值替换。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Still: | |a| − g | below</source>
+        <translation>静止：| |a| − g | 小于</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A neighbour is still when its specific force is this close to g.</source>
+        <translation>相邻样本的比力与 g 相差在此范围内即为静止。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Still: |ω| below</source>
+        <translation>静止：|ω| 小于</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>And its angular rate below this.</source>
+        <translation>且其角速度小于此值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer impulse above</source>
+        <translation>加速度计脉冲大于</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A sample this far from its neighbours&apos; mean is an impulse.</source>
+        <translation>与相邻样本均值相差这么多的样本即为脉冲。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope impulse above</source>
+        <translation>陀螺仪脉冲大于</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Or with an angular rate this far from theirs.</source>
+        <translation>或其角速度与相邻样本相差这么多。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <location line="+1"/>
         <source>Wavelet denoising</source>
         <translation>小波去噪</translation>
@@ -2753,7 +2868,7 @@ Profile key: %4</source>
 <context>
     <name>footnav::ui::TimelineBar</name>
     <message>
-        <location filename="../ui/timeline_bar.cpp" line="+13"/>
+        <location filename="../ui/timeline_bar.cpp" line="+14"/>
         <source>Timeline</source>
         <translation>时间轴</translation>
     </message>
@@ -2793,7 +2908,7 @@ Profile key: %4</source>
         <translation>跟随最新样本</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+41"/>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
     </message>

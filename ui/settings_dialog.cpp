@@ -496,6 +496,27 @@ void SettingsDialog::buildTabs() {
     t.flag("oekf.trustOnDivergence", tr("Trust the measurement on divergence"),
            tr("On divergence use the unclipped innovation (all weights 1)."),
            [](PipelineConfig& c) -> bool& { return c.oekf.trustOnDivergence; });
+    t.section(tr("Slide test"));
+    t.flag("oekf.slideTest", tr("Slide test"),
+           tr("A foot sliding in stance: innovations that point one way while the IMU sees the "
+              "foot accelerate. The OEKF then rolls back and coasts on the INS."),
+           [](PipelineConfig& c) -> bool& { return c.oekf.slideTest; });
+    t.real(
+        "oekf.slideOnsetSeconds", tr("Test window"), tr("s"),
+        tr("The innovations of this long a window are summed and tested together."),
+        [](PipelineConfig& c) -> double& { return c.oekf.slideOnsetSeconds; }, 0.0, 10.0);
+    t.real(
+        "oekf.slideSigma", tr("Slide threshold"), tr("σ"),
+        tr("The window's sum, in its standard deviations, that makes a slide."),
+        [](PipelineConfig& c) -> double& { return c.oekf.slideSigma; }, 0.0, 1000.0);
+    t.real(
+        "oekf.slideMaxSeconds", tr("Longest coast"), tr("s"),
+        tr("After coasting this long the zero-velocity updates resume."),
+        [](PipelineConfig& c) -> double& { return c.oekf.slideMaxSeconds; }, 0.0, 100.0);
+    t.real(
+        "oekf.slideAcc", tr("Acceleration of a moving foot"), tr("m/s²"),
+        tr("Horizontal acceleration above this shows the foot moving."),
+        [](PipelineConfig& c) -> double& { return c.oekf.slideAcc; }, 0.0, 1000.0);
   }
   {
     SettingsTab t(m_tabs, tr("Magnetometer"), &m_fields, this);
@@ -526,6 +547,28 @@ void SettingsDialog::buildTabs() {
   }
   {
     SettingsTab t(m_tabs, tr("Prefilter"), &m_fields, this);
+    t.section(tr("Impulse rejection"));
+    t.flag("impulse.enabled", tr("Reject impulses"),
+           tr("A single sample between two still ones that stands off their mean is a glitch; "
+              "it is replaced by that mean."),
+           [](PipelineConfig& c) -> bool& { return c.impulse.enabled; });
+    t.real(
+        "impulse.stillAcc", tr("Still: | |a| − g | below"), tr("m/s²"),
+        tr("A neighbour is still when its specific force is this close to g."),
+        [](PipelineConfig& c) -> double& { return c.impulse.stillAcc; }, 0.0, 1000.0);
+    t.real(
+        "impulse.stillGyro", tr("Still: |ω| below"), tr("rad/s"),
+        tr("And its angular rate below this."),
+        [](PipelineConfig& c) -> double& { return c.impulse.stillGyro; }, 0.0, 1000.0);
+    t.real(
+        "impulse.acc", tr("Accelerometer impulse above"), tr("m/s²"),
+        tr("A sample this far from its neighbours' mean is an impulse."),
+        [](PipelineConfig& c) -> double& { return c.impulse.acc; }, 0.0, 1000.0);
+    t.real(
+        "impulse.gyro", tr("Gyroscope impulse above"), tr("rad/s"),
+        tr("Or with an angular rate this far from theirs."),
+        [](PipelineConfig& c) -> double& { return c.impulse.gyro; }, 0.0, 1000.0);
+    t.section(tr("Wavelet denoising"));
     t.flag("prefilter.enabled", tr("Wavelet denoising"),
            tr("Denoise accelerometer and gyroscope before the pipeline (off by default)."),
            [](PipelineConfig& c) -> bool& { return c.prefilter.enabled; });
