@@ -27,19 +27,21 @@ AttitudePanel::AttitudePanel(QWidget* parent) : Panel(parent) {
   auto* body = new QHBoxLayout;
   m_chart = new TimeChart(tr("Roll, pitch, yaw"), tr("deg"));
   const QStringList names = {tr("roll"), tr("pitch"), tr("yaw")};
-  for (int a = 0; a < 3; ++a) {
-    const int line = m_chart->addLine(names[a], theme::axisColor(a));
-    m_chart->setFiller(line, epochFiller(&m_state, [this, a](const app::EpochRec& e) -> double {
-                         return rpy(e)[static_cast<std::size_t>(a)];
-                       }));
-  }
+  std::vector<int> lines;
+  for (int a = 0; a < 3; ++a) lines.push_back(m_chart->addLine(names[a], theme::axisColor(a)));
+  m_chart->setGroupFiller(lines, epochGroupFiller<3>(&m_state, [this](const app::EpochRec& e) {
+                            const std::array<float, 3>& a = rpy(e);
+                            return std::array<double, 3>{a[0], a[1], a[2]};
+                          }));
   m_chart->setMinSpan(20.0);
   connect(m_chart, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
   body->addWidget(m_chart, 3);
   m_indicator = new AttitudeIndicator;
   body->addWidget(m_indicator, 2);
   layout->addLayout(body, 1);
+  m_sourceIndex = m_source->currentData().toInt();
   connect(m_source, &QComboBox::currentIndexChanged, this, [this] {
+    m_sourceIndex = m_source->currentData().toInt();
     m_key = {};
     refresh(m_state);
   });

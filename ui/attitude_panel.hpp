@@ -20,12 +20,13 @@ class AttitudePanel : public Panel {
 
  private:
   /// -1 = fusion, else the estimator index.
-  [[nodiscard]] int source() const { return m_source->currentData().toInt(); }
+  [[nodiscard]] int source() const { return m_sourceIndex; }
   [[nodiscard]] const std::array<float, 3>& rpy(const app::EpochRec& e) const;
 
   ViewState m_state;
   RefreshKey m_key;
   QComboBox* m_source;
+  int m_sourceIndex = 2;  ///< m_source's data, kept: rpy() is called for every epoch
   TimeChart* m_chart;
   AttitudeIndicator* m_indicator;
 };

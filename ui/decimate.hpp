@@ -8,8 +8,10 @@
 #include <QPointF>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 namespace footnav::ui {
 
@@ -26,56 +28,99 @@ template <typename Store, typename TimeOf>
   return {first, last};
 }
 
-/// Appends to `out` at most 2 * columns (+2) points of value(i) over [t0, t1].
-/// Non-finite values are dropped at the door.
-template <typename Store, typename TimeOf, typename ValueOf>
-void decimateMinMax(const Store& store, std::size_t n, double t0, double t1, int columns,
-                    TimeOf timeOf, ValueOf valueOf, QList<QPointF>& out) {
-  out.clear();
+/// Calls f(const T* p, std::size_t count) over the contiguous runs of slots
+/// [first, last) of a chunked store (slots within a chunk are contiguous).
+template <typename Store, typename F>
+void forEachSpan(const Store& store, std::size_t first, std::size_t last, F f) {
+  constexpr std::size_t K = Store::kChunkSize;
+  for (std::size_t i = first; i < last;) {
+    const std::size_t end = std::min(last, (i / K + 1) * K);
+    f(&store[i], end - i);
+    i = end;
+  }
+}
+
+/// Min/max decimation of N lines over the same store in one pass: valuesOf(slot)
+/// gives the N values of a slot; outs[k] receives line k (null: not wanted).
+/// Each line gets at most 2 * columns (+2) points over [t0, t1], the minimum
+/// and maximum of each pixel column in time order (all points when there are
+/// few); non-finite values are dropped at the door. One pass for N lines reads
+/// the store (48 or 168 bytes a slot) once, not N times (tests/ui/tst_decimate
+/// checks each line against the per-line decimation it replaced).
+template <std::size_t N, typename Store, typename TimeOf, typename ValuesOf>
+void decimateMinMaxN(const Store& store, std::size_t n, double t0, double t1, int columns,
+                     TimeOf timeOf, ValuesOf valuesOf, const std::array<QList<QPointF>*, N>& outs) {
+  for (QList<QPointF>* o : outs) {
+    if (o) o->clear();
+  }
   if (n == 0 || columns <= 0 || !(t1 > t0)) return;
   const auto [first, last] = visibleRange(store, n, t0, t1, timeOf);
   if (last <= first) return;
   const std::size_t count = last - first;
+  using Slot = std::remove_cvref_t<decltype(store[0])>;
   if (count <= static_cast<std::size_t>(2 * columns)) {
-    out.reserve(static_cast<qsizetype>(count));
-    for (std::size_t i = first; i < last; ++i) {
-      const double v = valueOf(store[i]);
-      if (std::isfinite(v)) out.append(QPointF(timeOf(store[i]), v));
+    for (QList<QPointF>* o : outs) {
+      if (o) o->reserve(static_cast<qsizetype>(count));
     }
+    forEachSpan(store, first, last, [&](const Slot* p, std::size_t m) {
+      for (const Slot* end = p + m; p != end; ++p) {
+        const double t = timeOf(*p);
+        const std::array<double, N> v = valuesOf(*p);
+        for (std::size_t k = 0; k < N; ++k) {
+          if (outs[k] && std::isfinite(v[k])) outs[k]->append(QPointF(t, v[k]));
+        }
+      }
+    });
     return;
   }
-  out.reserve(2 * columns + 2);
-  const double colWidth = (t1 - t0) / columns;
-  std::size_t i = first;
-  while (i < last) {
-    const double ti = timeOf(store[i]);
-    const double col = std::floor((ti - t0) / colWidth);
-    const double colEnd = t0 + (col + 1) * colWidth;
-    double vMin = INFINITY, vMax = -INFINITY, tMin = ti, tMax = ti;
-    // The first point always belongs to this column (rounding may put it on colEnd).
-    for (bool firstPoint = true; i < last; ++i, firstPoint = false) {
-      const double t = timeOf(store[i]);
-      if (!firstPoint && !(t < colEnd)) break;
-      const double v = valueOf(store[i]);
-      if (!std::isfinite(v)) continue;
-      if (v < vMin) {
-        vMin = v;
-        tMin = t;
-      }
-      if (v > vMax) {
-        vMax = v;
-        tMax = t;
-      }
-    }
-    if (vMin > vMax) continue;  // a column of non-finite values only
-    if (tMin <= tMax) {
-      out.append(QPointF(tMin, vMin));
-      if (tMax != tMin) out.append(QPointF(tMax, vMax));
-    } else {
-      out.append(QPointF(tMax, vMax));
-      out.append(QPointF(tMin, vMin));
-    }
+  for (QList<QPointF>* o : outs) {
+    if (o) o->reserve(2 * columns + 2);
   }
+  const double colWidth = (t1 - t0) / columns;
+  std::array<double, N> vMin, vMax, tMin, tMax;
+  auto closeColumn = [&] {
+    for (std::size_t k = 0; k < N; ++k) {
+      if (!outs[k] || vMin[k] > vMax[k]) continue;  // a column of non-finite values only
+      QList<QPointF>& out = *outs[k];
+      if (tMin[k] <= tMax[k]) {
+        out.append(QPointF(tMin[k], vMin[k]));
+        if (tMax[k] != tMin[k]) out.append(QPointF(tMax[k], vMax[k]));
+      } else {
+        out.append(QPointF(tMax[k], vMax[k]));
+        out.append(QPointF(tMin[k], vMin[k]));
+      }
+    }
+  };
+  double colEnd = 0.0;
+  bool open = false;
+  forEachSpan(store, first, last, [&](const Slot* p, std::size_t m) {
+    for (const Slot* end = p + m; p != end; ++p) {
+      const double t = timeOf(*p);
+      if (!open || !(t < colEnd)) {
+        // A new column; its first point always belongs to it (rounding may put it on colEnd).
+        if (open) closeColumn();
+        open = true;
+        colEnd = t0 + (std::floor((t - t0) / colWidth) + 1) * colWidth;
+        vMin.fill(INFINITY);
+        vMax.fill(-INFINITY);
+        tMin.fill(t);
+        tMax.fill(t);
+      }
+      const std::array<double, N> v = valuesOf(*p);
+      for (std::size_t k = 0; k < N; ++k) {
+        if (!std::isfinite(v[k])) continue;
+        if (v[k] < vMin[k]) {
+          vMin[k] = v[k];
+          tMin[k] = t;
+        }
+        if (v[k] > vMax[k]) {
+          vMax[k] = v[k];
+          tMax[k] = t;
+        }
+      }
+    }
+  });
+  if (open) closeColumn();
 }
 
 /// Lower/upper bounds of the y values of `points`, over all lists given.

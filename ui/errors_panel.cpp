@@ -45,13 +45,16 @@ ErrorsPanel::ErrorsPanel(QWidget* parent) : Panel(parent) {
   m_north = new TimeChart(tr("North error"), tr("m"));
   for (int axis = 0; axis < 2; ++axis) {
     TimeChart* c = axis == 0 ? m_east : m_north;
+    std::vector<int> lines;
     for (std::size_t e = 0; e < kEstimatorCount; ++e) {
-      const int line =
-          c->addLine(theme::estimatorLabel(e), theme::estimatorColor(e), false, e == 2 ? 1.8 : 1.3);
-      c->setFiller(line, errorFiller(&m_state, [e, axis](const app::ErrorRec& r) -> double {
-                     return r.en[e][static_cast<std::size_t>(axis)];
-                   }));
+      lines.push_back(c->addLine(theme::estimatorLabel(e), theme::estimatorColor(e), false,
+                                 e == 2 ? 1.8 : 1.3));
     }
+    const auto a = static_cast<std::size_t>(axis);
+    c->setGroupFiller(
+        lines, errorGroupFiller<kEstimatorCount>(&m_state, [a](const app::ErrorRec& r) {
+          return std::array<double, kEstimatorCount>{r.en[0][a], r.en[1][a], r.en[2][a]};
+        }));
     c->setMinSpan(0.2);
     c->setLegendVisible(axis == 0);
     c->setEmptyText(tr("no truth: errors over time need a timed reference"));
@@ -61,23 +64,20 @@ ErrorsPanel::ErrorsPanel(QWidget* parent) : Panel(parent) {
   m_internals = new TimeChart(tr("OEKF internals"), tr("weight, μ"));
   m_internals->setSecondaryAxis(tr("√R (mm/s)"));
   const QStringList w = {tr("f x"), tr("f y"), tr("f z")};
-  for (int i = 0; i < 3; ++i) {
-    const int line = m_internals->addLine(w[i], theme::axisColor(i), false, 1.1);
-    m_internals->setFiller(
-        line, epochFiller(&m_state, [i](const app::EpochRec& e) -> double {
-          return e.has(app::kFlagOekfUpdated) ? e.oekfWeights[static_cast<std::size_t>(i)] : NAN;
-        }));
-  }
-  const int mu = m_internals->addLine(tr("μ fading"), QColor(0x11, 0x11, 0x11), false, 1.4);
-  m_internals->setFiller(mu, epochFiller(&m_state, [](const app::EpochRec& e) -> double {
-                           return e.has(app::kFlagOekfUpdated) ? e.oekfFading : NAN;
-                         }));
-  const int r = m_internals->addLine(tr("√R x"), QColor(0x8E, 0x44, 0xAD), true, 1.2);
-  m_internals->setFiller(r, epochFiller(&m_state, [](const app::EpochRec& e) -> double {
-                           return e.has(app::kFlagOekfUpdated)
-                                      ? 1000.0 * std::sqrt(std::max(0.0f, e.oekfRDiag[0]))
-                                      : NAN;
-                         }));
+  std::vector<int> lines;
+  for (int i = 0; i < 3; ++i)
+    lines.push_back(m_internals->addLine(w[i], theme::axisColor(i), false, 1.1));
+  lines.push_back(m_internals->addLine(tr("μ fading"), QColor(0x11, 0x11, 0x11), false, 1.4));
+  lines.push_back(m_internals->addLine(tr("√R x"), QColor(0x8E, 0x44, 0xAD), true, 1.2));
+  // f x, f y, f z, μ and √R in one pass, at the epochs where the OEKF updated.
+  m_internals->setGroupFiller(lines, epochGroupFiller<5>(&m_state, [](const app::EpochRec& e) {
+                                if (!e.has(app::kFlagOekfUpdated))
+                                  return std::array<double, 5>{NAN, NAN, NAN, NAN, NAN};
+                                return std::array<double, 5>{
+                                    e.oekfWeights[0], e.oekfWeights[1], e.oekfWeights[2],
+                                    e.oekfFading,
+                                    1000.0 * std::sqrt(std::max(0.0f, e.oekfRDiag[0]))};
+                              }));
   m_internals->setMinSpan(1.0);
   m_internals->setMinSpan(5.0, true);
   m_internals->setEmptyText(tr("no OEKF updates yet"));

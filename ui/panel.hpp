@@ -64,16 +64,20 @@ class Panel : public QWidget {
   void cursorRequested(double t);
 };
 
-inline double sampleTime(const app::SampleRec& s) { return s.t; }
-inline double epochTime(const app::EpochRec& e) { return e.t; }
-inline double errorTime(const app::ErrorRec& e) { return e.t; }
+// Function objects, not functions: passed to the decimation templates, a
+// function pointer is an indirect call for every sample.
+inline constexpr auto sampleTime = [](const app::SampleRec& s) { return s.t; };
+inline constexpr auto epochTime = [](const app::EpochRec& e) { return e.t; };
+inline constexpr auto errorTime = [](const app::ErrorRec& e) { return e.t; };
 
 /// Filler over the walk's samples.
 template <typename Value>
 [[nodiscard]] TimeChart::Filler sampleFiller(const ViewState* st, Value value) {
   return [st, value](double t0, double t1, int cols, QList<QPointF>& out) {
     if (!st->walk) return;
-    decimateMinMax(st->walk->samples, st->samples, t0, t1, cols, sampleTime, value, out);
+    decimateMinMaxN<1>(
+        st->walk->samples, st->samples, t0, t1, cols, sampleTime,
+        [&value](const app::SampleRec& s) { return std::array<double, 1>{value(s)}; }, {&out});
   };
 }
 
@@ -82,7 +86,9 @@ template <typename Value>
 [[nodiscard]] TimeChart::Filler epochFiller(const ViewState* st, Value value) {
   return [st, value](double t0, double t1, int cols, QList<QPointF>& out) {
     if (!st->run) return;
-    decimateMinMax(st->run->epochs, st->epochs, t0, t1, cols, epochTime, value, out);
+    decimateMinMaxN<1>(st->run->epochs, st->epochs, t0, t1, cols, epochTime,
+                       [&value](const app::EpochRec& e) { return std::array<double, 1>{value(e)}; },
+                       {&out});
   };
 }
 
@@ -91,7 +97,45 @@ template <typename Value>
 [[nodiscard]] TimeChart::Filler errorFiller(const ViewState* st, Value value) {
   return [st, value](double t0, double t1, int cols, QList<QPointF>& out) {
     if (!st->run) return;
-    decimateMinMax(st->run->errors, st->errors, t0, t1, cols, errorTime, value, out);
+    decimateMinMaxN<1>(st->run->errors, st->errors, t0, t1, cols, errorTime,
+                       [&value](const app::ErrorRec& r) { return std::array<double, 1>{value(r)}; },
+                       {&out});
+  };
+}
+
+/// One pass over a store for N lines: values(slot) -> std::array<double, N>.
+template <std::size_t N, typename Store, typename TimeOf, typename Values>
+void fillGroup(const Store& store, std::size_t n, double t0, double t1, int cols, TimeOf timeOf,
+               Values values, QList<QPointF>* const* outs) {
+  std::array<QList<QPointF>*, N> o;
+  std::copy(outs, outs + N, o.begin());
+  decimateMinMaxN<N>(store, n, t0, t1, cols, timeOf, values, o);
+}
+
+/// Group filler over the walk's samples (N lines in one pass).
+template <std::size_t N, typename Values>
+[[nodiscard]] TimeChart::GroupFiller sampleGroupFiller(const ViewState* st, Values values) {
+  return [st, values](double t0, double t1, int cols, QList<QPointF>* const* outs) {
+    if (!st->walk) return;
+    fillGroup<N>(st->walk->samples, st->samples, t0, t1, cols, sampleTime, values, outs);
+  };
+}
+
+/// Group filler over the run's epochs (N lines in one pass).
+template <std::size_t N, typename Values>
+[[nodiscard]] TimeChart::GroupFiller epochGroupFiller(const ViewState* st, Values values) {
+  return [st, values](double t0, double t1, int cols, QList<QPointF>* const* outs) {
+    if (!st->run) return;
+    fillGroup<N>(st->run->epochs, st->epochs, t0, t1, cols, epochTime, values, outs);
+  };
+}
+
+/// Group filler over the run's errors (N lines in one pass).
+template <std::size_t N, typename Values>
+[[nodiscard]] TimeChart::GroupFiller errorGroupFiller(const ViewState* st, Values values) {
+  return [st, values](double t0, double t1, int cols, QList<QPointF>* const* outs) {
+    if (!st->run) return;
+    fillGroup<N>(st->run->errors, st->errors, t0, t1, cols, errorTime, values, outs);
   };
 }
 

@@ -32,13 +32,15 @@ RawPanel::RawPanel(QWidget* parent) : Panel(parent) {
   for (int c = 0; c < 3; ++c) {
     auto* chart = new TimeChart(titles[c], units[c]);
     chart->setLegendVisible(c == 0);
+    std::vector<int> lines;
     for (int axis = 0; axis < 3; ++axis) {
-      const int line = chart->addLine(QStringLiteral("xyz").mid(axis, 1), theme::axisColor(axis));
-      chart->setFiller(line, sampleFiller(&m_state, [c, axis](const app::SampleRec& s) -> double {
-                         const auto& v = c == 0 ? s.acc : (c == 1 ? s.gyr : s.mag);
-                         return v[static_cast<std::size_t>(axis)];
-                       }));
+      lines.push_back(chart->addLine(QStringLiteral("xyz").mid(axis, 1), theme::axisColor(axis)));
     }
+    // x, y and z in one pass over the samples.
+    chart->setGroupFiller(lines, sampleGroupFiller<3>(&m_state, [c](const app::SampleRec& s) {
+                            const auto& v = c == 0 ? s.acc : (c == 1 ? s.gyr : s.mag);
+                            return std::array<double, 3>{v[0], v[1], v[2]};
+                          }));
     chart->setMinSpan(c == 0 ? 2.0 : (c == 1 ? 0.5 : 10.0));
     if (c == 2) chart->setEmptyText(tr("no magnetometer in this walk"));
     connect(chart, &TimeChart::cursorRequested, this, &Panel::cursorRequested);

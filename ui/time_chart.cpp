@@ -98,6 +98,11 @@ int TimeChart::addLine(const QString& name, const QColor& color, bool secondary,
 
 void TimeChart::setFiller(int line, Filler filler) { m_lines.at(line).filler = std::move(filler); }
 
+void TimeChart::setGroupFiller(std::vector<int> lines, GroupFiller filler) {
+  for (int l : lines) m_lines.at(l).filler = {};
+  m_groups.push_back(Group{std::move(lines), std::move(filler)});
+}
+
 void TimeChart::setLineVisible(int line, bool visible) {
   Line& l = m_lines.at(line);
   l.visible = visible;
@@ -165,13 +170,24 @@ void TimeChart::refresh(double t0, double t1) {
   const int columns = std::max(16, static_cast<int>(chart()->plotArea().width()));
   QList<QList<QPointF>> all;
   all.reserve(static_cast<qsizetype>(m_lines.size()));
-  bool any = false;
   for (Line& l : m_lines) {
     QList<QPointF> pts;
     if (l.filler && l.visible) l.filler(t0, t1, columns, pts);
-    any = any || !pts.isEmpty();
     all.append(std::move(pts));
   }
+  std::vector<QList<QPointF>*> outs;
+  for (const Group& g : m_groups) {
+    outs.clear();
+    bool wanted = false;
+    for (int l : g.lines) {
+      const bool visible = m_lines[static_cast<std::size_t>(l)].visible;
+      outs.push_back(visible ? &all[l] : nullptr);
+      wanted = wanted || visible;
+    }
+    if (wanted) g.filler(t0, t1, columns, outs.data());
+  }
+  bool any = false;
+  for (const QList<QPointF>& pts : all) any = any || !pts.isEmpty();
   m_axisX->setRange(t0, t1);
   applyRange(m_axisY, false, all);
   if (m_axisY2) applyRange(m_axisY2, true, all);

@@ -20,6 +20,10 @@ class TimeChart : public QChartView {
  public:
   /// Fills `out` with the decimated points of one line over [t0, t1].
   using Filler = std::function<void(double t0, double t1, int columns, QList<QPointF>& out)>;
+  /// Fills several lines in one pass over the data: outs[k] is the k-th line
+  /// of the group (null when that line is hidden).
+  using GroupFiller =
+      std::function<void(double t0, double t1, int columns, QList<QPointF>* const* outs)>;
   struct Band {
     double t0 = 0.0;
     double t1 = 0.0;
@@ -37,6 +41,8 @@ class TimeChart : public QChartView {
   /// Adds a line; returns its index.
   int addLine(const QString& name, const QColor& color, bool secondary = false, qreal width = 1.3);
   void setFiller(int line, Filler filler);
+  /// One filler for `lines` (each line takes either this or its own filler).
+  void setGroupFiller(std::vector<int> lines, GroupFiller filler);
   void setLineVisible(int line, bool visible);
   void setSecondaryAxis(const QString& label);
   void setFixedRange(double lo, double hi, bool secondary = false);
@@ -82,6 +88,11 @@ class TimeChart : public QChartView {
   QValueAxis* m_axisY;
   QValueAxis* m_axisY2 = nullptr;
   std::vector<Line> m_lines;
+  struct Group {
+    std::vector<int> lines;
+    GroupFiller filler;
+  };
+  std::vector<Group> m_groups;
   std::vector<HLine> m_hlines;
   BandFiller m_bands;
   std::vector<Band> m_bandCache;

@@ -128,12 +128,11 @@ ZuptPanel::ZuptPanel(QWidget* parent) : Panel(parent) {
 
   m_gyro = new TimeChart(tr("|ω| and variance of |a|"), tr("rad/s"));
   const int gyro = m_gyro->addLine(tr("|ω|"), theme::axisColor(0));
-  m_gyro->setFiller(
-      gyro, epochFiller(&m_state, [](const app::EpochRec& e) -> double { return e.gyroNorm; }));
   m_gyro->setSecondaryAxis(tr("(m/s²)²"));
   const int var = m_gyro->addLine(tr("σ²|a|"), QColor(0x8E, 0x44, 0xAD), true);
-  m_gyro->setFiller(
-      var, epochFiller(&m_state, [](const app::EpochRec& e) -> double { return e.accVar; }));
+  m_gyro->setGroupFiller({gyro, var}, epochGroupFiller<2>(&m_state, [](const app::EpochRec& e) {
+                           return std::array<double, 2>{e.gyroNorm, e.accVar};
+                         }));
   m_gyro->setBands([this](double t0, double t1, std::vector<TimeChart::Band>& out) {
     stanceBands(m_state, t0, t1, out);
   });
