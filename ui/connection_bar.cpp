@@ -121,9 +121,14 @@ app::SourceSpec ConnectionBar::spec() const {
 
 void ConnectionBar::setStatus(const app::WorkerStatus& st) {
   m_live = st.mode == app::WorkerStatus::Mode::Live;
-  m_connect->setText(m_live ? tr("Disconnect") : tr("Connect"));
-  m_connect->setIcon(QIcon(m_live ? QStringLiteral(":/footnav/icons/disconnect.svg")
-                                  : QStringLiteral(":/footnav/icons/connect.svg")));
+  // Only on a change: a status comes 30 times a second, and a new SVG icon
+  // is rendered again each time.
+  if (m_shownLive != int(m_live)) {
+    m_shownLive = int(m_live);
+    m_connect->setText(m_live ? tr("Disconnect") : tr("Connect"));
+    m_connect->setIcon(QIcon(m_live ? QStringLiteral(":/footnav/icons/disconnect.svg")
+                                    : QStringLiteral(":/footnav/icons/connect.svg")));
+  }
   m_record->setEnabled(m_live);
   if (m_record->isChecked() != st.recording) m_record->setChecked(st.recording);
   if (st.recording) {

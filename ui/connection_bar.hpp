@@ -48,6 +48,7 @@ class ConnectionBar : public QToolBar {
   QLabel* m_recording;
   QTimer m_hotplug;
   bool m_live = false;
+  int m_shownLive = -1;  ///< what the connect button shows (-1: not set yet)
 };
 
 }  // namespace footnav::ui

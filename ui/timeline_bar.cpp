@@ -79,8 +79,11 @@ void TimelineBar::setStatus(const app::WorkerStatus& st) {
   m_play->setEnabled(m_replay);
   m_speed->setEnabled(m_replay);
   m_slider->setEnabled(m_replay || live);
-  m_play->setIcon(QIcon(m_playing ? QStringLiteral(":/footnav/icons/pause.svg")
-                                  : QStringLiteral(":/footnav/icons/play.svg")));
+  if (m_shownPlaying != int(m_playing)) {  // a new SVG icon is rendered again each time
+    m_shownPlaying = int(m_playing);
+    m_play->setIcon(QIcon(m_playing ? QStringLiteral(":/footnav/icons/pause.svg")
+                                    : QStringLiteral(":/footnav/icons/play.svg")));
+  }
   m_liveAction->setVisible(live);
 }
 

@@ -45,6 +45,7 @@ class TimelineBar : public QToolBar {
   double m_start = 0.0, m_end = 1.0, m_cursor = 0.0;
   bool m_playing = false;
   bool m_replay = false;
+  int m_shownPlaying = -1;  ///< what the play button's icon shows (-1: not set yet)
 };
 
 }  // namespace footnav::ui
