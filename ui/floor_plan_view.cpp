@@ -59,18 +59,22 @@ void FloorPlanView::extendTracks() {
   const auto& ep = m_state.run->epochs;
   const std::size_t n = m_state.epochs;
   const double tol2 = m_tolerance * m_tolerance;
-  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
-    Track& tr = m_tracks[e];
-    for (std::size_t i = tr.consumed; i < n; ++i) {
-      const QPointF p = worldPos(ep[i].est[e]);
-      if (!tr.world.isEmpty()) {
-        const QPointF d = p - tr.world.back();
-        if (d.x() * d.x() + d.y() * d.y() < tol2) continue;
-      }
+  // One pass over the epochs for all three tracks (an epoch is 168 bytes:
+  // three passes read an hour's 60 MB three times).
+  std::size_t from = n;
+  for (const Track& tr : m_tracks) from = std::min(from, tr.consumed);
+  for (std::size_t i = from; i < n; ++i) {
+    const app::EpochRec& rec = ep[i];
+    for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+      Track& tr = m_tracks[e];
+      if (i < tr.consumed) continue;
+      const QPointF p = worldPos(rec.est[e]);
       if (tr.world.isEmpty()) {
         tr.minX = tr.maxX = p.x();
         tr.minY = tr.maxY = p.y();
       } else {
+        const QPointF d = p - tr.world.back();
+        if (d.x() * d.x() + d.y() * d.y() < tol2) continue;
         tr.minX = std::min(tr.minX, p.x());
         tr.maxX = std::max(tr.maxX, p.x());
         tr.minY = std::min(tr.minY, p.y());
@@ -79,8 +83,8 @@ void FloorPlanView::extendTracks() {
       tr.world.append(p);
       tr.index.push_back(static_cast<std::uint32_t>(i));
     }
-    tr.consumed = n;
   }
+  for (Track& tr : m_tracks) tr.consumed = std::max(tr.consumed, n);
 }
 
 void FloorPlanView::setState(const ViewState& state) {
