@@ -221,8 +221,8 @@ bool OekfEstimator::slideTest(const ImuSample& s, double dt, const StepContext& 
     sl = Slide{};
     sl.prevV = v;
     m_window.clear();
-    m_slideOlder = m_core;
-    m_slideNewer = m_core;
+    m_slidePoint[0] = m_core;
+    m_slidePoint[1] = m_core;
     m_slideSamples.clear();
     return false;
   }
@@ -231,16 +231,17 @@ bool OekfEstimator::slideTest(const ImuSample& s, double dt, const StepContext& 
   if (ctx.stanceSamples == 0) {
     sl = Slide{};
     m_window.clear();
-    m_slideOlder = m_core;  // after predict, before this sample's update
-    m_slideNewer = m_core;
+    m_slidePoint[0] = m_core;  // after predict, before this sample's update
+    m_slidePoint[1] = m_core;
     m_slideSamples.clear();
   } else {
     m_slideSamples.emplace_back(s, dt);
     if (++sl.sinceNewer >= n) {
       m_slideSamples.erase(m_slideSamples.begin(),
                            m_slideSamples.begin() + static_cast<std::ptrdiff_t>(sl.olderToNewer));
-      std::swap(m_slideOlder, m_slideNewer);  // one copy, not two
-      m_slideNewer = m_core;
+      // The older point becomes the newer one's; the newer is this sample.
+      m_slideNewer = 1 - m_slideNewer;
+      m_slidePoint[m_slideNewer] = m_core;
       sl.olderToNewer = sl.sinceNewer;
       sl.sinceNewer = 0;
     }
@@ -277,7 +278,7 @@ bool OekfEstimator::slideTest(const ImuSample& s, double dt, const StepContext& 
   if (!moved || jumped) return false;
   // A slide: back to the older point, then the INS alone through the samples
   // since (this one included).
-  m_core = m_slideOlder;
+  m_core = m_slidePoint[1 - m_slideNewer];
   for (const auto& [sample, step] : m_slideSamples)
     m_core.predict(sample, step, m_kf.noise, m_gravity);
   sl.coasting = true;

@@ -13,6 +13,7 @@
 #include "nav/pipeline.hpp"
 #include "nav/types.hpp"
 
+#include <array>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -123,8 +124,9 @@ class OekfEstimator final : public KfEstimator {
     bool moving;
     bool jump;
   };
-  std::vector<WindowEntry> m_window;  ///< ring of the last n updates
-  ErrorStateCore m_slideOlder, m_slideNewer;
+  std::vector<WindowEntry> m_window;           ///< ring of the last n updates
+  std::array<ErrorStateCore, 2> m_slidePoint;  ///< the older and the newer rollback point
+  int m_slideNewer = 0;                        ///< index of the newer
   std::vector<std::pair<ImuSample, double>> m_slideSamples;  ///< since the older point
   std::size_t m_slideOnset = 3;                              ///< n
   std::size_t m_slideMax = 40;
