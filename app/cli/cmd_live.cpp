@@ -159,6 +159,7 @@ int run(const QStringList& args) {
   stats.log.lostSamples = r.counters.lostSamples;
   stats.alignment = live.pipeline()->alignment();
   stats.irregularSteps = live.pipeline()->clampedSteps();
+  stats.impulsesReplaced = live.pipeline()->impulsesReplaced();
   stats.seconds = live.busySeconds();
   const bool aligned = alignHeadingsIfNeeded(live.collector(), setup, live.hasMag());
   nlohmann::json metrics = metricsJson(live.collector(), setup, stats, aligned);

@@ -159,6 +159,7 @@ RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& sta
   stats.durationS = log.samples.empty() ? 0.0 : log.samples.back().t - log.samples.front().t;
   stats.alignment = pipeline.alignment();
   stats.irregularSteps = pipeline.clampedSteps();
+  stats.impulsesReplaced = pipeline.impulsesReplaced();
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }
@@ -192,7 +193,10 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
               {"duration_s", round6(stats.durationS)},
               {"rate_hz", round6(stats.rateHz)},
               {"lost_samples", stats.log.lostSamples},
-              {"skipped_rows", stats.log.skippedRows}};
+              {"skipped_rows", stats.log.skippedRows},
+              // Beside cli.md's keys: what the pipeline changed or clamped.
+              {"impulses_replaced", stats.impulsesReplaced},
+              {"irregular_steps", stats.irregularSteps}};
   j["zupt"] = {{"intervals", run.zupt().size()},
                {"stationary_fraction", round6(run.stationaryFraction())}};
   j["alignment"] = {{"seconds", round6(stats.alignment.seconds)},

@@ -71,7 +71,8 @@ struct RunStats {
   std::size_t samples = 0;
   double seconds = 0.0;  ///< processing wall time
   Alignment alignment;
-  std::size_t irregularSteps = 0;
+  std::size_t irregularSteps = 0;    ///< dt outside the nominal band (Pipeline::clampedSteps)
+  std::size_t impulsesReplaced = 0;  ///< Pipeline::impulsesReplaced
 };
 
 /// Runs the pipeline over a whole log (the offline path of `process`).

@@ -117,7 +117,8 @@ class TestCliProcess : public QObject {
                          path("loop.csv"), "--json"});
     QCOMPARE(xio.code, 0);
     const QJsonObject x = QJsonDocument::fromJson(xio.out).object();
-    QVERIFY(x["log"].toObject()["skipped_rows"].toInt() >= 205);  // exact duplicate rows
+    QVERIFY(x["log"].toObject()["skipped_rows"].toInt() >= 205);    // exact duplicate rows
+    QCOMPARE(x["log"].toObject()["impulses_replaced"].toInt(), 0);  // a real walk has none
     const QJsonObject e = x["filters"].toObject()["oekf"].toObject()["error"].toObject();
     QVERIFY(e["final_m"].toDouble() < 0.5);
     QCOMPARE(e["checkpoints_m"].toArray().size(), 2);
