@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace footnav::ui {
 
@@ -60,30 +61,40 @@ void FloorPlanView::extendTracks() {
   const std::size_t n = m_state.epochs;
   const double tol2 = m_tolerance * m_tolerance;
   // One pass over the epochs for all three tracks (an epoch is 168 bytes:
-  // three passes read an hour's 60 MB three times).
+  // three passes read an hour's 60 MB three times), chunk span by chunk span.
   std::size_t from = n;
   for (const Track& tr : m_tracks) from = std::min(from, tr.consumed);
-  for (std::size_t i = from; i < n; ++i) {
-    const app::EpochRec& rec = ep[i];
-    for (std::size_t e = 0; e < kEstimatorCount; ++e) {
-      Track& tr = m_tracks[e];
-      if (i < tr.consumed) continue;
-      const QPointF p = worldPos(rec.est[e]);
-      if (tr.world.isEmpty()) {
-        tr.minX = tr.maxX = p.x();
-        tr.minY = tr.maxY = p.y();
-      } else {
-        const QPointF d = p - tr.world.back();
-        if (d.x() * d.x() + d.y() * d.y() < tol2) continue;
-        tr.minX = std::min(tr.minX, p.x());
-        tr.maxX = std::max(tr.maxX, p.x());
-        tr.minY = std::min(tr.minY, p.y());
-        tr.maxY = std::max(tr.maxY, p.y());
-      }
-      tr.world.append(p);
-      tr.index.push_back(static_cast<std::uint32_t>(i));
-    }
+  std::array<QPointF, kEstimatorCount> last{};
+  std::array<bool, kEstimatorCount> have{};
+  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+    have[e] = !m_tracks[e].world.isEmpty();
+    if (have[e]) last[e] = m_tracks[e].world.constLast();
   }
+  std::size_t i = from;
+  forEachSpan(ep, from, n, [&](const app::EpochRec* rec, std::size_t count) {
+    for (const app::EpochRec* end = rec + count; rec != end; ++rec, ++i) {
+      for (std::size_t e = 0; e < kEstimatorCount; ++e) {
+        Track& tr = m_tracks[e];
+        if (i < tr.consumed) continue;
+        const QPointF p = worldPos(rec->est[e]);
+        if (!have[e]) {
+          tr.minX = tr.maxX = p.x();
+          tr.minY = tr.maxY = p.y();
+          have[e] = true;
+        } else {
+          const double dx = p.x() - last[e].x(), dy = p.y() - last[e].y();
+          if (dx * dx + dy * dy < tol2) continue;
+          tr.minX = std::min(tr.minX, p.x());
+          tr.maxX = std::max(tr.maxX, p.x());
+          tr.minY = std::min(tr.minY, p.y());
+          tr.maxY = std::max(tr.maxY, p.y());
+        }
+        last[e] = p;
+        tr.world.append(p);
+        tr.index.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+  });
   for (Track& tr : m_tracks) tr.consumed = std::max(tr.consumed, n);
 }
 
@@ -273,8 +284,7 @@ void FloorPlanView::updateLayer() {
     m_layer.setDevicePixelRatio(dpr);
     m_layerPoints.fill(0);
     m_layerStances = 0;
-    for (auto& set : m_layerSegments) set.clear();
-    for (auto& set : m_layerFootfalls) set.clear();
+    for (PixelSets& sets : m_layerDrawn) sets.reset(width(), height());
   }
   if (rebuild) {
     QPainter p(&m_layer);
@@ -407,14 +417,37 @@ void FloorPlanView::paintCheckpoints(QPainter& p) const {
   f.setPointSizeF(f.pointSizeF() - 1);
   f.setBold(true);
   p.setFont(f);
-  // A point the walk passes again (a looped route) is drawn and labelled once.
-  auto revisit = [&cps](std::size_t i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (std::hypot(cps[j].x - cps[i].x, cps[j].y - cps[i].y) < 0.05 &&
-          cps[j].label == cps[i].label)
-        return true;
+  // A point the walk passes again (a looped route) is drawn and labelled once:
+  // one within 5 cm of an earlier one with the same label. The earlier ones
+  // are found through a 5 cm grid (an hour's laps give ~1500 checkpoints).
+  constexpr double kNear = 0.05;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> grid;
+  auto cellKey = [](std::int64_t cx, std::int64_t cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint64_t>(cy & 0xFFFFFFFF);
+  };
+  auto revisit = [&](std::size_t i) {
+    const Checkpoint& c = cps[i];
+    if (!std::isfinite(c.x) || !std::isfinite(c.y)) return false;  // never near anything
+    // Clamped cells only gather candidates; the distance decides.
+    auto cell = [](double v) {
+      return static_cast<std::int64_t>(std::clamp(std::floor(v / kNear), -1e15, 1e15));
+    };
+    const std::int64_t cx = cell(c.x), cy = cell(c.y);
+    bool seen = false;
+    for (std::int64_t gx = cx - 1; gx <= cx + 1 && !seen; ++gx) {
+      for (std::int64_t gy = cy - 1; gy <= cy + 1 && !seen; ++gy) {
+        const auto it = grid.find(cellKey(gx, gy));
+        if (it == grid.end()) continue;
+        for (const std::size_t j : it->second) {
+          if (std::hypot(cps[j].x - c.x, cps[j].y - c.y) < kNear && cps[j].label == c.label) {
+            seen = true;
+            break;
+          }
+        }
+      }
     }
-    return false;
+    grid[cellKey(cx, cy)].push_back(i);
+    return seen;
   };
   for (std::size_t i = 0; i < cps.size(); ++i) {
     if (revisit(i)) continue;
@@ -433,12 +466,12 @@ void FloorPlanView::paintCheckpoints(QPainter& p) const {
 }
 
 namespace {
-/// The pixel of a screen point, packed (pixels far off screen share the border key).
-std::uint64_t pixelKey(QPointF s) {
-  const auto clampPx = [](double v) {
-    return static_cast<std::uint32_t>(std::clamp(std::floor(v), -1.0e6, 1.0e6) + 1.0e6);
-  };
-  return (std::uint64_t{clampPx(s.x())} << 32) | clampPx(s.y());
+/// The pixel of a screen coordinate (pixels far off screen share the border).
+int pixelOf(double v) { return static_cast<int>(std::clamp(std::floor(v), -1.0e6, 1.0e6)); }
+/// A pixel, packed.
+std::uint64_t pixelKey(int x, int y) {
+  return (std::uint64_t{static_cast<std::uint32_t>(x + 1000000)} << 32) |
+         static_cast<std::uint32_t>(y + 1000000);
 }
 /// An undirected pixel-to-pixel segment, packed.
 std::uint64_t segmentKey(std::uint64_t a, std::uint64_t b) {
@@ -461,19 +494,22 @@ void FloorPlanView::paintTracks(const std::array<qsizetype, kEstimatorCount>& fr
     const double width = (e == 2 ? 2.4 : 1.8) * dpr;
     // Runs of segments not yet on the layer, in screen coordinates; a
     // segment between two pixels already joined is skipped and ends a run.
-    auto& drawn = m_layerSegments[e];
+    PixelSets& drawn = m_layerDrawn[e];
     QPointF prev = t.map(tr.world[start]);
-    std::uint64_t prevKey = pixelKey(prev);
+    int prevX = pixelOf(prev.x()), prevY = pixelOf(prev.y());
     for (qsizetype i = start + 1; i < tr.world.size(); ++i) {
       const QPointF s = t.map(tr.world[i]);
-      const std::uint64_t key = pixelKey(s);
-      if (key == prevKey || drawn.insert(segmentKey(prevKey, key)).second) {
+      const int x = pixelOf(s.x()), y = pixelOf(s.y());
+      if ((x == prevX && y == prevY) ||
+          drawn.insertStep(prevX, prevY, x, y,
+                           segmentKey(pixelKey(prevX, prevY), pixelKey(x, y)))) {
         m_trackRaster.segment(prev * dpr, s * dpr, width);
       } else {
         m_trackRaster.endRun();  // this pixel step is on the layer already
       }
       prev = s;
-      prevKey = key;
+      prevX = x;
+      prevY = y;
     }
     m_trackRaster.flush(theme::estimatorColor(e));
   }
@@ -490,13 +526,14 @@ void FloorPlanView::paintFootfalls(QPainter& p, std::size_t from, std::size_t to
     c.setAlpha(170);
     p.setBrush(c);
     const double r = e == 2 ? 3.2 : 2.4;
-    auto& drawn = m_layerFootfalls[e];
+    PixelSets& drawn = m_layerDrawn[e];
     for (std::size_t k = from; k < to; ++k) {
       const app::StanceRec& s = st[k];
       if (s.last >= m_state.epochs) break;
       const std::size_t mid = (static_cast<std::size_t>(s.first) + s.last) / 2;
       const QPointF at = t.map(worldPos(m_state.run->epochs[mid].est[e]));
-      if (!drawn.insert(pixelKey(at)).second) continue;  // a footfall on that pixel already
+      const int x = pixelOf(at.x()), y = pixelOf(at.y());
+      if (!drawn.insertDot(x, y, pixelKey(x, y))) continue;  // a footfall on that pixel already
       p.drawEllipse(at, r, r);
     }
   }

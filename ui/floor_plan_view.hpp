@@ -8,6 +8,7 @@
 #pragma once
 
 #include "ui/panel.hpp"
+#include "ui/pixel_sets.hpp"
 #include "ui/track_raster.hpp"
 
 #include <QPixmap>
@@ -146,8 +147,7 @@ class FloorPlanView : public QWidget {
   // the track and pixels holding a footfall. A walk that loops over the same
   // route for an hour passes the same pixels again and again; each is drawn
   // once (the picture is the same, the cost bounded by what is visible).
-  std::array<std::unordered_set<std::uint64_t>, kEstimatorCount> m_layerSegments;
-  std::array<std::unordered_set<std::uint64_t>, kEstimatorCount> m_layerFootfalls;
+  std::array<PixelSets, kEstimatorCount> m_layerDrawn;
   TrackRaster m_trackRaster;  // draws the tracks into m_layer
   qsizetype m_imageId = 0;
   // Bounds of the walk's truth (fit-all runs every frame of a live walk).

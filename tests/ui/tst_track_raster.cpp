@@ -2,7 +2,9 @@
 // replaced: QPainter's antialiased polyline with round caps and joins. The
 // same polylines drawn both ways must give the same picture to within the
 // antialiasing of the edges (no pixel far off, the same amount of ink), and
-// runs combine as separate QPainter strokes blend.
+// runs combine as separate QPainter strokes blend. The layer's record of
+// what it shows (ui/pixel_sets.hpp) answers as the hash set it replaced.
+#include "ui/pixel_sets.hpp"
 #include "ui/track_raster.hpp"
 
 #include <QImage>
@@ -11,6 +13,8 @@
 #include <QtTest>
 
 #include <cmath>
+#include <random>
+#include <unordered_set>
 
 using footnav::ui::TrackRaster;
 
@@ -150,6 +154,36 @@ class TestTrackRaster : public QObject {
       QVERIFY2(std::abs(pa.red() - pb.red()) <= 3 && std::abs(pa.blue() - pb.blue()) <= 3,
                qPrintable(QStringLiteral("row %1: %2 vs %3").arg(y).arg(pa.name(), pb.name())));
     }
+  }
+
+  void pixelSetsAnswerAsAHashSetOfUndirectedSteps() {
+    footnav::ui::PixelSets sets;
+    sets.reset(60, 40);
+    std::unordered_set<std::uint64_t> steps, dots;
+    auto key = [](int x, int y) {
+      return (std::uint64_t{static_cast<std::uint32_t>(x + 1000)} << 32) |
+             static_cast<std::uint32_t>(y + 1000);
+    };
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> pos(-5, 64), step(-3, 3);
+    int x = 10, y = 10;
+    for (int i = 0; i < 20000; ++i) {
+      int nx = x + step(rng), ny = y + step(rng);
+      if (i % 50 == 0) {  // a jump, sometimes off the layer
+        nx = pos(rng);
+        ny = pos(rng);
+      }
+      if (nx == x && ny == y) continue;
+      const std::uint64_t a = key(x, y), b = key(nx, ny);
+      const std::uint64_t undirected = std::min(a, b) * 1000003 + std::max(a, b);
+      QCOMPARE(sets.insertStep(x, y, nx, ny, undirected), steps.insert(undirected).second);
+      QCOMPARE(sets.insertDot(nx, ny, b), dots.insert(b).second);
+      x = nx;
+      y = ny;
+    }
+    sets.reset(60, 40);
+    QVERIFY(sets.insertStep(1, 1, 2, 2, 7));
+    QVERIFY(!sets.insertStep(2, 2, 1, 1, 7));  // the same step, either way
   }
 
   void offImageAndDegenerateSegmentsAreSafe() {
