@@ -238,6 +238,8 @@ void BM_OpenHourAndScrub(benchmark::State& state) {
     state.counters["base_rss_mb"] = double(baseKb) / 1024.0;
     state.counters["walk_store_mb"] = double(w.walk()->bytes()) / (1024.0 * 1024.0);
 
+    // FOOTNAV_BENCH_OPEN_ONLY: stop here (profiling the open alone).
+    if (qEnvironmentVariableIsSet("FOOTNAV_BENCH_OPEN_ONLY")) continue;
     // Scrub: move the cursor to 60 places and repaint every panel each time.
     std::vector<double> redraw, redrawCpu;
     const double t0 = w.status().walkStart;
