@@ -1,6 +1,7 @@
 #include "ui/banner.hpp"
 
 #include <QHBoxLayout>
+#include <QStyle>
 
 namespace footnav::ui {
 
@@ -36,31 +37,35 @@ void Banner::show(const app::Notice& n) {
     m_last = n.text;
   }
   m_kind = n.kind;
-  QString bg, fg, border, icon;
+  QString bg, fg, border;
+  // The style's own icons: a glyph such as U+26D4 is in no font Debian
+  // installs by default and showed as an empty box.
+  QStyle::StandardPixmap icon = QStyle::SP_MessageBoxInformation;
   switch (n.level) {
     case app::Notice::Level::Error:
       bg = QStringLiteral("#FDECEA");
       fg = QStringLiteral("#8A1C14");
       border = QStringLiteral("#E8A39C");
-      icon = QStringLiteral("⛔");
+      icon = QStyle::SP_MessageBoxCritical;
       break;
     case app::Notice::Level::Warning:
       bg = QStringLiteral("#FFF4D6");
       fg = QStringLiteral("#6E5200");
       border = QStringLiteral("#E6C65C");
-      icon = QStringLiteral("⚠");
+      icon = QStyle::SP_MessageBoxWarning;
       break;
     default:
       bg = QStringLiteral("#E7F4EA");
       fg = QStringLiteral("#1E5B2E");
       border = QStringLiteral("#9CCBA8");
-      icon = QStringLiteral("✔");
+      icon = QStyle::SP_DialogApplyButton;
       break;
   }
   setStyleSheet(QStringLiteral("QFrame#banner{background:%1;border-bottom:1px solid %3;}"
                                "QFrame#banner QLabel{color:%2;}")
                     .arg(bg, fg, border));
-  m_icon->setText(icon);
+  const int side = fontMetrics().height();
+  m_icon->setPixmap(style()->standardIcon(icon, nullptr, this).pixmap(side, side));
   if (n.kind == app::Notice::Kind::Disconnected) {
     text += tr(" Everything received so far is kept.");
   }
