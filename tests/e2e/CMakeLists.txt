@@ -23,6 +23,8 @@ footnav_e2e(live_1khz)
 if(FOOTNAV_SOCAT)
   footnav_e2e(socat_vector)
   footnav_e2e(socat_hangup)
+  footnav_e2e(permission_denied)  # skipped (77) unless root with setpriv
+  set_tests_properties(e2e.link.permission_denied PROPERTIES SKIP_RETURN_CODE 77)
 else()
   message(STATUS "socat not found: the socat end-to-end tests are left out")
 endif()
