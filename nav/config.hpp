@@ -75,9 +75,13 @@ struct KfConfig {
   double sigmaZupt = 0.01;          ///< m/s, sigma_zv of the zero-velocity measurement
   bool positionHold = false;        ///< stance position hold pseudo-measurement [I-2]
   double sigmaPositionHold = 0.01;  ///< m
-  bool zaru = false;                ///< zero angular-rate update in stance
-  double sigmaZaru = 0.01;          ///< rad/s
-  double innovationClip = 0.0;      ///< |v_i| limit in units of sqrt(S_ii); 0 = off (KF: off)
+  /// Zero angular-rate update in stance, only while the bias-corrected rate
+  /// is below zaruGyroMax: the detector's own gate (|w| < 0.87 rad/s) lets
+  /// real rotation through, which ungated ZARU feeds into the bias.
+  bool zaru = true;
+  double sigmaZaru = 0.1;     ///< rad/s
+  double zaruGyroMax = 0.02;  ///< rad/s, |w - b_g| below which the foot is not turning (0: no gate)
+  double innovationClip = 0.0;  ///< |v_i| limit in units of sqrt(S_ii); 0 = off (KF: off)
 };
 
 /// The OEKF's additions (5-8); with every switch off it is the KF.

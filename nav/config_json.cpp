@@ -24,7 +24,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ProcessNoise, accNoise, gyroNois
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(InitialUncertainty, position, velocity, attitudeDeg,
                                                 accBias, gyroBiasDeg)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(KfConfig, noise, initial, sigmaZupt, positionHold,
-                                                sigmaPositionHold, zaru, sigmaZaru, innovationClip)
+                                                sigmaPositionHold, zaru, sigmaZaru, zaruGyroMax,
+                                                innovationClip)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(OekfConfig, sageHusa, b, rMin, rMax,
                                                 skipFirstUpdates, outlierTest, inflateNoise, kappa,
                                                 divergenceTest, lambda, rho, beta, muMax,

@@ -649,7 +649,7 @@
 <context>
     <name>footnav::ui::Banner</name>
     <message>
-        <location filename="../ui/banner.cpp" line="+15"/>
+        <location filename="../ui/banner.cpp" line="+16"/>
         <source>Reconnect</source>
         <translation>Reconnect</translation>
     </message>
@@ -664,7 +664,7 @@
         <translation>  (×%1)</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+36"/>
         <source> Everything received so far is kept.</source>
         <translation> Everything received so far is kept.</translation>
     </message>
@@ -762,7 +762,7 @@
         <translation>North error</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>no truth: errors over time need a timed reference</source>
         <translation>no truth: errors over time need a timed reference</translation>
     </message>
@@ -797,17 +797,17 @@
         <translation>f z</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+4"/>
         <source>μ fading</source>
         <translation>μ fading</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
         <source>√R x</source>
         <translation>√R x</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+12"/>
         <source>no OEKF updates yet</source>
         <translation>no OEKF updates yet</translation>
     </message>
@@ -958,17 +958,17 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+37"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+38"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</translation>
     </message>
     <message>
-        <location line="+394"/>
+        <location line="+426"/>
         <source>%1 (%2 m)</source>
         <translation>%1 (%2 m)</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+119"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -1014,7 +1014,7 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+122"/>
+        <location filename="../ui/main_window.cpp" line="+120"/>
         <source>Messages</source>
         <translation>Messages</translation>
     </message>
@@ -1204,7 +1204,7 @@
         <translation>%1 %p%</translation>
     </message>
     <message>
-        <location line="+96"/>
+        <location line="+94"/>
         <source>No source</source>
         <translation>No source</translation>
     </message>
@@ -1675,7 +1675,7 @@
         <translation>µT</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+14"/>
         <source>no magnetometer in this walk</source>
         <translation>no magnetometer in this walk</translation>
     </message>
@@ -1768,14 +1768,14 @@ Profile key: %4</translation>
         <location line="+4"/>
         <location line="+29"/>
         <location line="+43"/>
-        <location line="+108"/>
+        <location line="+112"/>
         <location line="+39"/>
         <location line="+8"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-316"/>
+        <location line="-320"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>Local gravity, the same value in the detector and the mechanization.</translation>
     </message>
@@ -1818,7 +1818,7 @@ Profile key: %4</translation>
         <location line="+12"/>
         <location line="+4"/>
         <location line="+5"/>
-        <location line="+143"/>
+        <location line="+147"/>
         <location line="+8"/>
         <location line="+31"/>
         <location line="+60"/>
@@ -1826,7 +1826,7 @@ Profile key: %4</translation>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-344"/>
+        <location line="-348"/>
         <source>A longer gap (a pause, an unplugged cable) is integrated as this long.</source>
         <translation>A longer gap (a pause, an unplugged cable) is integrated as this long.</translation>
     </message>
@@ -1867,13 +1867,14 @@ Profile key: %4</translation>
         <location line="+47"/>
         <location line="+21"/>
         <location line="+62"/>
+        <location line="+4"/>
         <location line="+128"/>
         <location line="+8"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-295"/>
+        <location line="-299"/>
         <source>An angular rate above this ends the initial still period.</source>
         <translation>An angular rate above this ends the initial still period.</translation>
     </message>
@@ -1895,14 +1896,14 @@ Profile key: %4</translation>
     <message>
         <location line="+0"/>
         <location line="+126"/>
-        <location line="+123"/>
+        <location line="+127"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>deg</source>
         <translation>deg</translation>
     </message>
     <message>
-        <location line="-260"/>
+        <location line="-264"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>Angle from true to magnetic north, east positive; turns magnetic heading into true.</translation>
     </message>
@@ -2343,6 +2344,16 @@ Profile key: %4</translation>
         <location line="+1"/>
         <source>Standard deviation of the zero angular-rate measurement.</source>
         <translation>Standard deviation of the zero angular-rate measurement.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate gate</source>
+        <translation>Zero angular-rate gate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</source>
+        <translation>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2960,7 +2971,7 @@ Profile key: %4</translation>
         <translation>|ω|</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>(m/s²)²</source>
         <translation>(m/s²)²</translation>
     </message>
@@ -2970,7 +2981,7 @@ Profile key: %4</translation>
         <translation>σ²|a|</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>T a,min %1</source>
         <translation>T a,min %1</translation>
     </message>

@@ -646,7 +646,7 @@
 <context>
     <name>footnav::ui::Banner</name>
     <message>
-        <location filename="../ui/banner.cpp" line="+15"/>
+        <location filename="../ui/banner.cpp" line="+16"/>
         <source>Reconnect</source>
         <translation>重新连接</translation>
     </message>
@@ -661,7 +661,7 @@
         <translation>  (×%1)</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+36"/>
         <source> Everything received so far is kept.</source>
         <translation> 目前已接收的数据全部保留。</translation>
     </message>
@@ -710,12 +710,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+76"/>
+        <location line="+80"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-63"/>
+        <location line="-67"/>
         <source>Record</source>
         <translation>录制</translation>
     </message>
@@ -730,12 +730,12 @@
         <translation>演示：虚拟足部模块（论文路线）</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+39"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</source>
         <translation>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; 录制 %1:%2  %3</translation>
     </message>
@@ -759,7 +759,7 @@
         <translation>北向误差</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+15"/>
         <source>no truth: errors over time need a timed reference</source>
         <translation>无真值：随时间变化的误差需要带时间的参考</translation>
     </message>
@@ -794,17 +794,17 @@
         <translation>f z</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+4"/>
         <source>μ fading</source>
         <translation>μ 渐消</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
         <source>√R x</source>
         <translation>√R x</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+12"/>
         <source>no OEKF updates yet</source>
         <translation>尚无 OEKF 更新</translation>
     </message>
@@ -955,17 +955,17 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+37"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+38"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
     <message>
-        <location line="+390"/>
+        <location line="+426"/>
         <source>%1 (%2 m)</source>
         <translation>%1（%2 m）</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+119"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -1671,7 +1671,7 @@
         <translation>µT</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+14"/>
         <source>no magnetometer in this walk</source>
         <translation>此行走记录没有磁力计数据</translation>
     </message>
@@ -1764,14 +1764,14 @@ Profile key: %4</source>
         <location line="+4"/>
         <location line="+29"/>
         <location line="+43"/>
-        <location line="+108"/>
+        <location line="+112"/>
         <location line="+39"/>
         <location line="+8"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-316"/>
+        <location line="-320"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
     </message>
@@ -1814,7 +1814,7 @@ Profile key: %4</source>
         <location line="+12"/>
         <location line="+4"/>
         <location line="+5"/>
-        <location line="+143"/>
+        <location line="+147"/>
         <location line="+8"/>
         <location line="+31"/>
         <location line="+60"/>
@@ -1822,7 +1822,7 @@ Profile key: %4</source>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-344"/>
+        <location line="-348"/>
         <source>A longer gap (a pause, an unplugged cable) is integrated as this long.</source>
         <translation>更长的间断（暂停、拔线）按此时长积分。</translation>
     </message>
@@ -1863,13 +1863,14 @@ Profile key: %4</source>
         <location line="+47"/>
         <location line="+21"/>
         <location line="+62"/>
+        <location line="+4"/>
         <location line="+128"/>
         <location line="+8"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-295"/>
+        <location line="-299"/>
         <source>An angular rate above this ends the initial still period.</source>
         <translation>角速率超过此值即结束初始静止段。</translation>
     </message>
@@ -1891,14 +1892,14 @@ Profile key: %4</source>
     <message>
         <location line="+0"/>
         <location line="+126"/>
-        <location line="+123"/>
+        <location line="+127"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location line="-260"/>
+        <location line="-264"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>真北到磁北的夹角，东偏为正；用于将磁航向换算为真航向。</translation>
     </message>
@@ -2339,6 +2340,16 @@ Profile key: %4</source>
         <location line="+1"/>
         <source>Standard deviation of the zero angular-rate measurement.</source>
         <translation>零角速率量测的标准差。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate gate</source>
+        <translation>零角速度门限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</source>
+        <translation>仅当去除零偏后的角速度低于此值（脚没有转动）时；0 表示始终。</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2908,7 +2919,7 @@ Profile key: %4</source>
         <translation>跟随最新样本</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+44"/>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
     </message>
@@ -2956,7 +2967,7 @@ Profile key: %4</source>
         <translation>|ω|</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>(m/s²)²</source>
         <translation>(m/s²)²</translation>
     </message>
@@ -2966,7 +2977,7 @@ Profile key: %4</source>
         <translation>σ²|a|</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>T a,min %1</source>
         <translation>T a,min %1</translation>
     </message>

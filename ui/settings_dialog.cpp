@@ -433,6 +433,10 @@ void SettingsDialog::buildTabs() {
         tr("Standard deviation of the zero angular-rate measurement."),
         [](PipelineConfig& c) -> double& { return c.kf.sigmaZaru; }, 0.0, kInf);
     t.real(
+        "kf.zaruGyroMax", tr("Zero angular-rate gate"), tr("rad/s"),
+        tr("Only while the bias-corrected rate is below this (the foot not turning); 0 always."),
+        [](PipelineConfig& c) -> double& { return c.kf.zaruGyroMax; }, 0.0, 1000.0);
+    t.real(
         "kf.innovationClip", tr("Innovation clip"), tr("σ"),
         tr("Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper's KF)."),
         [](PipelineConfig& c) -> double& { return c.kf.innovationClip; }, 0.0, 1000.0);

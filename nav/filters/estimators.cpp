@@ -116,7 +116,10 @@ void KfEstimator::stancePseudoMeasurements(const ImuSample& s, const StepContext
       m_core.update<3>(v, kPos, r, Vec3::Ones());
     }
   }
-  if (m_kf.zaru && ctx.stanceSamples >= 2) {  // zero angular rate in the core of the stance
+  if (m_kf.zaru && ctx.stanceSamples >= 2 &&
+      (m_kf.zaruGyroMax <= 0.0 ||
+       (s.gyr - m_core.state().bg).norm() <
+           m_kf.zaruGyroMax)) {  // zero angular rate in the core of the stance
     const Vec3 v = s.gyr - m_core.state().bg;
     const Mat3 r = Mat3::Identity() * (m_kf.sigmaZaru * m_kf.sigmaZaru);
     m_core.update<3>(v, kGyroBias, r, Vec3::Ones());

@@ -14,6 +14,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cstdlib>
 
 using namespace footnav;
 using namespace footnav::app;
@@ -107,13 +108,21 @@ class TestExportReport : public QObject {
     p.end();
     // The page is white, and the tracks are drawn in the estimators' colours.
     QCOMPARE(img.pixelColor(2, 2).rgb(), QColor(Qt::white).rgb());
+    // Pixels of the OEKF's colour, allowing for antialiasing at the line's
+    // edges (an exact-colour count depends on where the line falls).
+    const QColor oekf(estimatorRgb(EstimatorId::Oekf));
     int coloured = 0;
     for (int y = 0; y < img.height(); ++y) {
       for (int x = 0; x < img.width(); ++x) {
-        if (img.pixel(x, y) == (0xFF000000u | estimatorRgb(EstimatorId::Oekf))) ++coloured;
+        const QColor c = img.pixelColor(x, y);
+        if (std::abs(c.red() - oekf.red()) + std::abs(c.green() - oekf.green()) +
+                std::abs(c.blue() - oekf.blue()) <=
+            48)
+          ++coloured;
       }
     }
-    QVERIFY(coloured > 50);
+    qInfo("OEKF-coloured pixels: %d", coloured);
+    QVERIFY(coloured > 200);
   }
 
   void checkpointsOnlyWalkOnAFloorPlan() {

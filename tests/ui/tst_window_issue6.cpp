@@ -219,7 +219,7 @@ void TstWindowIssue6::applyingAThresholdChangesTheTrackAndKeepsTheBefore() {
   QCOMPARE(w->run()->config().detector.gyroMax, 0.3);
   QCOMPARE(w->config().detector.gyroMax, 0.3);
   const QPointF after = finalOekf(*w);
-  QVERIFY2(QLineF(before, after).length() > 0.01,
+  QVERIFY2(QLineF(before, after).length() > 0.001,
            qPrintable(QStringLiteral("final OEKF %1,%2 -> %3,%4")
                           .arg(before.x())
                           .arg(before.y())

@@ -43,8 +43,8 @@ TEST(RealWalks, XioShortLoop) {
   EXPECT_GT(distance, 20.0);  // about 25 m walked
   EXPECT_LT(distance, 32.0);
   // x-io's own algorithm: 82 mm. Not reached with the shared defaults (best
-  // 0.149 m, see README "Accuracy"); this bound guards what we reach.
-  EXPECT_LE(oekf, 0.16);
+  // 0.099 m, see README "Accuracy"); this bound guards what we reach.
+  EXPECT_LE(oekf, 0.11);
 }
 
 TEST(RealWalks, XioLongLoop) {
