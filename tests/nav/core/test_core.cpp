@@ -171,10 +171,10 @@ TEST(Pipeline, AStillImuStaysPut) {
   EXPECT_TRUE(p.alignment().done);
 }
 
-TEST(Pipeline, IsDeterministic) {
-  PipelineConfig cfg;
+/// 3 s still, then 0.5 s bursts of rotation and acceleration every second.
+std::vector<ImuSample> stillThenMoving(int n) {
   std::vector<ImuSample> samples;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < n; ++i) {
     ImuSample s = stillSample(i * 0.01, Quat::Identity());
     if (i > 300 && (i / 50) % 2 == 0) {
       s.gyr = Vec3(0.0, 2.0 * std::sin(i * 0.2), 0.1);
@@ -182,6 +182,12 @@ TEST(Pipeline, IsDeterministic) {
     }
     samples.push_back(s);
   }
+  return samples;
+}
+
+TEST(Pipeline, IsDeterministic) {
+  PipelineConfig cfg;
+  const std::vector<ImuSample> samples = stillThenMoving(2000);
   Pipeline a(cfg, StartPose{}, 100.0);
   Pipeline b(cfg, StartPose{}, 100.0);
   const auto ea = runAll(a, samples);
@@ -199,15 +205,7 @@ TEST(Pipeline, IsDeterministic) {
 // same samples pushed one by one, bit for bit, blocks of any length.
 TEST(Pipeline, BlockPushMatchesSamplePush) {
   PipelineConfig cfg;
-  std::vector<ImuSample> samples;
-  for (int i = 0; i < 3000; ++i) {
-    ImuSample s = stillSample(i * 0.01, Quat::Identity());
-    if (i > 300 && (i / 50) % 2 == 0) {
-      s.gyr = Vec3(0.0, 2.0 * std::sin(i * 0.2), 0.1);
-      s.acc += Vec3(3.0 * std::sin(i * 0.1), 0.0, 1.0);
-    }
-    samples.push_back(s);
-  }
+  const std::vector<ImuSample> samples = stillThenMoving(3000);
   Pipeline one(cfg, StartPose{}, 100.0);
   const auto ref = runAll(one, samples);
   for (const bool parallel : {false, true}) {
