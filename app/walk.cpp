@@ -126,6 +126,7 @@ EpochRec toRecord(const NavEpoch& e) {
   if (o.updated) f |= kFlagOekfUpdated;
   if (o.outlier) f |= kFlagOekfOutlier;
   if (o.diverged) f |= kFlagOekfDiverged;
+  if (o.sliding) f |= kFlagOekfSliding;
   if (e.info[static_cast<std::size_t>(EstimatorId::Kf)].updated) f |= kFlagKfUpdated;
   r.flags = f;
   return r;

@@ -54,6 +54,7 @@ enum EpochFlag : std::uint16_t {
   kFlagOekfOutlier = 1u << 7,
   kFlagOekfDiverged = 1u << 8,
   kFlagKfUpdated = 1u << 9,
+  kFlagOekfSliding = 1u << 10,  ///< coasting through a foot slide (no ZUPT, weights 0)
 };
 
 /// One pipeline epoch, compact (168 bytes; NavEpoch is about 800).

@@ -69,9 +69,10 @@ ErrorsPanel::ErrorsPanel(QWidget* parent) : Panel(parent) {
     lines.push_back(m_internals->addLine(w[i], theme::axisColor(i), false, 1.1));
   lines.push_back(m_internals->addLine(tr("μ fading"), QColor(0x11, 0x11, 0x11), false, 1.4));
   lines.push_back(m_internals->addLine(tr("√R x"), QColor(0x8E, 0x44, 0xAD), true, 1.2));
-  // f x, f y, f z, μ and √R in one pass, at the epochs where the OEKF updated.
+  // f x, f y, f z, μ and √R in one pass, at the epochs where the OEKF updated
+  // or coasted through a slide (the weights 0 there: the measurement unused).
   m_internals->setGroupFiller(lines, epochGroupFiller<5>(&m_state, [](const app::EpochRec& e) {
-                                if (!e.has(app::kFlagOekfUpdated))
+                                if (!e.has(app::kFlagOekfUpdated) && !e.has(app::kFlagOekfSliding))
                                   return std::array<double, 5>{NAN, NAN, NAN, NAN, NAN};
                                 return std::array<double, 5>{
                                     e.oekfWeights[0], e.oekfWeights[1], e.oekfWeights[2],
