@@ -280,8 +280,12 @@ void FloorPlanView::updateLayer() {
   const bool rebuild = !(key == m_layerKey) || m_layer.isNull();
   if (rebuild) {
     m_layerKey = key;
-    m_layer = QImage(size() * dpr, QImage::Format_ARGB32_Premultiplied);
-    m_layer.setDevicePixelRatio(dpr);
+    // The same image again when it fits: the layer is filled over, and a new
+    // one would take fresh pages (a fault each) at every pan step.
+    if (m_layer.size() != size() * dpr || m_layer.devicePixelRatio() != dpr) {
+      m_layer = QImage(size() * dpr, QImage::Format_ARGB32_Premultiplied);
+      m_layer.setDevicePixelRatio(dpr);
+    }
     m_layerPoints.fill(0);
     m_layerStances = 0;
     for (PixelSets& sets : m_layerDrawn) sets.reset(width(), height());
@@ -299,11 +303,7 @@ void FloorPlanView::updateLayer() {
   paintTracks(m_layerPoints);
   for (std::size_t e = 0; e < kEstimatorCount; ++e) m_layerPoints[e] = m_tracks[e].world.size();
   const std::size_t stances = m_state.stances;
-  if (m_footfalls && stances > m_layerStances) {
-    QPainter p(&m_layer);
-    p.setRenderHint(QPainter::Antialiasing, true);
-    paintFootfalls(p, m_layerStances, stances);
-  }
+  if (m_footfalls) paintFootfalls(m_layerStances, stances);
   m_layerStances = stances;
 }
 
@@ -495,10 +495,16 @@ void FloorPlanView::paintTracks(const std::array<qsizetype, kEstimatorCount>& fr
     // Runs of segments not yet on the layer, in screen coordinates; a
     // segment between two pixels already joined is skipped and ends a run.
     PixelSets& drawn = m_layerDrawn[e];
-    QPointF prev = t.map(tr.world[start]);
+    // t is a scale and a translation: QTransform::map's arithmetic, inline.
+    const double m11 = t.m11(), m22 = t.m22(), tdx = t.dx(), tdy = t.dy();
+    const bool scaleOnly = t.type() <= QTransform::TxScale;
+    auto map = [&](const QPointF& w) {
+      return scaleOnly ? QPointF(w.x() * m11 + tdx, w.y() * m22 + tdy) : t.map(w);
+    };
+    QPointF prev = map(tr.world[start]);
     int prevX = pixelOf(prev.x()), prevY = pixelOf(prev.y());
     for (qsizetype i = start + 1; i < tr.world.size(); ++i) {
-      const QPointF s = t.map(tr.world[i]);
+      const QPointF s = map(tr.world[i]);
       const int x = pixelOf(s.x()), y = pixelOf(s.y());
       if ((x == prevX && y == prevY) ||
           drawn.insertStep(prevX, prevY, x, y,
@@ -515,26 +521,33 @@ void FloorPlanView::paintTracks(const std::array<qsizetype, kEstimatorCount>& fr
   }
 }
 
-void FloorPlanView::paintFootfalls(QPainter& p, std::size_t from, std::size_t to) {
+void FloorPlanView::paintFootfalls(std::size_t from, std::size_t to) {
   if (!m_state.run || to <= from) return;
   const auto& st = m_state.run->stances;
   const QTransform t = transform();
+  const double dpr = m_layer.devicePixelRatio();
+  // Where each footfall is, for all three at once (one look at each epoch).
+  std::array<std::vector<QPointF>, kEstimatorCount> at;
+  for (std::size_t k = from; k < to; ++k) {
+    const app::StanceRec& s = st[k];
+    if (s.last >= m_state.epochs) break;
+    const std::size_t mid = (static_cast<std::size_t>(s.first) + s.last) / 2;
+    const app::EpochRec& rec = m_state.run->epochs[mid];
+    for (std::size_t e = 0; e < kEstimatorCount; ++e) at[e].push_back(t.map(worldPos(rec.est[e])));
+  }
+  m_trackRaster.begin(&m_layer);
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
     if (!m_visible[e]) continue;
     QColor c = theme::estimatorColor(e);
-    p.setPen(QPen(c.darker(130), 1.0));
+    const QColor pen = c.darker(130);
     c.setAlpha(170);
-    p.setBrush(c);
     const double r = e == 2 ? 3.2 : 2.4;
     PixelSets& drawn = m_layerDrawn[e];
-    for (std::size_t k = from; k < to; ++k) {
-      const app::StanceRec& s = st[k];
-      if (s.last >= m_state.epochs) break;
-      const std::size_t mid = (static_cast<std::size_t>(s.first) + s.last) / 2;
-      const QPointF at = t.map(worldPos(m_state.run->epochs[mid].est[e]));
-      const int x = pixelOf(at.x()), y = pixelOf(at.y());
+    for (const QPointF& s : at[e]) {
+      const int x = pixelOf(s.x()), y = pixelOf(s.y());
       if (!drawn.insertDot(x, y, pixelKey(x, y))) continue;  // a footfall on that pixel already
-      p.drawEllipse(at, r, r);
+      // QPainter::drawEllipse(s, r, r) with QPen(pen, 1.0) and brush c, antialiased.
+      m_trackRaster.disc(s * dpr, r * dpr, c, pen, 1.0 * dpr);
     }
   }
 }

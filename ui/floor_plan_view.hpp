@@ -94,7 +94,7 @@ class FloorPlanView : public QWidget {
   void paintCheckpoints(QPainter& p) const;
   /// Draws points [from, end) of each visible track into m_layer (TrackRaster).
   void paintTracks(const std::array<qsizetype, kEstimatorCount>& from);
-  void paintFootfalls(QPainter& p, std::size_t from, std::size_t to);
+  void paintFootfalls(std::size_t from, std::size_t to);
   /// Brings the cached layer (everything but the markers) up to date:
   /// rebuilt when the view changes, extended when the walk grows.
   void updateLayer();

@@ -2,9 +2,9 @@
 // pixel-to-pixel steps of its track and the pixels holding a footfall.
 // An hour's track makes ~2e5 lookups per redraw; in a node-based hash set
 // each was a cache miss or two (38 ms of the hour's first paint). Here a step
-// to a pixel at most two away (nearly every step of a track decimated at
-// 1.5 px) is one bit of a word per pixel of the layer, and only longer steps
-// or pixels off the layer go to a hash set, keyed as before.
+// to a pixel at most three away (nearly every step of a track decimated at
+// 1.5 px) is one bit of a word per pixel of the layer, a footfall another,
+// and only longer steps or pixels off the layer go to a hash set.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +20,7 @@ class PixelSets {
     m_w = w > 0 ? w : 0;
     m_h = h > 0 ? h : 0;
     const std::size_t n = static_cast<std::size_t>(m_w) * static_cast<std::size_t>(m_h);
-    m_steps.assign(n, 0);
-    m_dots.assign(n, 0);
+    m_bits.assign(n, 0);
     m_farSteps.clear();
     m_farDots.clear();
   }
@@ -35,13 +34,13 @@ class PixelSets {
       std::swap(ay, by);
     }
     const int dx = bx - ax, dy = by - ay;
-    if (inside(ax, ay) && dy <= 2 && dx >= -2 && dx <= 2) {
-      // dy 0: dx 1, 2 (bits 0-1); dy 1: dx -2..2 (bits 2-6); dy 2: dx -2..2 (bits 7-11).
-      const int bit = dy == 0 ? dx - 1 : 2 + (dy - 1) * 5 + (dx + 2);
-      std::uint16_t& word = m_steps[index(ax, ay)];
-      const auto mask = static_cast<std::uint16_t>(1u << bit);
+    if (inside(ax, ay) && dy <= 3 && dx >= -3 && dx <= 3) {
+      // dy 0: dx 1..3 (bits 0-2); dy 1..3: dx -3..3 (bits 3-9, 10-16, 17-23).
+      const int bit = dy == 0 ? dx - 1 : 3 + (dy - 1) * 7 + (dx + 3);
+      std::uint32_t& word = m_bits[index(ax, ay)];
+      const std::uint32_t mask = 1u << bit;
       if (word & mask) return false;
-      word = static_cast<std::uint16_t>(word | mask);
+      word |= mask;
       return true;
     }
     return m_farSteps.insert(farKey).second;
@@ -51,9 +50,9 @@ class PixelSets {
   /// layer. True if it was not there.
   bool insertDot(int x, int y, std::uint64_t farKey) {
     if (inside(x, y)) {
-      std::uint8_t& d = m_dots[index(x, y)];
-      if (d) return false;
-      d = 1;
+      std::uint32_t& word = m_bits[index(x, y)];
+      if (word & kDot) return false;
+      word |= kDot;
       return true;
     }
     return m_farDots.insert(farKey).second;
@@ -66,9 +65,9 @@ class PixelSets {
            static_cast<std::size_t>(x);
   }
 
+  static constexpr std::uint32_t kDot = 1u << 31;
   int m_w = 0, m_h = 0;
-  std::vector<std::uint16_t> m_steps;
-  std::vector<std::uint8_t> m_dots;
+  std::vector<std::uint32_t> m_bits;  // per pixel: steps from it, and a footfall
   std::unordered_set<std::uint64_t> m_farSteps, m_farDots;
 };
 

@@ -16,7 +16,9 @@
 #include <QImage>
 #include <QPointF>
 
+#include <array>
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 namespace footnav::ui {
@@ -33,11 +35,32 @@ class TrackRaster {
   /// Ends the run and blends `color` (opaque) through the coverage gathered
   /// since the last flush, then forgets it.
   void flush(const QColor& color);
+  /// Draws a footfall straight onto the target: QPainter::drawEllipse(centre,
+  /// radius, radius) with QPen(pen, penWidth) and brush `fill`, antialiased,
+  /// through a small image of it drawn once per quarter-pixel phase.
+  void disc(QPointF centre, double radius, const QColor& fill, const QColor& pen, double penWidth);
   /// Pixels blended by the last flush (tests, benchmarks).
   [[nodiscard]] std::size_t lastBlended() const { return m_lastBlended; }
 
  private:
+  void setWidth(double width);
+
+  const QImage& discSprite(double radius, const QColor& fill, const QColor& pen, double penWidth,
+                           int phaseX, int phaseY);
+
+  static constexpr int kPhases = 4;  // sub-pixel places of a footfall, per axis
+  struct Sprite {
+    double radius, penWidth;
+    QColor fill, pen;
+    int phaseX, phaseY;
+    QImage image;
+  };
+  std::deque<Sprite> m_sprites;  // deque: references stay valid as it grows
+  static constexpr int kLut = 1024;
   QImage* m_target = nullptr;
+  double m_width = -1, m_R = 0, m_R2 = 0, m_inner2 = 0, m_lutScale = 0;
+  std::uint8_t m_fullByte = 0;
+  std::array<std::uint8_t, kLut + 1> m_lut{};  // coverage by squared distance
   int m_w = 0, m_h = 0;
   std::vector<std::uint8_t> m_run;               // the current run's coverage per device pixel
   std::vector<std::uint32_t> m_runPixels;        // pixels the current run touched

@@ -156,6 +156,39 @@ class TestTrackRaster : public QObject {
     }
   }
 
+  void discLooksLikeQPainterEllipse() {
+    // Footfalls: a translucent fill and an opaque 1 px outline, at many
+    // sub-pixel positions, over a track and over the background.
+    for (const double r : {2.4, 3.2}) {
+      const QColor pen = QColor(0x1E, 0xA0, 0x5A).darker(130);
+      QColor fill(0x1E, 0xA0, 0x5A);
+      fill.setAlpha(170);
+      QImage a = blank(200, 60), b = blank(200, 60);
+      for (QImage* img : {&a, &b}) {
+        QPainter p(img);
+        p.fillRect(QRectF(0, 28, 200, 4), QColor(0xE0, 0x6C, 0x1F));  // something under them
+      }
+      QPainter p(&a);
+      p.setRenderHint(QPainter::Antialiasing, true);
+      p.setPen(QPen(pen, 1.0));
+      p.setBrush(fill);
+      TrackRaster raster;
+      raster.begin(&b);
+      for (int i = 0; i < 16; ++i) {
+        const QPointF c(8 + 12 * i + 0.13 * i, 20 + 0.37 * (i % 7) + (i % 2) * 10);
+        p.drawEllipse(c, r, r);
+        raster.disc(c, r, fill, pen, 1.0);
+      }
+      p.end();
+      const Comparison c = compare(a, b);
+      qInfo("radius %.1f: max diff %d, %d pixels over 32 levels, ink ratio %.3f", r, c.maxDiff,
+            c.over32, c.inkRatio);
+      // Edge pixels differ by where in its quarter pixel a disc is.
+      QVERIFY2(c.over32 < 60, qPrintable(QString::number(c.over32)));
+      QVERIFY2(std::abs(c.inkRatio - 1.0) < 0.02, qPrintable(QString::number(c.inkRatio)));
+    }
+  }
+
   void pixelSetsAnswerAsAHashSetOfUndirectedSteps() {
     footnav::ui::PixelSets sets;
     sets.reset(60, 40);
