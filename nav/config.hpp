@@ -81,6 +81,7 @@ struct KfConfig {
   bool zaru = true;
   double sigmaZaru = 0.1;     ///< rad/s
   double zaruGyroMax = 0.02;  ///< rad/s, |w - b_g| below which the foot is not turning (0: no gate)
+  double zaruHz = 20.0;       ///< ZARU updates per second, each of the mean rate (0: every sample)
   double innovationClip = 0.0;  ///< |v_i| limit in units of sqrt(S_ii); 0 = off (KF: off)
 };
 

@@ -25,7 +25,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(InitialUncertainty, position, ve
                                                 accBias, gyroBiasDeg)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(KfConfig, noise, initial, sigmaZupt, positionHold,
                                                 sigmaPositionHold, zaru, sigmaZaru, zaruGyroMax,
-                                                innovationClip)
+                                                zaruHz, innovationClip)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(OekfConfig, sageHusa, b, rMin, rMax,
                                                 skipFirstUpdates, outlierTest, inflateNoise, kappa,
                                                 divergenceTest, lambda, rho, beta, muMax,

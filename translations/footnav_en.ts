@@ -807,7 +807,7 @@
         <translation>√R x</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>no OEKF updates yet</source>
         <translation>no OEKF updates yet</translation>
     </message>
@@ -958,17 +958,17 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+38"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+42"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</translation>
     </message>
     <message>
-        <location line="+426"/>
+        <location line="+438"/>
         <source>%1 (%2 m)</source>
         <translation>%1 (%2 m)</translation>
     </message>
     <message>
-        <location line="+119"/>
+        <location line="+132"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -1014,7 +1014,7 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+120"/>
+        <location filename="../ui/main_window.cpp" line="+124"/>
         <source>Messages</source>
         <translation>Messages</translation>
     </message>
@@ -1204,7 +1204,7 @@
         <translation>%1 %p%</translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+96"/>
         <source>No source</source>
         <translation>No source</translation>
     </message>
@@ -1768,14 +1768,14 @@ Profile key: %4</translation>
         <location line="+4"/>
         <location line="+29"/>
         <location line="+43"/>
-        <location line="+112"/>
+        <location line="+116"/>
         <location line="+39"/>
         <location line="+8"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-320"/>
+        <location line="-324"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>Local gravity, the same value in the detector and the mechanization.</translation>
     </message>
@@ -1818,7 +1818,7 @@ Profile key: %4</translation>
         <location line="+12"/>
         <location line="+4"/>
         <location line="+5"/>
-        <location line="+147"/>
+        <location line="+151"/>
         <location line="+8"/>
         <location line="+31"/>
         <location line="+60"/>
@@ -1826,7 +1826,7 @@ Profile key: %4</translation>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-348"/>
+        <location line="-352"/>
         <source>A longer gap (a pause, an unplugged cable) is integrated as this long.</source>
         <translation>A longer gap (a pause, an unplugged cable) is integrated as this long.</translation>
     </message>
@@ -1868,13 +1868,13 @@ Profile key: %4</translation>
         <location line="+21"/>
         <location line="+62"/>
         <location line="+4"/>
-        <location line="+128"/>
+        <location line="+132"/>
         <location line="+8"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-299"/>
+        <location line="-303"/>
         <source>An angular rate above this ends the initial still period.</source>
         <translation>An angular rate above this ends the initial still period.</translation>
     </message>
@@ -1896,14 +1896,14 @@ Profile key: %4</translation>
     <message>
         <location line="+0"/>
         <location line="+126"/>
-        <location line="+127"/>
+        <location line="+131"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>deg</source>
         <translation>deg</translation>
     </message>
     <message>
-        <location line="-264"/>
+        <location line="-268"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>Angle from true to magnetic north, east positive; turns magnetic heading into true.</translation>
     </message>
@@ -2354,6 +2354,21 @@ Profile key: %4</translation>
         <location line="+1"/>
         <source>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</source>
         <translation>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate updates</source>
+        <translation>Zero angular-rate updates</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accepted samples are averaged into this many updates a second; 0 updates at each.</source>
+        <translation>Accepted samples are averaged into this many updates a second; 0 updates at each.</translation>
     </message>
     <message>
         <location line="+3"/>

@@ -804,7 +804,7 @@
         <translation>√R x</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>no OEKF updates yet</source>
         <translation>尚无 OEKF 更新</translation>
     </message>
@@ -955,17 +955,17 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+38"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+42"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
     <message>
-        <location line="+426"/>
+        <location line="+438"/>
         <source>%1 (%2 m)</source>
         <translation>%1（%2 m）</translation>
     </message>
     <message>
-        <location line="+119"/>
+        <location line="+132"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -1011,7 +1011,7 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+120"/>
+        <location filename="../ui/main_window.cpp" line="+124"/>
         <source>Messages</source>
         <translation>消息</translation>
     </message>
@@ -1201,7 +1201,7 @@
         <translation>%1 %p%</translation>
     </message>
     <message>
-        <location line="+94"/>
+        <location line="+96"/>
         <source>No source</source>
         <translation>无数据源</translation>
     </message>
@@ -1764,14 +1764,14 @@ Profile key: %4</source>
         <location line="+4"/>
         <location line="+29"/>
         <location line="+43"/>
-        <location line="+112"/>
+        <location line="+116"/>
         <location line="+39"/>
         <location line="+8"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-320"/>
+        <location line="-324"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
     </message>
@@ -1814,7 +1814,7 @@ Profile key: %4</source>
         <location line="+12"/>
         <location line="+4"/>
         <location line="+5"/>
-        <location line="+147"/>
+        <location line="+151"/>
         <location line="+8"/>
         <location line="+31"/>
         <location line="+60"/>
@@ -1822,7 +1822,7 @@ Profile key: %4</source>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-348"/>
+        <location line="-352"/>
         <source>A longer gap (a pause, an unplugged cable) is integrated as this long.</source>
         <translation>更长的间断（暂停、拔线）按此时长积分。</translation>
     </message>
@@ -1864,13 +1864,13 @@ Profile key: %4</source>
         <location line="+21"/>
         <location line="+62"/>
         <location line="+4"/>
-        <location line="+128"/>
+        <location line="+132"/>
         <location line="+8"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-299"/>
+        <location line="-303"/>
         <source>An angular rate above this ends the initial still period.</source>
         <translation>角速率超过此值即结束初始静止段。</translation>
     </message>
@@ -1892,14 +1892,14 @@ Profile key: %4</source>
     <message>
         <location line="+0"/>
         <location line="+126"/>
-        <location line="+127"/>
+        <location line="+131"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location line="-264"/>
+        <location line="-268"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>真北到磁北的夹角，东偏为正；用于将磁航向换算为真航向。</translation>
     </message>
@@ -2350,6 +2350,21 @@ Profile key: %4</source>
         <location line="+1"/>
         <source>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</source>
         <translation>仅当去除零偏后的角速度低于此值（脚没有转动）时；0 表示始终。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate updates</source>
+        <translation>零角速度更新频率</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accepted samples are averaged into this many updates a second; 0 updates at each.</source>
+        <translation>通过门限的样本平均为每秒这么多次更新；0 表示每个样本都更新。</translation>
     </message>
     <message>
         <location line="+3"/>

@@ -437,6 +437,10 @@ void SettingsDialog::buildTabs() {
         tr("Only while the bias-corrected rate is below this (the foot not turning); 0 always."),
         [](PipelineConfig& c) -> double& { return c.kf.zaruGyroMax; }, 0.0, 1000.0);
     t.real(
+        "kf.zaruHz", tr("Zero angular-rate updates"), tr("Hz"),
+        tr("Accepted samples are averaged into this many updates a second; 0 updates at each."),
+        [](PipelineConfig& c) -> double& { return c.kf.zaruHz; }, 0.0, 100000.0);
+    t.real(
         "kf.innovationClip", tr("Innovation clip"), tr("σ"),
         tr("Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper's KF)."),
         [](PipelineConfig& c) -> double& { return c.kf.innovationClip; }, 0.0, 1000.0);

@@ -79,6 +79,12 @@ void KfEstimator::reset(const EstimatorInit& init) {
   m_magRef = init.alignment.magFieldUt;
   m_dipRefDeg = init.alignment.magDipDeg;
   m_holdPosition = init.position;
+  m_zaruEvery = m_kf.zaruHz > 0.0
+                    ? std::max<std::size_t>(
+                          1, static_cast<std::size_t>(std::lround(init.rateHz / m_kf.zaruHz)))
+                    : 1;
+  m_zaruCount = 0;
+  m_zaruSum.setZero();
   m_info = UpdateInfo{};
 }
 
@@ -116,14 +122,26 @@ void KfEstimator::stancePseudoMeasurements(const ImuSample& s, const StepContext
       m_core.update<3>(v, kPos, r, Vec3::Ones());
     }
   }
-  if (m_kf.zaru && ctx.stanceSamples >= 2 &&
-      (m_kf.zaruGyroMax <= 0.0 ||
-       (s.gyr - m_core.state().bg).norm() <
-           m_kf.zaruGyroMax)) {  // zero angular rate in the core of the stance
-    const Vec3 v = s.gyr - m_core.state().bg;
-    const Mat3 r = Mat3::Identity() * (m_kf.sigmaZaru * m_kf.sigmaZaru);
-    m_core.update<3>(v, kGyroBias, r, Vec3::Ones());
+  // Zero angular rate in the core of the stance, while the foot is not
+  // turning. The rates of zaruEvery such samples are averaged into one
+  // update with 1/k of the variance: the information of k updates at the
+  // cost of one.
+  if (!m_kf.zaru) return;
+  const Vec3 w = s.gyr - m_core.state().bg;
+  if (ctx.stanceSamples < 2) {  // a new stance: nothing carried over
+    m_zaruCount = 0;
+    m_zaruSum.setZero();
+    return;
   }
+  if (m_kf.zaruGyroMax > 0.0 && w.norm() >= m_kf.zaruGyroMax) return;
+  m_zaruSum += s.gyr;
+  if (++m_zaruCount < m_zaruEvery) return;
+  const double k = static_cast<double>(m_zaruCount);
+  const Vec3 v = m_zaruSum / k - m_core.state().bg;
+  const Mat3 r = Mat3::Identity() * (m_kf.sigmaZaru * m_kf.sigmaZaru / k);
+  m_core.update<3>(v, kGyroBias, r, Vec3::Ones());
+  m_zaruCount = 0;
+  m_zaruSum.setZero();
 }
 
 void KfEstimator::headingUpdate(const ImuSample& s, const StepContext& ctx) {

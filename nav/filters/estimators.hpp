@@ -84,6 +84,9 @@ class KfEstimator : public Estimator {
   double m_dipRefDeg = 0.0;
   ErrorStateCore m_core;
   Vec3 m_holdPosition = Vec3::Zero();
+  std::size_t m_zaruEvery = 1;  ///< samples averaged into one ZARU update
+  std::size_t m_zaruCount = 0;
+  Vec3 m_zaruSum = Vec3::Zero();
 };
 
 class OekfEstimator final : public KfEstimator {
