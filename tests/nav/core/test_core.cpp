@@ -276,6 +276,40 @@ TEST(Oekf, OutlierWeightClipsAnInjectedVelocityOutlier) {
   }
 }
 
+// The gated ZARU: a still stance teaches the gyro bias; a foot turning in
+// stance (above the gate) must not.
+TEST(Kf, GatedZaruLearnsTheGyroBiasOnlyWhileStill) {
+  FilterHarness h;
+  const Vec3 bias(0.004, -0.006, 0.008);  // rad/s, inside the 0.02 rad/s gate
+  KfEstimator still(h.kf, h.mag, kG);
+  KfEstimator turning(h.kf, h.mag, kG);
+  still.reset(h.init);
+  turning.reset(h.init);
+  StepContext ctx;
+  ctx.stance = true;
+  for (int i = 0; i < 1000; ++i) {  // 10 s
+    ctx.stanceSamples = static_cast<std::size_t>(i);
+    ImuSample s = stillSample(i * 0.01, Quat::Identity());
+    s.gyr = bias;
+    still.step(s, 0.01, ctx);
+    s.gyr = bias + Vec3(0.0, 0.0, 0.3);  // turning at 17 deg/s
+    turning.step(s, 0.01, ctx);
+  }
+  EXPECT_LT((still.state().bg - bias).norm(), 0.2 * bias.norm());
+  EXPECT_LT(turning.state().bg.z(), 0.05);  // not pulled towards 0.3 rad/s
+  // With the gate opened it would be: the reason for the gate.
+  h.kf.zaruGyroMax = 0.0;
+  KfEstimator ungated(h.kf, h.mag, kG);
+  ungated.reset(h.init);
+  for (int i = 0; i < 1000; ++i) {
+    ctx.stanceSamples = static_cast<std::size_t>(i);
+    ImuSample s = stillSample(i * 0.01, Quat::Identity());
+    s.gyr = bias + Vec3(0.0, 0.0, 0.3);
+    ungated.step(s, 0.01, ctx);
+  }
+  EXPECT_GT(ungated.state().bg.z(), 0.1);
+}
+
 // A foot that skids 3 cm over 0.2 s (minimum jerk) while the detector says
 // stance: the KF pins it, the OEKF's slide test coasts through it.
 TEST(Oekf, SlideTestCoastsThroughASkid) {
