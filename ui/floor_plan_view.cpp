@@ -68,7 +68,14 @@ void FloorPlanView::extendTracks() {
   std::array<bool, kEstimatorCount> have{};
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
     have[e] = !m_tracks[e].world.isEmpty();
-    if (have[e]) last[e] = m_tracks[e].world.constLast();
+    if (have[e]) last[e] = m_tracks[e].world.last();
+    // A whole walk at once (a replay): room for what it may keep, so the
+    // arrays do not grow by copying (the pages past what is used stay untouched).
+    if (n - from > 50000) {
+      m_tracks[e].world.reserve(static_cast<std::size_t>(m_tracks[e].world.size()) +
+                                (n - from) / 2);
+      m_tracks[e].index.reserve(m_tracks[e].index.size() + (n - from) / 2);
+    }
   }
   std::size_t i = from;
   forEachSpan(ep, from, n, [&](const app::EpochRec* rec, std::size_t count) {
@@ -76,7 +83,8 @@ void FloorPlanView::extendTracks() {
       for (std::size_t e = 0; e < kEstimatorCount; ++e) {
         Track& tr = m_tracks[e];
         if (i < tr.consumed) continue;
-        const QPointF p = worldPos(rec->est[e]);
+        const app::EstRec& est = rec->est[e];
+        const QPointF p(est.p[0], est.p[1]);
         if (!have[e]) {
           tr.minX = tr.maxX = p.x();
           tr.minY = tr.maxY = p.y();
@@ -90,7 +98,7 @@ void FloorPlanView::extendTracks() {
           tr.maxY = std::max(tr.maxY, p.y());
         }
         last[e] = p;
-        tr.world.append(p);
+        tr.world.append(est.p[0], est.p[1]);
         tr.index.push_back(static_cast<std::uint32_t>(i));
       }
     }

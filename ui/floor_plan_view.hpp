@@ -78,8 +78,28 @@ class FloorPlanView : public QWidget {
   void wheelEvent(QWheelEvent* event) override;
 
  private:
+  /// Decimated positions (m), kept as the float pairs the epochs hold (half
+  /// the memory of QPointF; every fresh page costs a fault to fill).
+  class TrackPoints {
+   public:
+    [[nodiscard]] qsizetype size() const { return static_cast<qsizetype>(m_xy.size() / 2); }
+    [[nodiscard]] bool isEmpty() const { return m_xy.empty(); }
+    [[nodiscard]] QPointF operator[](qsizetype i) const {
+      const auto k = static_cast<std::size_t>(2 * i);
+      return {m_xy[k], m_xy[k + 1]};
+    }
+    [[nodiscard]] QPointF last() const { return (*this)[size() - 1]; }
+    void append(float x, float y) {
+      m_xy.push_back(x);
+      m_xy.push_back(y);
+    }
+    void reserve(std::size_t points) { m_xy.reserve(2 * points); }
+
+   private:
+    std::vector<float> m_xy;
+  };
   struct Track {
-    QPolygonF world;                                // decimated positions (m)
+    TrackPoints world;                              // decimated positions (m)
     std::vector<std::uint32_t> index;               // epoch index of each point
     std::size_t consumed = 0;                       // epochs looked at
     double minX = 0, maxX = 0, minY = 0, maxY = 0;  // bounds of `world` (kept as it grows)
