@@ -49,6 +49,7 @@
 #define CALLGRIND_STOP_INSTRUMENTATION
 #endif
 
+#include <sys/resource.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -64,6 +65,14 @@ qint64 steadyUs() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+/// Minor page faults of the calling thread so far (a fault costs ~10 us on
+/// the build machine's VM: fresh memory in a redraw is not free).
+long threadMinorFaults() {
+  rusage ru{};
+  getrusage(RUSAGE_THREAD, &ru);
+  return ru.ru_minflt;
 }
 
 double threadCpuMs() {
@@ -216,6 +225,7 @@ void BM_OpenHourAndScrub(benchmark::State& state) {
       std::fprintf(stderr, "bench_window: %s\n", qPrintable(msg));
       loaded.quit();
     });
+    const long faults0 = threadMinorFaults();  // the GUI thread waits while the worker loads
     w.openFile(hourWalkPath());
     loaded.exec();
     QObject::disconnect(workerDone);
@@ -228,6 +238,7 @@ void BM_OpenHourAndScrub(benchmark::State& state) {
     QCoreApplication::processEvents();
     const double openS = double(clock.nsecsElapsed()) / 1e9;
     CALLGRIND_STOP_INSTRUMENTATION;
+    state.counters["open_gui_page_faults"] = double(threadMinorFaults() - faults0);
     state.counters["open_loaded_s"] = loadedS;                // read + processed (worker)
     state.counters["open_refresh_s"] = refreshedS - loadedS;  // panels take the data
     state.counters["open_paint_s"] = openS - refreshedS;      // every dock painted
