@@ -57,11 +57,13 @@ const std::vector<std::uint8_t>& LaneStrip::columnBits(int columns) {
   if (data) {
     const auto& ep = m_state->run->epochs;
     const auto [first, last] = visibleRange(ep, m_state->epochs, m_t0, m_t1, epochTime);
-    for (std::size_t i = first; i < last; ++i) {
-      const double x = (ep[i].t - m_t0) / (m_t1 - m_t0) * columns;
-      if (x < 0 || x >= columns) continue;
-      m_bits[static_cast<std::size_t>(x)] |= static_cast<std::uint8_t>(ep[i].flags & 0x1F);
-    }
+    forEachSpan(ep, first, last, [&](const app::EpochRec* e, std::size_t count) {
+      for (const app::EpochRec* end = e + count; e != end; ++e) {
+        const double x = (e->t - m_t0) / (m_t1 - m_t0) * columns;
+        if (x < 0 || x >= columns) continue;
+        m_bits[static_cast<std::size_t>(x)] |= static_cast<std::uint8_t>(e->flags & 0x1F);
+      }
+    });
   }
   return m_bits;
 }
