@@ -7,6 +7,8 @@
 // and only longer steps or pixels off the layer go to a hash set.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <unordered_set>
 #include <vector>
@@ -17,10 +19,21 @@ class PixelSets {
  public:
   /// Forgets everything; the layer is w x h pixels.
   void reset(int w, int h) {
-    m_w = w > 0 ? w : 0;
-    m_h = h > 0 ? h : 0;
-    const std::size_t n = static_cast<std::size_t>(m_w) * static_cast<std::size_t>(m_h);
-    m_bits.assign(n, 0);
+    w = w > 0 ? w : 0;
+    h = h > 0 ? h : 0;
+    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    if (w != m_w || h != m_h || m_bits.size() != n) {
+      m_w = w;
+      m_h = h;
+      m_bits.assign(n, 0);
+    } else if (m_rowLo <= m_rowHi) {
+      // Only the rows written since the last reset (a live walk's layer is
+      // rebuilt at every pan or follow step).
+      std::fill(m_bits.begin() + static_cast<std::ptrdiff_t>(index(0, m_rowLo)),
+                m_bits.begin() + static_cast<std::ptrdiff_t>(index(0, m_rowHi + 1)), 0u);
+    }
+    m_rowLo = m_h;
+    m_rowHi = -1;
     m_farSteps.clear();
     m_farDots.clear();
   }
@@ -37,7 +50,7 @@ class PixelSets {
     if (inside(ax, ay) && dy <= 3 && dx >= -3 && dx <= 3) {
       // dy 0: dx 1..3 (bits 0-2); dy 1..3: dx -3..3 (bits 3-9, 10-16, 17-23).
       const int bit = dy == 0 ? dx - 1 : 3 + (dy - 1) * 7 + (dx + 3);
-      std::uint32_t& word = m_bits[index(ax, ay)];
+      std::uint32_t& word = at(ax, ay);
       const std::uint32_t mask = 1u << bit;
       if (word & mask) return false;
       word |= mask;
@@ -50,7 +63,7 @@ class PixelSets {
   /// layer. True if it was not there.
   bool insertDot(int x, int y, std::uint64_t farKey) {
     if (inside(x, y)) {
-      std::uint32_t& word = m_bits[index(x, y)];
+      std::uint32_t& word = at(x, y);
       if (word & kDot) return false;
       word |= kDot;
       return true;
@@ -60,6 +73,11 @@ class PixelSets {
 
  private:
   [[nodiscard]] bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < m_w && y < m_h; }
+  std::uint32_t& at(int x, int y) {
+    m_rowLo = std::min(m_rowLo, y);
+    m_rowHi = std::max(m_rowHi, y);
+    return m_bits[index(x, y)];
+  }
   [[nodiscard]] std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(m_w) +
            static_cast<std::size_t>(x);
@@ -67,6 +85,7 @@ class PixelSets {
 
   static constexpr std::uint32_t kDot = 1u << 31;
   int m_w = 0, m_h = 0;
+  int m_rowLo = 0, m_rowHi = -1;      // rows written since the last reset
   std::vector<std::uint32_t> m_bits;  // per pixel: steps from it, and a footfall
   std::unordered_set<std::uint64_t> m_farSteps, m_farDots;
 };

@@ -214,9 +214,15 @@ class TestTrackRaster : public QObject {
       x = nx;
       y = ny;
     }
-    sets.reset(60, 40);
+    sets.reset(60, 40);  // the same size: only the rows written are cleared, and all are
     QVERIFY(sets.insertStep(1, 1, 2, 2, 7));
     QVERIFY(!sets.insertStep(2, 2, 1, 1, 7));  // the same step, either way
+    QVERIFY(sets.insertDot(59, 39, 8));
+    QVERIFY(sets.insertStep(30, 20, 31, 20, 9));
+    sets.reset(60, 40);
+    QVERIFY(sets.insertStep(1, 1, 2, 2, 7));
+    QVERIFY(sets.insertDot(59, 39, 8));
+    QVERIFY(sets.insertStep(31, 20, 30, 20, 9));
   }
 
   void offImageAndDegenerateSegmentsAreSafe() {
