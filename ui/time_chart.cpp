@@ -9,11 +9,83 @@
 #include <QLegendMarker>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPen>
 #include <QStringList>
 
 #include <vector>
 
 namespace footnav::ui {
+
+/// The chart's lines, drawn as QtCharts' LineChartItem draws a solid line
+/// (the same geometry, clip and one QPainter::drawLine per segment), without
+/// what LineChartItem does at every new set of points: outlining the whole
+/// line with QPainterPathStroker for its hover shape (the hour's 26 lines:
+/// 7.6e7 instructions and fresh memory for each). Above the chart, below the
+/// cursor; not interactive, as the series were not.
+class SeriesLines : public QGraphicsItem {
+ public:
+  struct Line {
+    QPen pen;
+    bool visible = true;
+    bool secondary = false;
+    QList<QPointF> data;  // time, value
+    QList<QPointF> geom;  // in this item's coordinates
+  };
+  std::vector<Line> lines;
+
+  /// Places the item on the plot area and maps every line into it
+  /// (XYDomain::calculateGeometryPoints).
+  void place(const QRectF& plot, double x0, double x1, const double (&y0)[2],
+             const double (&y1)[2]) {
+    prepareGeometryChange();
+    setPos(plot.topLeft());
+    m_size = plot.size();
+    for (Line& l : lines) {
+      l.geom.clear();
+      const int k = l.secondary ? 1 : 0;
+      const double xd = x1 - x0, yd = y1[k] - y0[k];
+      if (qFuzzyIsNull(xd) || qFuzzyIsNull(yd)) continue;
+      const double deltaX = m_size.width() / xd, deltaY = m_size.height() / yd;
+      l.geom.resize(l.data.size());
+      for (qsizetype i = 0; i < l.data.size(); ++i) {
+        const double x = (l.data[i].x() - x0) * deltaX;
+        const double y = m_size.height() - (l.data[i].y() - y0[k]) * deltaY;
+        l.geom[i] = QPointF(x, y);
+      }
+    }
+    update();
+  }
+
+  [[nodiscard]] QRectF boundingRect() const override { return {QPointF(0, 0), m_size}; }
+
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
+    // LineChartItem::paint's clip: half a pixel more where the plot area
+    // edges fall, never past it.
+    QRectF clipRect(QPointF(0, 0), m_size);
+    const qreal x1 = pos().x() - int(pos().x());
+    const qreal y1 = pos().y() - int(pos().y());
+    const qreal x2 = (clipRect.width() + 0.5) - int(clipRect.width() + 0.5);
+    const qreal y2 = (clipRect.height() + 0.5) - int(clipRect.height() + 0.5);
+    clipRect.adjust(-x1, -y1, qMax(x1, x2), qMax(y1, y2));
+    for (const Line& l : lines) {
+      if (!l.visible || l.geom.size() < 2) continue;
+      painter->save();
+      painter->setPen(l.pen);
+      painter->setClipRect(clipRect);
+      // One call for all segments: each is still rasterised on its own, as
+      // drawLine does, without a call's overhead per segment.
+      m_segments.resize(l.geom.size() - 1);
+      for (qsizetype i = 1; i < l.geom.size(); ++i)
+        m_segments[i - 1] = QLineF(l.geom[i - 1], l.geom[i]);
+      painter->drawLines(m_segments.constData(), static_cast<int>(m_segments.size()));
+      painter->restore();
+    }
+  }
+
+ private:
+  QSizeF m_size;
+  QList<QLineF> m_segments;
+};
 
 namespace {
 /// Chart text is mostly numbers and units: it is set in a Latin face first and
@@ -70,6 +142,11 @@ TimeChart::TimeChart(const QString& title, const QString& yLabel, QWidget* paren
   setMinimumHeight(110);
   setCursor(Qt::CrossCursor);
 
+  m_seriesLines = new SeriesLines;
+  m_seriesLines->setZValue(500);
+  scene()->addItem(m_seriesLines);
+  // The plot area moves when the axes' labels change width: map again.
+  connect(c, &QChart::plotAreaChanged, this, [this] { placeLines(); });
   m_cursorItem = new QGraphicsLineItem;
   QPen pen(theme::cursorColor());
   pen.setWidthF(1.2);
@@ -93,6 +170,7 @@ int TimeChart::addLine(const QString& name, const QColor& color, bool secondary,
   s->attachAxis(m_axisX);
   s->attachAxis(secondary && m_axisY2 ? m_axisY2 : m_axisY);
   m_lines.push_back(Line{s, {}, secondary, true});
+  m_seriesLines->lines.push_back(SeriesLines::Line{pen, true, secondary && m_axisY2, {}, {}});
   return static_cast<int>(m_lines.size()) - 1;
 }
 
@@ -107,6 +185,8 @@ void TimeChart::setLineVisible(int line, bool visible) {
   Line& l = m_lines.at(line);
   l.visible = visible;
   l.series->setVisible(visible);
+  m_seriesLines->lines.at(static_cast<std::size_t>(line)).visible = visible;
+  m_seriesLines->update();
   // Keep the legend entry so the user can see what is hidden.
   for (QLegendMarker* m : chart()->legend()->markers(l.series)) m->setVisible(true);
 }
@@ -146,7 +226,7 @@ void TimeChart::setEmptyText(const QString& text) {
 }
 
 int TimeChart::pointCount(int line) const {
-  return static_cast<int>(m_lines.at(line).series->count());
+  return static_cast<int>(m_seriesLines->lines.at(static_cast<std::size_t>(line)).data.size());
 }
 
 void TimeChart::applyRange(QValueAxis* axis, bool secondary, const QList<QList<QPointF>>& pts) {
@@ -191,12 +271,20 @@ void TimeChart::refresh(double t0, double t1) {
   m_axisX->setRange(t0, t1);
   applyRange(m_axisY, false, all);
   if (m_axisY2) applyRange(m_axisY2, true, all);
-  for (std::size_t i = 0; i < m_lines.size(); ++i) m_lines[i].series->replace(all[int(i)]);
+  // The series stay empty (legend entries, axes); SeriesLines draws the points.
+  for (std::size_t i = 0; i < m_lines.size(); ++i) m_seriesLines->lines[i].data = all[int(i)];
+  placeLines();
   m_emptyItem->setVisible(!any && !m_emptyItem->text().isEmpty());
   m_bandCache.clear();
   if (m_bands) m_bands(t0, t1, m_bandCache);
   placeCursor();
   viewport()->update();
+}
+
+void TimeChart::placeLines() {
+  const double y0[2] = {m_axisY->min(), m_axisY2 ? m_axisY2->min() : 0.0};
+  const double y1[2] = {m_axisY->max(), m_axisY2 ? m_axisY2->max() : 1.0};
+  m_seriesLines->place(chart()->plotArea(), m_axisX->min(), m_axisX->max(), y0, y1);
 }
 
 double TimeChart::xAt(double t) const {

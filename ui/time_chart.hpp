@@ -1,7 +1,9 @@
 // One time plot (QtCharts, software rendering): lines filled by decimating
 // callbacks (two points per pixel column at most), optional shaded bands
 // (stance intervals), horizontal threshold lines, and the shared time cursor
-// as a scene item so moving it repaints a sliver, not the chart.
+// as a scene item so moving it repaints a sliver, not the chart. QtCharts
+// lays out the axes, grid and legend; the lines themselves are one scene item
+// (SeriesLines, time_chart.cpp) drawn as QtCharts draws them, pixel for pixel.
 #pragma once
 
 #include <QChartView>
@@ -14,6 +16,8 @@
 #include <vector>
 
 namespace footnav::ui {
+
+class SeriesLines;
 
 class TimeChart : public QChartView {
   Q_OBJECT
@@ -96,6 +100,8 @@ class TimeChart : public QChartView {
   std::vector<HLine> m_hlines;
   BandFiller m_bands;
   std::vector<Band> m_bandCache;
+  void placeLines();
+  SeriesLines* m_seriesLines;  // draws the lines (the series stay empty: legend, axes)
   QGraphicsLineItem* m_cursorItem;
   QGraphicsSimpleTextItem* m_emptyItem;
   double m_t0 = 0.0, m_t1 = 1.0, m_cursor = 0.0;
