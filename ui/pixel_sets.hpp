@@ -21,12 +21,12 @@ class PixelSets {
   void reset(int w, int h) {
     w = w > 0 ? w : 0;
     h = h > 0 ? h : 0;
-    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    if (w != m_w || h != m_h || m_bits.size() != n) {
+    if (w != m_w || h != m_h) {
+      // Allocated at the first insert: a layer with no track needs none.
       m_w = w;
       m_h = h;
-      m_bits.assign(n, 0);
-    } else if (m_rowLo <= m_rowHi) {
+      std::vector<std::uint32_t>().swap(m_bits);
+    } else if (!m_bits.empty() && m_rowLo <= m_rowHi) {
       // Only the rows written since the last reset (a live walk's layer is
       // rebuilt at every pan or follow step).
       std::fill(m_bits.begin() + static_cast<std::ptrdiff_t>(index(0, m_rowLo)),
@@ -74,6 +74,8 @@ class PixelSets {
  private:
   [[nodiscard]] bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < m_w && y < m_h; }
   std::uint32_t& at(int x, int y) {
+    if (m_bits.empty())
+      m_bits.assign(static_cast<std::size_t>(m_w) * static_cast<std::size_t>(m_h), 0);
     m_rowLo = std::min(m_rowLo, y);
     m_rowHi = std::max(m_rowHi, y);
     return m_bits[index(x, y)];

@@ -59,10 +59,11 @@ void TrackRaster::begin(QImage* target) {
   m_target = target;
   m_w = target ? target->width() : 0;
   m_h = target ? target->height() : 0;
-  const std::size_t n = static_cast<std::size_t>(m_w) * static_cast<std::size_t>(m_h);
-  if (m_cover.size() != n) {
-    m_cover.assign(n, 0);
-    m_run.assign(n, 0);
+  // The coverage buffers come with the first segment (a layer without a
+  // track, as while a walk loads, needs none; memory is the window's budget).
+  if (m_cover.size() != static_cast<std::size_t>(m_w) * static_cast<std::size_t>(m_h)) {
+    std::vector<std::uint8_t>().swap(m_cover);
+    std::vector<std::uint8_t>().swap(m_run);
   }
   m_runPixels.clear();
   m_x0 = m_w;
@@ -94,6 +95,11 @@ void TrackRaster::segment(QPointF a, QPointF b, double width) {
   const double ax = a.x(), ay = a.y(), bx = b.x(), by = b.y();
   if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(bx) || !std::isfinite(by)) return;
   setWidth(width);
+  if (m_cover.empty()) {
+    const std::size_t n = static_cast<std::size_t>(m_w) * static_cast<std::size_t>(m_h);
+    m_cover.assign(n, 0);
+    m_run.assign(n, 0);
+  }
   const double R = m_R, R2 = m_R2;
   const double top = std::min(ay, by) - R - 0.5, bottom = std::max(ay, by) + R - 0.5;
   const double leftmost = std::min(ax, bx) - R - 0.5, rightmost = std::max(ax, bx) + R - 0.5;
