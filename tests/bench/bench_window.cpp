@@ -49,6 +49,7 @@
 #define CALLGRIND_STOP_INSTRUMENTATION
 #endif
 
+#include <pthread.h>
 #include <sys/resource.h>
 #include <algorithm>
 #include <atomic>
@@ -212,12 +213,21 @@ void BM_OpenHourAndScrub(benchmark::State& state) {
     // wait flag and spun a whole core here while the worker's two threads
     // wanted both.
     QEventLoop loaded;
-    // The worker's own signal, in its thread: the moment the walk is processed.
+    // The worker's own signal, in its thread: the moment the walk is processed,
+    // and the GUI thread's CPU clock then (so open_window_cpu_s is the GUI
+    // thread's CPU over the window's part, steadier than wall time on a
+    // machine someone else is using).
     std::atomic<qint64> workerDoneNs{0};
+    std::atomic<double> guiCpuAtDoneMs{0.0};
+    clockid_t guiClock{};
+    pthread_getcpuclockid(pthread_self(), &guiClock);
     const QMetaObject::Connection workerDone = QObject::connect(
         w.host()->worker(), &app::Worker::loadFinished, w.host()->worker(),
         [&] {
           workerDoneNs = clock.nsecsElapsed();
+          timespec ts{};
+          clock_gettime(guiClock, &ts);
+          guiCpuAtDoneMs = double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) / 1e6;
           CALLGRIND_START_INSTRUMENTATION;
         },
         Qt::DirectConnection);
@@ -243,6 +253,7 @@ void BM_OpenHourAndScrub(benchmark::State& state) {
     state.counters["open_refresh_s"] = refreshedS - loadedS;  // panels take the data
     state.counters["open_paint_s"] = openS - refreshedS;      // every dock painted
     state.counters["open_window_s"] = openS - loadedS;        // refresh + paint: the window's part
+    state.counters["open_window_cpu_s"] = (threadCpuMs() - guiCpuAtDoneMs.load()) / 1000.0;
     state.counters["open_process_draw_s"] = openS;
     state.counters["samples"] = double(w.status().samples);
     state.counters["peak_rss_mb"] = double(peakRssKb()) / 1024.0;
