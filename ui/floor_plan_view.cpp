@@ -270,6 +270,12 @@ void FloorPlanView::fitAll() {
   update();
 }
 
+void FloorPlanView::prepareForWalk() {
+  const QSize device = size() * devicePixelRatioF();
+  m_trackRaster.prepare(device.width(), device.height());
+  for (PixelSets& sets : m_layerDrawn) sets.prepare(width(), height());
+}
+
 int FloorPlanView::trackPoints(std::size_t e) const {
   return static_cast<int>(m_tracks.at(e).world.size());
 }

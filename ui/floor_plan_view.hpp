@@ -50,6 +50,9 @@ class FloorPlanView : public QWidget {
   /// Checkpoints drawn instead of the walk's (being edited), each with its
   /// distance to the OEKF track (m; NaN or missing: unknown).
   void setEditedCheckpoints(const std::vector<Checkpoint>& cps, const std::vector<double>& dist);
+  /// A walk starts: the layer's drawing buffers are made now (while the worker
+  /// reads it), not in the first paint of its tracks.
+  void prepareForWalk();
   /// Fits tracks, truth, checkpoints (and the plan image) into view.
   void fitAll();
 

@@ -410,6 +410,7 @@ void MainWindow::onWalkStarted(std::shared_ptr<app::Walk> walk) {
   m_run.reset();
   m_cursor = 0.0;
   m_floor->setBeforeTracks({});
+  m_floor->view()->prepareForWalk();
   if (!m_checkpointsFromFile) m_checkpoints.setCheckpoints(m_walk->checkpoints);
   updateCheckpoints();
   updateTitle();

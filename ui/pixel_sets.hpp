@@ -38,6 +38,15 @@ class PixelSets {
     m_farDots.clear();
   }
 
+  /// Makes the bits for a w x h layer now (they come with the first insert
+  /// otherwise): a walk that starts loading can have them faulted in while
+  /// the worker reads, not in its first paint.
+  void prepare(int w, int h) {
+    if (w != m_w || h != m_h) reset(w, h);
+    if (m_bits.empty())
+      m_bits.assign(static_cast<std::size_t>(m_w) * static_cast<std::size_t>(m_h), 0);
+  }
+
   /// Inserts the undirected step between pixels a and b (a != b); `farKey`
   /// names it when it does not fit a bit. True if it was not there.
   bool insertStep(int ax, int ay, int bx, int by, std::uint64_t farKey) {

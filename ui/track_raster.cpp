@@ -71,6 +71,14 @@ void TrackRaster::begin(QImage* target) {
   m_x1 = m_y1 = -1;
 }
 
+void TrackRaster::prepare(int w, int h) {
+  const std::size_t n =
+      static_cast<std::size_t>(std::max(w, 0)) * static_cast<std::size_t>(std::max(h, 0));
+  if (m_cover.size() == n) return;
+  m_cover.assign(n, 0);
+  m_run.assign(n, 0);
+}
+
 void TrackRaster::setWidth(double width) {
   if (width == m_width) return;
   m_width = width;

@@ -28,6 +28,9 @@ class TrackRaster {
   /// Starts drawing onto `target` (ARGB32 premultiplied); coordinates are the
   /// image's device pixels (pixel (x, y) covers [x, x+1) x [y, y+1)).
   void begin(QImage* target);
+  /// Makes the coverage buffers for a w x h target now (else at the first
+  /// segment after begin()).
+  void prepare(int w, int h);
   /// Adds the segment a-b with round caps, `width` device pixels wide, to the current run.
   void segment(QPointF a, QPointF b, double width);
   /// Ends the current run (the next segment starts a new one).
