@@ -224,7 +224,9 @@ void TstWindow::livePtyShowsDataAndADisconnectShowsTheBanner() {
   QCOMPARE(w->banner()->kind(), app::Notice::Kind::Disconnected);
   QVERIFY(w->banner()->reconnectOffered());
   QVERIFY(QApplication::activeModalWidget() == nullptr);
-  QVERIFY(!w->status().connected);
+  // The banner comes from the link's signal, the status from the worker's
+  // next 33 ms publication: either may arrive first.
+  QTRY_VERIFY_WITH_TIMEOUT(!w->status().connected, 2000);
   const quint64 kept = w->status().samples;
   QVERIFY(kept > 150);  // nothing received is lost
 
