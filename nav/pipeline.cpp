@@ -165,35 +165,39 @@ struct Pipeline::Impl {
     const std::size_t n = staged.size();
     if (n == 0) return;
     NavEpoch* epochs = out.data() + (out.size() - n);
-    const auto runFilter = [this, epochs, n](KfEstimator& est, std::size_t column) {
+    // Each filter over the block in order; `take(i, est)` stores its result.
+    const auto runFilter = [this, n](KfEstimator& est, const auto& take) {
       for (std::size_t i = 0; i < n; ++i) {
         const Staged& st = staged[i];
         est.step(st.sample, st.dt, st.ctx);
+        take(i, est);
+      }
+    };
+    const auto intoEpochs = [epochs](std::size_t column) {
+      return [epochs, column](std::size_t i, const KfEstimator& est) {
         epochs[i].est[column] = est.state();
         epochs[i].info[column] = est.info();
-      }
+      };
     };
     if (parallel && n >= kParallelBlock) {
       // The KF's results go to a buffer of their own and are copied after:
       // written straight into the epochs, the cache lines the two columns
       // share would bounce between the cores at every epoch.
       kfOut.resize(n);
-      auto side = std::async(std::launch::async, [this, n] {
-        for (std::size_t i = 0; i < n; ++i) {
-          const Staged& st = staged[i];
-          kf.step(st.sample, st.dt, st.ctx);
-          kfOut[i] = {kf.state(), kf.info()};
-        }
+      auto side = std::async(std::launch::async, [&] {
+        runFilter(kf, [this](std::size_t i, const KfEstimator& est) {
+          kfOut[i] = {est.state(), est.info()};
+        });
       });
-      runFilter(oekf, 2);
+      runFilter(oekf, intoEpochs(2));
       side.get();
       for (std::size_t i = 0; i < n; ++i) {
         epochs[i].est[1] = kfOut[i].first;
         epochs[i].info[1] = kfOut[i].second;
       }
     } else {
-      runFilter(kf, 1);
-      runFilter(oekf, 2);
+      runFilter(kf, intoEpochs(1));
+      runFilter(oekf, intoEpochs(2));
     }
     staged.clear();
   }

@@ -157,9 +157,7 @@ int run(const QStringList& args) {
   stats.durationS = live.lastT() - live.firstT();
   stats.log.rows = live.samples();
   stats.log.lostSamples = r.counters.lostSamples;
-  stats.alignment = live.pipeline()->alignment();
-  stats.irregularSteps = live.pipeline()->clampedSteps();
-  stats.impulsesReplaced = live.pipeline()->impulsesReplaced();
+  stats.takeFrom(*live.pipeline());
   stats.seconds = live.busySeconds();
   const bool aligned = alignHeadingsIfNeeded(live.collector(), setup, live.hasMag());
   nlohmann::json metrics = metricsJson(live.collector(), setup, stats, aligned);

@@ -157,9 +157,7 @@ RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& sta
   stats.samples = log.samples.size();
   stats.rateHz = log.rateHz;
   stats.durationS = log.samples.empty() ? 0.0 : log.samples.back().t - log.samples.front().t;
-  stats.alignment = pipeline.alignment();
-  stats.irregularSteps = pipeline.clampedSteps();
-  stats.impulsesReplaced = pipeline.impulsesReplaced();
+  stats.takeFrom(pipeline);
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }

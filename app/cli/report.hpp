@@ -73,6 +73,13 @@ struct RunStats {
   Alignment alignment;
   std::size_t irregularSteps = 0;    ///< dt outside the nominal band (Pipeline::clampedSteps)
   std::size_t impulsesReplaced = 0;  ///< Pipeline::impulsesReplaced
+
+  /// What the pipeline itself reports: alignment and its counters.
+  void takeFrom(const Pipeline& p) {
+    alignment = p.alignment();
+    irregularSteps = p.clampedSteps();
+    impulsesReplaced = p.impulsesReplaced();
+  }
 };
 
 /// Runs the pipeline over a whole log (the offline path of `process`).

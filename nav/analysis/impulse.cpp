@@ -14,8 +14,9 @@ void ImpulseFilter::push(const ImuSample& s, std::vector<ImuSample>& out) {
     return;
   }
   if (m_cur && m_prev && still(*m_prev) && still(s)) {
-    // Sample k between two still ones, which agree with each other: k is an
-    // impulse when it stands off their mean by more than the limits.
+    // Sample k between two still ones (so within a few stillAcc of each
+    // other): k is an impulse when it stands off their mean by more than the
+    // limits.
     ImuSample& k = *m_cur;
     const Vec3 acc = 0.5 * (m_prev->acc + s.acc);
     const Vec3 gyr = 0.5 * (m_prev->gyr + s.gyr);

@@ -200,6 +200,15 @@ void OekfEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) 
   headingUpdate(s, ctx);
 }
 
+void OekfEstimator::restartSlideTest(const Vec3& prevV) {
+  m_slide = Slide{};
+  m_slide.prevV = prevV;
+  m_window.clear();
+  m_slidePoint[0] = m_core;  // after predict, before this sample's update
+  m_slidePoint[1] = m_core;
+  m_slideSamples.clear();
+}
+
 bool OekfEstimator::slideTest(const ImuSample& s, double dt, const StepContext& ctx) {
   // A foot that slides while the detector says stance (algorithms.md 8.1)
   // makes the zero-velocity measurement wrong, not the state. An optimal
@@ -239,22 +248,13 @@ bool OekfEstimator::slideTest(const ImuSample& s, double dt, const StepContext& 
     if (!inside && sl.still < m_slideOnset && sl.coasted < m_slideMax) return coast();
     // Updates resume (a residual velocity is the state's error now), and the
     // test starts afresh from here.
-    sl = Slide{};
-    sl.prevV = v;
-    m_window.clear();
-    m_slidePoint[0] = m_core;
-    m_slidePoint[1] = m_core;
-    m_slideSamples.clear();
+    restartSlideTest(v);
     return false;
   }
   const std::size_t n = m_slideOnset;
   // Rollback points: the stance's first sample, then every n samples.
   if (ctx.stanceSamples == 0) {
-    sl = Slide{};
-    m_window.clear();
-    m_slidePoint[0] = m_core;  // after predict, before this sample's update
-    m_slidePoint[1] = m_core;
-    m_slideSamples.clear();
+    restartSlideTest(Vec3::Zero());
   } else {
     m_slideSamples.emplace_back(s, dt);
     if (++sl.sinceNewer >= n) {

@@ -104,6 +104,9 @@ class OekfEstimator final : public KfEstimator {
   /// The slide test (OekfConfig::slideTest) before this stance sample's
   /// updates: true when the sample coasts (no update).
   bool slideTest(const ImuSample& s, double dt, const StepContext& ctx);
+  /// Both rollback points at this sample, the window empty; `prevV` is the
+  /// innovation the next one's jump is measured from.
+  void restartSlideTest(const Vec3& prevV);
 
   OekfConfig m_oekf;
   // Slide test (see slideTest()): the innovations of the last n updates, and
