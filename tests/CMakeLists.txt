@@ -31,6 +31,11 @@ if(FOOTNAV_ACCURACY_SOURCES)
                        PROPERTIES LABELS "nav;slow" TIMEOUT 900)
 endif()
 
+# The real-walk table (README "Accuracy"): a program, not a test.
+add_executable(footnav_realwalks ${CMAKE_CURRENT_SOURCE_DIR}/tools/realwalks.cpp)
+target_link_libraries(footnav_realwalks PRIVATE footnav_nav footnav_warnings)
+target_compile_definitions(footnav_realwalks PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}")
+
 if(FOOTNAV_BUILD_GUI)
   # Qt Test programs: every tst_*.cpp under app/ and ui/ is its own executable.
   function(footnav_add_qt_tests dir lib label)

@@ -23,13 +23,19 @@ int run(const QStringList& args) {
   const QCommandLineOption json("json", "Print the footnav-metrics/1 JSON object.");
   const QCommandLineOption heading("heading", "Starting heading in degrees (overrides all).",
                                    "DEG");
-  const QCommandLineOption format("format", "Force the log layout: footnav, xio, ucr.", "FMT",
-                                  "auto");
-  const QCommandLineOption foot("foot", "UCR truth columns: left or right.", "FOOT", "left");
+  const QCommandLineOption format(
+      "format", "Force the log layout: footnav, xio, ucr, gaitmap, openshoe, raw6.", "FMT", "auto");
+  const QCommandLineOption foot(
+      "foot", "Which foot: the truth's columns (UCR, gaitmap) and a two-foot log's sensor.", "FOOT",
+      "left");
+  const QCommandLineOption rate("rate", "Sample rate of a log without time stamps (raw6), Hz.",
+                                "HZ");
   const QCommandLineOption skipBad("skip-bad-rows",
                                    "Skip (and count) unparsable rows instead of failing.");
-  p.addOptions({truth, checkpoints, out, config, filters, json, heading, format, foot, skipBad});
-  p.addPositionalArgument("LOG", "Walk log (footnav CSV v1, x-io NGIMU or UCR layout).");
+  p.addOptions(
+      {truth, checkpoints, out, config, filters, json, heading, format, foot, rate, skipBad});
+  p.addPositionalArgument(
+      "LOG", "Walk log (footnav CSV v1, x-io NGIMU, UCR, gaitmap, OpenShoe or raw6 layout).");
   if (auto rc = parseArgs(
           p, args, "Run prefilter, attitude fusion, ZUPT, INS, KF and OEKF over a walk log."))
     return *rc;
@@ -55,6 +61,12 @@ int run(const QStringList& args) {
     return usageError(cmd, e.what());
   }
   ro.skipBadRows = p.isSet(skipBad);
+  ro.foot = whichFoot;
+  if (p.isSet(rate)) {
+    bool ok = false;
+    ro.rateHz = p.value(rate).toDouble(&ok);
+    if (!ok || !(ro.rateHz > 0.0)) return usageError(cmd, "--rate takes a positive number of Hz");
+  }
 
   io::WalkLog log;
   try {

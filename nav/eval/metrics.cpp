@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 namespace footnav::eval {
 namespace {
@@ -175,6 +179,48 @@ double headingAlignment(const std::vector<TrackPoint>& track, const std::vector<
 void rotateTrack(std::vector<TrackPoint>& track, const Vec3& centre, double angle) {
   const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix();
   for (TrackPoint& p : track) p.p = centre + r * (p.p - centre);
+}
+
+RigidFit rigidAlignment(const std::vector<TrackPoint>& track,
+                        const std::vector<TruthPoint>& truth) {
+  RigidFit fit;
+  if (track.empty() || truth.size() < 2) return fit;
+  // Matched pairs (track sample, truth interpolated at its time), inside
+  // the truth's span.
+  std::size_t hint = 0;
+  Eigen::Vector2d ma = Eigen::Vector2d::Zero();
+  Eigen::Vector2d mb = Eigen::Vector2d::Zero();
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> pairs;
+  pairs.reserve(track.size());
+  for (const TrackPoint& p : track) {
+    if (p.t < truth.front().t || p.t > truth.back().t) continue;
+    const Eigen::Vector2d a = p.p.head<2>();
+    const Eigen::Vector2d b = interpolate(truth, p.t, hint).head<2>();
+    pairs.emplace_back(a, b);
+    ma += a;
+    mb += b;
+  }
+  if (pairs.size() < 2) return fit;
+  ma /= static_cast<double>(pairs.size());
+  mb /= static_cast<double>(pairs.size());
+  double sxx = 0.0;  // sum of dot and cross products of the centred pairs
+  double sxy = 0.0;
+  for (const auto& [a, b] : pairs) {
+    const Eigen::Vector2d da = a - ma;
+    const Eigen::Vector2d db = b - mb;
+    sxx += da.dot(db);
+    sxy += da.x() * db.y() - da.y() * db.x();
+  }
+  fit.angle = std::atan2(sxy, sxx);
+  const Eigen::Rotation2Dd r(fit.angle);
+  const Eigen::Vector2d t = mb - r * ma;
+  fit.translation = Vec3(t.x(), t.y(), 0.0);
+  return fit;
+}
+
+void applyRigid(std::vector<TrackPoint>& track, const RigidFit& fit) {
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(fit.angle, Vec3::UnitZ()).toRotationMatrix();
+  for (TrackPoint& p : track) p.p = r * p.p + fit.translation;
 }
 
 }  // namespace footnav::eval

@@ -72,6 +72,19 @@ struct CheckpointErrors {
 /// metre of travel onto the truth's first metre. 0 when either never moves 1 m.
 [[nodiscard]] double headingAlignment(const std::vector<TrackPoint>& track,
                                       const std::vector<TruthPoint>& truth, double metres = 1.0);
+/// The best rigid 2D fit of a track onto a timed truth (rotation about z and
+/// horizontal translation, least squares over the matched samples: the
+/// closed-form 2D Procrustes / Kabsch solution). Applied as
+/// p' = R(angle) p + translation; z is left alone. Used to score walks whose
+/// truth frame is unrelated to the track's (motion capture).
+struct RigidFit {
+  double angle = 0.0;  ///< rad, CCW
+  Vec3 translation = Vec3::Zero();
+};
+[[nodiscard]] RigidFit rigidAlignment(const std::vector<TrackPoint>& track,
+                                      const std::vector<TruthPoint>& truth);
+void applyRigid(std::vector<TrackPoint>& track, const RigidFit& fit);
+
 /// Rotates positions about `centre` by `angle` about z.
 void rotateTrack(std::vector<TrackPoint>& track, const Vec3& centre, double angle);
 

@@ -45,6 +45,12 @@ std::string toString(LogFormat f) {
       return "xio";
     case LogFormat::Ucr:
       return "ucr";
+    case LogFormat::Gaitmap:
+      return "gaitmap";
+    case LogFormat::OpenShoe:
+      return "openshoe";
+    case LogFormat::Raw6:
+      return "raw6";
   }
   return "auto";
 }
@@ -54,8 +60,11 @@ LogFormat logFormatFromString(std::string_view s) {
   if (s == "footnav") return LogFormat::FootnavV1;
   if (s == "xio") return LogFormat::XioNgimu;
   if (s == "ucr") return LogFormat::Ucr;
+  if (s == "gaitmap") return LogFormat::Gaitmap;
+  if (s == "openshoe") return LogFormat::OpenShoe;
+  if (s == "raw6") return LogFormat::Raw6;
   throw std::invalid_argument("unknown log format '" + std::string(s) +
-                              "' (expected auto, footnav, xio or ucr)");
+                              "' (expected auto, footnav, xio, ucr, gaitmap, openshoe or raw6)");
 }
 
 namespace detail {
@@ -196,14 +205,38 @@ namespace {
 struct TruthColumns {
   int t = -1, x = -1, y = -1, z = -1, yaw = -1;
   double tScale = 1.0;
-  bool zDown = false;  // UCR positionGt.csv: a z-down frame (see below)
+  double pScale = 1.0;
+  bool zDown = false;    // UCR positionGt.csv: a z-down frame (see below)
+  bool axisRow = false;  // gaitmap motion capture: a second header row of axes
   std::size_t count = 0;
 };
+
+/// gaitmap motion capture (mocap_sample.csv): marker names over their
+/// x, y, z columns, mm at 100 Hz, lab frame z up. The heel marker (FCC) of
+/// `foot` is the truth (its README: the IMU sat on the lateral side).
+[[nodiscard]] bool mapGaitmapMocap(const std::vector<std::string_view>& cells, Foot foot,
+                                   TruthColumns& c) {
+  const std::string heel = foot == Foot::Left ? "L_FCC" : "R_FCC";
+  for (std::size_t i = 0; i + 2 < cells.size(); ++i) {
+    if (detail::trim(cells[i]) != heel) continue;
+    c.t = 0;
+    c.x = static_cast<int>(i);
+    c.y = static_cast<int>(i + 1);
+    c.z = static_cast<int>(i + 2);
+    c.tScale = 1.0 / 100.0;
+    c.pScale = 1e-3;
+    c.axisRow = true;
+    c.count = cells.size();
+    return true;
+  }
+  return false;
+}
 
 [[nodiscard]] TruthColumns mapTruthHeader(const std::vector<std::string_view>& cells, Foot foot,
                                           const std::string& name, std::size_t line) {
   TruthColumns c;
   c.count = cells.size();
+  if (mapGaitmapMocap(cells, foot, c)) return c;
   const std::string side = foot == Foot::Left ? "left" : "right";
   bool ucr = false;
   for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -270,6 +303,13 @@ std::vector<TruthPoint> parseTruth(std::string_view text, const std::string& nam
       haveHeader = true;
       continue;
     }
+    if (cols.axisRow) {  // gaitmap's second header row: x, y, z under each marker
+      cols.axisRow = false;
+      if (cells.size() != cols.count ||
+          detail::trim(cells[static_cast<std::size_t>(cols.x)]) != "x")
+        throw InputError(name, ln, "motion-capture header lacks its x, y, z row");
+      continue;
+    }
     if (cells.size() != cols.count) {
       throw InputError(name, ln,
                        "row has " + std::to_string(cells.size()) + " cells, header has " +
@@ -278,7 +318,8 @@ std::vector<TruthPoint> parseTruth(std::string_view text, const std::string& nam
     TruthPoint p;
     p.t = truthCell(cells, cols.t, "t", name, ln) * cols.tScale;
     p.p = Vec3(truthCell(cells, cols.x, "x", name, ln), truthCell(cells, cols.y, "y", name, ln),
-               truthCell(cells, cols.z, "z", name, ln));
+               truthCell(cells, cols.z, "z", name, ln)) *
+          cols.pScale;
     if (cols.zDown) {
       p.p.y() = -p.p.y();
       p.p.z() = -p.p.z();

@@ -33,10 +33,16 @@ enum class LogFormat {
   FootnavV1,  ///< `# footnav log v1`
   XioNgimu,   ///< x-io NGIMU CSV (`Time (s)`, deg/s, g)
   Ucr,        ///< UCR imuMeasLeft/Right.csv (`time_index` at 60 Hz)
+  Gaitmap,    ///< gaitmap two-row header (`sensor`/`axis`, both feet; m/s^2, deg/s)
+  OpenShoe,   ///< OpenShoe MicroStrain `data_inert.txt` (g, rad/s, Gauss, host time stamps)
+  Raw6,       ///< no header, no time: `ax,ay,az,gx,gy,gz` in m/s^2 and rad/s at a given rate
 };
 
+enum class Foot { Left, Right };
+
 [[nodiscard]] std::string toString(LogFormat f);
-/// Parses "auto", "footnav", "xio", "ucr"; throws std::invalid_argument otherwise.
+/// Parses "auto", "footnav", "xio", "ucr", "gaitmap", "openshoe", "raw6";
+/// throws std::invalid_argument otherwise.
 [[nodiscard]] LogFormat logFormatFromString(std::string_view s);
 
 /// What a reader met on the way, for the user and for the `log` JSON block.
@@ -46,6 +52,7 @@ struct LogStats {
   std::size_t duplicateRows = 0;      ///< of which exact repeats of the previous row
   std::size_t nonIncreasingRows = 0;  ///< of which rows whose t did not increase
   std::size_t badRows = 0;            ///< of which unparsable rows (only with skipBadRows)
+  std::size_t missingRows = 0;        ///< of which rows whose inertial cells are all nan (dropouts)
   std::size_t gaps = 0;               ///< gaps in t larger than 1.5 sample periods
   std::size_t lostSamples = 0;        ///< samples missing in those gaps (estimated from the rate)
   std::vector<std::string> warnings;  ///< first few messages "FILE:LINE: ...", capped
@@ -63,6 +70,10 @@ struct WalkLog {
 struct ReadOptions {
   LogFormat format = LogFormat::Auto;
   bool skipBadRows = false;  ///< skip (and count) unparsable rows instead of failing
+  Foot foot = Foot::Left;    ///< which sensor of a two-foot layout (gaitmap)
+  /// Hz; the sample rate of a layout without time stamps (raw6). 0: such a
+  /// file is refused with a sentence that asks for it.
+  double rateHz = 0.0;
 };
 
 /// Reads a walk log from a file (any supported layout). Throws InputError.
@@ -75,10 +86,10 @@ struct ReadOptions {
 void writeLog(std::ostream& os, const WalkLog& log);
 void writeLogFile(const std::string& path, const WalkLog& log);
 
-enum class Foot { Left, Right };
-
-/// Reads a truth file: footnav truth (`t,x,y,z[,yaw]`) or UCR positionGt.csv
-/// (`time_index,pos_left_x,...`; `foot` picks the columns, t = index / 60).
+/// Reads a truth file: footnav truth (`t,x,y,z[,yaw]`), UCR positionGt.csv
+/// (`time_index,pos_left_x,...`; `foot` picks the columns, t = index / 60) or
+/// gaitmap motion capture (`mocap_sample.csv`: the heel marker L_FCC/R_FCC
+/// of `foot`, mm at 100 Hz, t = index / 100).
 [[nodiscard]] std::vector<TruthPoint> readTruth(const std::string& path, Foot foot = Foot::Left);
 [[nodiscard]] std::vector<TruthPoint> parseTruth(std::string_view text, const std::string& name,
                                                  Foot foot = Foot::Left);

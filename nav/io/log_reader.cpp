@@ -2,6 +2,7 @@
 // layouts cli.md names (x-io NGIMU CSV, UCR imuMeas*.csv), converted to SI
 // units and the footnav body frame on the way in.
 #include "nav/io/file_util.hpp"
+#include "nav/io/foreign_log_reader.hpp"
 #include "nav/io/log_io.hpp"
 #include "nav/io/text_util.hpp"
 
@@ -140,6 +141,9 @@ void addWarning(LogStats& stats, std::string msg) {
   return file + ":" + std::to_string(line) + ": ";
 }
 
+/// What RowParser::parse returns for a row of nan inertial cells.
+const std::string kMissingSample = "missing sample";
+
 /// Parses one data row into `s`; returns an empty string or the reason it is bad.
 class RowParser {
  public:
@@ -156,6 +160,14 @@ class RowParser {
              std::to_string(m_map.columns) + ")";
     }
     std::array<double, kRequiredFields> v{};
+    // A row whose six inertial cells are all nan is a missing sample (a
+    // dropout the logger wrote as a row): a gap, not a bad row.
+    bool allNan = true;
+    for (int f = kAx; f <= kGz && allNan; ++f) {
+      double x = 0.0;
+      allNan = parseDouble(cells[idx(f)], x) && std::isnan(x);
+    }
+    if (allNan) return kMissingSample;
     for (int f = 0; f < kRequiredFields; ++f) {
       std::string err = required(cells, f, v[static_cast<std::size_t>(f)]);
       if (!err.empty()) return err;
@@ -332,7 +344,8 @@ struct Header {
     if (h.format == LogFormat::Auto) {
       throw InputError(name, h.line,
                        "unrecognised header '" + std::string(body.substr(0, 80)) +
-                           "' (expected footnav CSV v1, x-io NGIMU or UCR columns)");
+                           "' (expected footnav CSV v1, x-io NGIMU, UCR, gaitmap, OpenShoe or "
+                           "six-number rows)");
     }
     return h;
   }
@@ -367,7 +380,7 @@ void summarise(WalkLog& log, const std::string& name, std::size_t firstDup,
 
 void finishMeta(WalkLog& log, const std::string& name, std::size_t zeroVelRows,
                 std::size_t zeroVelOn) {
-  if (log.format == LogFormat::XioNgimu || log.format == LogFormat::Ucr) {
+  if (log.format != LogFormat::FootnavV1) {
     log.meta.emplace_back("format", toString(log.format));
     log.meta.emplace_back("source", name);
   }
@@ -397,6 +410,18 @@ void decideRate(WalkLog& log, const std::string& name) {
 
 WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptions& opts) {
   WalkLog log;
+  const LogFormat foreign =
+      opts.format == LogFormat::Auto ? detail::sniffForeignLayout(text) : opts.format;
+  if (detail::isForeignLayout(foreign)) {
+    std::vector<std::size_t> sampleLines;
+    detail::parseForeignLog(text, name, opts, foreign, log, sampleLines);
+    log.hasMag = std::any_of(log.samples.begin(), log.samples.end(),
+                             [](const ImuSample& x) { return x.hasMag(); });
+    finishMeta(log, name, 0, 0);
+    decideRate(log, name);
+    countGaps(log, sampleLines, name);
+    return log;
+  }
   detail::LineReader lines(text);
   const Header header = readHeader(lines, name, opts, log.meta);
   log.format = header.format;
@@ -415,7 +440,7 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
   detail::reserveHuge(sampleLines, expected);
   std::vector<std::string_view> cells;
   cells.reserve(map.columns + 2);
-  std::size_t firstDup = 0, firstNonInc = 0, zeroVelRows = 0, zeroVelOn = 0;
+  std::size_t firstDup = 0, firstNonInc = 0, firstMissing = 0, zeroVelRows = 0, zeroVelOn = 0;
   ImuSample s;
   std::string_view line;
   while (lines.next(line)) {
@@ -425,6 +450,11 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
     detail::splitCells(line, cells);
     double zeroVel = kNaN;
     std::string err = parser.parse(cells, s, zeroVel);
+    if (err == kMissingSample) {
+      if (log.stats.missingRows++ == 0) firstMissing = lines.lineNumber();
+      ++log.stats.skippedRows;
+      continue;
+    }
     if (!err.empty()) {
       if (!opts.skipBadRows) throw InputError(name, lines.lineNumber(), err);
       ++log.stats.badRows;
@@ -454,6 +484,11 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
   }
   if (log.samples.capacity() > 2 * log.samples.size() + 1024) log.samples.shrink_to_fit();
   summarise(log, name, firstDup, firstNonInc);
+  if (log.stats.missingRows > 0) {
+    addWarning(log.stats, where(name, firstMissing) + std::to_string(log.stats.missingRows) +
+                              " rows with nan inertial cells skipped as missing samples (first "
+                              "here); the navigation treats them as a gap");
+  }
   log.hasMag = std::any_of(log.samples.begin(), log.samples.end(),
                            [](const ImuSample& x) { return x.hasMag(); });
   finishMeta(log, name, zeroVelRows, zeroVelOn);
