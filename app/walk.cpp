@@ -111,6 +111,7 @@ EpochRec toRecord(const NavEpoch& e) {
   r.accVar = d.accVar;
   r.gyroNorm = d.gyroNorm;
   r.shoe = d.shoe;
+  r.detThreshold = d.threshold;
   const UpdateInfo& o = e.info[static_cast<std::size_t>(EstimatorId::Oekf)];
   r.oekfWeights = toFloat3(o.weights);
   r.oekfFading = static_cast<float>(o.fading);
@@ -123,6 +124,7 @@ EpochRec toRecord(const NavEpoch& e) {
   if (d.raw) f |= kFlagRaw;
   if (d.stance) f |= kFlagStance;
   if (e.dtClamped) f |= kFlagDtClamped;
+  if (e.gap) f |= kFlagGap;
   if (o.updated) f |= kFlagOekfUpdated;
   if (o.outlier) f |= kFlagOekfOutlier;
   if (o.diverged) f |= kFlagOekfDiverged;

@@ -55,9 +55,10 @@ enum EpochFlag : std::uint16_t {
   kFlagOekfDiverged = 1u << 8,
   kFlagKfUpdated = 1u << 9,
   kFlagOekfSliding = 1u << 10,  ///< coasting through a foot slide (no ZUPT, weights 0)
+  kFlagGap = 1u << 11,          ///< in or after a data gap, state held (NavEpoch::gap)
 };
 
-/// One pipeline epoch, compact (168 bytes; NavEpoch is about 800).
+/// One pipeline epoch, compact (176 bytes; NavEpoch is about 800).
 struct EpochRec {
   double t = 0.0;
   std::array<EstRec, kEstimatorCount> est{};
@@ -66,6 +67,7 @@ struct EpochRec {
   float accVar = 0;                    ///< windowed variance of |f|
   float gyroNorm = 0;                  ///< |w|, rad/s
   float shoe = 0;                      ///< SHOE statistic
+  float detThreshold = 1;              ///< detector tau (1: fixed thresholds; DetectorStats)
   std::array<float, 3> oekfWeights{};  ///< activation weights f_i (algorithms.md 6.3)
   float oekfFading = 1;                ///< strong-tracking factor mu_k (7.2)
   std::array<float, 3> oekfRDiag{};    ///< R diagonal, (m/s)^2 (5.2)

@@ -115,6 +115,8 @@ class Worker::Processor {
     m_run->complete.store(true);
   }
 
+  [[nodiscard]] RunCounters counters() const { return m_pipeline.counters(); }
+
   void updateSummary() {
     m_run->setAlignment(m_pipeline.alignment());
     m_run->setSummary(summarize(m_walk, *m_run, m_aligner.applied()));
@@ -202,6 +204,7 @@ void Worker::startRun(const PipelineConfig& cfg) {
   ++m_runGeneration;
   m_walk->setRun(m_run);
   m_processor.reset();
+  m_noticedNav = RunCounters{};
   emit runStarted(m_run);
 }
 
@@ -671,9 +674,33 @@ double stanceFraction(const Run& run, std::size_t n, double window) {
 }
 }  // namespace
 
+void Worker::noticeNavCounters() {
+  if (!m_processor) return;
+  m_status.nav = m_processor->counters();
+  const RunCounters& c = m_status.nav;
+  if (c.gaps > m_noticedNav.gaps) {
+    emit notice({Notice::Level::Warning, Notice::Kind::BadData,
+                 tr("%n gap(s) in the data (%1 s in all, longest %2 s): nothing was integrated "
+                    "across them; each track breaks there and resumes at the next stance.",
+                    "", static_cast<int>(c.gaps))
+                     .arg(c.gapSeconds, 0, 'f', 2)
+                     .arg(c.longestGapSeconds, 0, 'f', 2)});
+  }
+  if (c.watchdogActions > m_noticedNav.watchdogActions) {
+    emit notice({Notice::Level::Warning, Notice::Kind::General,
+                 tr("Stance watchdog: the foot walked without an accepted stance for more than "
+                    "1.5 strides; the detector threshold was raised (%n time(s) so far, longest "
+                    "stretch without stance %1 s).",
+                    "", static_cast<int>(c.watchdogActions))
+                     .arg(c.longestNoStanceSeconds, 0, 'f', 2)});
+  }
+  m_noticedNav = c;
+}
+
 void Worker::publishStatus() {
   const bool live = m_status.mode == WorkerStatus::Mode::Live;
   if (live) updateLiveStats();
+  noticeNavCounters();
   m_status.samples = m_walk ? m_walk->samples.size() : 0;
   m_status.counters = m_walk ? m_walk->counters() : ReceiverCounters{};
   const std::size_t ne = m_run ? m_run->epochs.size() : 0;

@@ -61,6 +61,7 @@ struct WorkerStatus {
   double rateHz = 0.0;  ///< measured over the last second (live), file rate (replay)
   ReceiverCounters counters;
   double stanceFraction = 0.0;  ///< last 10 s (live) or whole walk (replay)
+  footnav::RunCounters nav;     ///< gaps held over, stance watchdog (Pipeline::counters)
   bool stanceWarning = false;   ///< stance fraction stayed near zero
   bool recording = false;
   qint64 recordingMs = 0;
@@ -138,6 +139,8 @@ class Worker : public QObject {
   std::shared_ptr<Walk> m_walk;
   std::shared_ptr<Run> m_run;
   std::unique_ptr<Processor> m_processor;
+  footnav::RunCounters m_noticedNav;  ///< what the last gap / watchdog notices said
+  void noticeNavCounters();
   std::vector<ImuSample> m_decoded;
   ReplaySource m_replay;
   QTimer m_statusTimer;

@@ -17,6 +17,11 @@ struct AlignmentConfig {
   double motionGyro = 0.5;      ///< rad/s, |w| above which the module is no longer still
   bool gyroBias = true;         ///< take the still gyro mean as the initial gyro bias
   double declinationDeg = 0.0;  ///< magnetic declination D, east positive
+  /// The still window ends where a 25 ms mean of |w - median| exceeds
+  /// quietSigma robust spreads of its first part (0: use the whole window)...
+  double quietSigma = 6.0;
+  double quietFloor = 0.01;         ///< rad/s, ...and never below this
+  double quietGuardSeconds = 0.05;  ///< s, dropped before that onset
 };
 
 /// PI complementary (Mahony) attitude fusion, seed paper 2.1.4 (3.2-3.4).
@@ -40,8 +45,8 @@ struct DetectorConfig {
   double accMin = 9.0;           ///< m/s^2, T_a,min (C1)
   double accMax = 11.0;          ///< m/s^2, T_a,max (C1)
   double varianceWindow = 0.15;  ///< s, centred window of the |a| variance (n = 15 at 100 Hz)
-  double accVarMax = 0.5;        ///< (m/s^2)^2, T_sigma_a (C2); algorithms.md 4.1 "tighter 0.5-1"
-  double gyroMax = 0.87;         ///< rad/s, T_w (C3), 50 deg/s
+  double accVarMax = 0.15;       ///< (m/s^2)^2, T_sigma_a (C2); adaptive tau widens it per walk
+  double gyroMax = 0.25;         ///< rad/s, T_w (C3); paper 50 deg/s, see docs/decisions.md
   double medianWindow = 0.11;    ///< s, median filter of the binary decision (11 at 100 Hz)
   double minStance = 0.05;       ///< s, shorter stance runs are dropped
   // SHOE / GLRT (Skog et al. 2010)
@@ -49,11 +54,33 @@ struct DetectorConfig {
   double shoeSigmaAcc = 0.01;              ///< m/s^2, detector weight sigma_a
   double shoeSigmaGyro = 0.1 * kDegToRad;  ///< rad/s, detector weight sigma_w
   double shoeGamma = 3e4;                  ///< threshold gamma
+  // Adaptation (docs/decisions.md "Adaptive stance detection"). Each
+  // condition is scaled to a ratio r (r < 1: the condition holds; SHOE: the
+  // square root of T / gamma), the statistic is s = max of them and a sample
+  // is stance while s < tau. tau = 1 is the fixed detector above. A walking
+  // foot is still once in every stride, so tau follows the quietest
+  // adaptQuietSeconds of the last adaptWindow: tau = clamp(adaptGain x that
+  // level, 1, adaptMax). Normal walking stays at tau = 1; a run or a
+  // shock-ringing IMU whose foot-flat never meets the fixed thresholds raises it.
+  bool adaptive = true;
+  double adaptWindow = 1.6;         ///< s, searched for the quietest window (>= one stride)
+  double adaptQuietSeconds = 0.05;  ///< s, length of that quietest window
+  double adaptGain = 2.0;           ///< tau over the quiet level
+  double adaptMax = 6.0;            ///< largest adapted tau
+  /// Stance watchdog: while the IMU shows gait (peak |w| of the last
+  /// adaptWindow above gaitGyro) but no stance was accepted for
+  /// watchdogStrides stride periods, tau is raised by watchdogBoost (again
+  /// every half period, up to watchdogMax); it relaxes as stances return.
+  bool watchdog = true;
+  double watchdogStrides = 1.5;
+  double watchdogBoost = 1.3;
+  double watchdogMax = 8.0;
+  double gaitGyro = 1.5;  ///< rad/s, a swing's rate: below it the foot is not walking
 };
 
 /// Continuous-time noise densities of the error-state model (2.2).
 struct ProcessNoise {
-  double accNoise = 0.05;      ///< m/s^2/sqrt(Hz), sigma_a (practical ZUPT tuning)
+  double accNoise = 0.1;  ///< m/s^2/sqrt(Hz), sigma_a (real feet: shock, vibration; decisions.md)
   double gyroNoise = 8.7e-4;   ///< rad/s/sqrt(Hz), sigma_g
   double accBiasWalk = 1e-4;   ///< m/s^2/sqrt(s), sigma_ba
   double gyroBiasWalk = 1e-5;  ///< rad/s/sqrt(s), sigma_bg
@@ -72,7 +99,13 @@ struct InitialUncertainty {
 struct KfConfig {
   ProcessNoise noise;
   InitialUncertainty initial;
-  double sigmaZupt = 0.01;          ///< m/s, sigma_zv of the zero-velocity measurement
+  double sigmaZupt = 0.01;  ///< m/s, sigma_zv of the zero-velocity measurement
+  /// Yaw and the vertical gyro bias as Schmidt consider states of the
+  /// zero-velocity (and position-hold) update: ZUPT sees them only through
+  /// the swing's accelerations, where unmodelled motion of a real foot would
+  /// be read as heading error (docs/decisions.md). Magnetometer heading and
+  /// ZARU still correct them.
+  bool headingConsider = false;
   bool positionHold = false;        ///< stance position hold pseudo-measurement [I-2]
   double sigmaPositionHold = 0.01;  ///< m
   /// Zero angular-rate update in stance, only while the bias-corrected rate
@@ -121,7 +154,7 @@ struct OekfConfig {
   double slideOnsetSeconds = 0.03;  ///< s, window n of the updates tested
   /// Sum of the window's innovations, in its sigmas, that makes a slide. The
   /// test runs at every stance sample, so it must be far above the gate.
-  double slideSigma = 6.0;
+  double slideSigma = 4.0;
   double slideMaxSeconds = 0.4;  ///< s, the longest coast; then updates resume
   double slideAcc = 0.5;         ///< m/s^2, horizontal acceleration that shows the foot moving
 };
@@ -133,7 +166,7 @@ struct MagAidingConfig {
   double sigmaDeg = 5.0;            ///< deg, heading measurement noise
   double fieldTolerance = 0.1;      ///< relative |m| deviation from the reference allowed
   double dipToleranceDeg = 5.0;     ///< deg, dip deviation from the reference allowed
-  double innovationGateDeg = 20.0;  ///< deg, larger heading innovations are refused
+  double innovationGateDeg = 20.0;  ///< deg, larger heading innovations (and > 3 sigma) refused
   double minStanceSeconds = 0.1;    ///< s, aid only after the stance has lasted this long
 };
 
@@ -174,8 +207,15 @@ struct PipelineConfig {
   /// never invented (architecture: Time).
   double dtMinFactor = 0.5;
   double dtMaxFactor = 2.0;
-  double maxStepSeconds =
-      0.5;  ///< s, a longer gap (a pause, an unplugged cable) is integrated as this
+  double maxStepSeconds = 0.5;  ///< s, a longer step (short of a gap) is integrated as this
+  /// A step longer than this is a gap in the data (lost rows, a NaN block, a
+  /// time jump, a reconnect): never integrated. Every estimator holds its
+  /// state until the next stance, then resumes there with the displacement
+  /// of its pre-gap walking velocity over the gap and its covariance widened
+  /// by what the gap could hide (docs/decisions.md "Gaps").
+  double gapSeconds = 0.1;
+  double gapSpeedSigma = 0.3;    ///< m/s, walking-speed uncertainty over a gap
+  double gapYawRateSigma = 0.5;  ///< rad/s, heading uncertainty gained per second of gap
 };
 
 }  // namespace footnav

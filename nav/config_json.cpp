@@ -12,20 +12,24 @@ NLOHMANN_JSON_SERIALIZE_ENUM(DetectorType, {{DetectorType::MultiCondition, "mult
                                             {DetectorType::Shoe, "shoe"}})
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(AlignmentConfig, maxSeconds, minSeconds, motionGyro,
-                                                gyroBias, declinationDeg)
+                                                gyroBias, declinationDeg, quietSigma, quietFloor,
+                                                quietGuardSeconds)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FusionConfig, kp, ki, integralMax, accGate,
                                                 gyroGate, stanceOnly, useMagnetometer, magWeight)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DetectorConfig, type, accMin, accMax,
                                                 varianceWindow, accVarMax, gyroMax, medianWindow,
                                                 minStance, shoeWindow, shoeSigmaAcc, shoeSigmaGyro,
-                                                shoeGamma)
+                                                shoeGamma, adaptive, adaptWindow, adaptQuietSeconds,
+                                                adaptGain, adaptMax, watchdog, watchdogStrides,
+                                                watchdogBoost, watchdogMax, gaitGyro)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ProcessNoise, accNoise, gyroNoise, accBiasWalk,
                                                 gyroBiasWalk)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(InitialUncertainty, position, velocity, attitudeDeg,
                                                 accBias, gyroBiasDeg)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(KfConfig, noise, initial, sigmaZupt, positionHold,
-                                                sigmaPositionHold, zaru, sigmaZaru, zaruGyroMax,
-                                                zaruHz, innovationClip)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(KfConfig, noise, initial, sigmaZupt,
+                                                headingConsider, positionHold, sigmaPositionHold,
+                                                zaru, sigmaZaru, zaruGyroMax, zaruHz,
+                                                innovationClip)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(OekfConfig, sageHusa, b, rMin, rMax,
                                                 skipFirstUpdates, outlierTest, inflateNoise, kappa,
                                                 divergenceTest, lambda, rho, beta, muMax,
@@ -41,7 +45,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ImpulseConfig, enabled, stillAcc
                                                 gyro)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PipelineConfig, gravity, alignment, fusion,
                                                 detector, kf, oekf, magAiding, prefilter, impulse,
-                                                dtMinFactor, dtMaxFactor, maxStepSeconds)
+                                                dtMinFactor, dtMaxFactor, maxStepSeconds,
+                                                gapSeconds, gapSpeedSigma, gapYawRateSigma)
 
 namespace {
 /// Every key of `given` must exist in `known` (the defaults), recursively.

@@ -4,6 +4,7 @@
 #include "nav/analysis/prefilter.hpp"
 #include "nav/attitude/alignment.hpp"
 #include "nav/attitude/fusion.hpp"
+#include "nav/attitude/rotation.hpp"
 #include "nav/filters/estimators.hpp"
 #include "nav/zupt/detector.hpp"
 
@@ -129,11 +130,43 @@ struct Pipeline::Impl {
   void run(const ImuSample& s, const DetectorStats& st, std::vector<NavEpoch>& out) {
     double dt = first ? 0.0 : s.t - lastT;
     first = false;
+    const double prevT = lastT;
     lastT = s.t;
     const double nominal = 1.0 / rateHz;
     const bool irregular =
         dt > 0.0 && (dt < cfg.dtMinFactor * nominal || dt > cfg.dtMaxFactor * nominal);
     if (irregular) ++clamped;
+    if (dt > cfg.gapSeconds) {  // never integrated (PipelineConfig::gapSeconds)
+      ++counters.gaps;
+      counters.gapSeconds += dt;
+      counters.longestGapSeconds = std::max(counters.longestGapSeconds, dt);
+      if (!bridging) heldFrom = prevT;
+      bridging = true;
+    }
+    if (bridging) {
+      if (!st.stance) {
+        hold(s, st, irregular, out);
+        return;
+      }
+      // The first stance after the gap: every estimator resumes here.
+      counters.heldSeconds += s.t - heldFrom;
+      bridging = false;
+      GapResume g;
+      g.t = s.t;
+      g.up = s.acc;
+      g.speedSigma = cfg.gapSpeedSigma;
+      g.yawRateSigma = cfg.gapYawRateSigma;
+      const Quat level = relevelKeepingYaw(fusion.attitude(), s.acc);
+      if (alignment.magFieldUt > 0.0 && s.hasMag() &&
+          magneticGate(level, s.mag, alignment.magFieldUt, alignment.magDipDeg,
+                       cfg.magAiding.fieldTolerance, cfg.magAiding.dipToleranceDeg)) {
+        g.turn = magneticYawError(level, s.mag, cfg.alignment.declinationDeg * kDegToRad);
+      }
+      ins.resumeAfterGap(g);
+      fusion.setAttitude(Eigen::AngleAxisd(g.turn, Vec3::UnitZ()) * level);
+      pendingResume = g;
+      dt = 0.0;
+    }
     dt = std::clamp(dt, 0.0, cfg.maxStepSeconds);
 
     StepContext ctx;
@@ -154,7 +187,24 @@ struct Pipeline::Impl {
     e.est[0] = ins.state();
     e.info[0] = ins.info();
     e.dtClamped = irregular;
-    staged.push_back({s, dt, ctx});  // the KF and OEKF columns: flush()
+    staged.push_back({s, dt, ctx, Staged::Kind::Step, pendingResume});  // KF, OEKF: flush()
+    pendingResume.reset();
+  }
+
+  /// A sample in or after a gap, before the next stance: nothing moves.
+  void hold(const ImuSample& s, const DetectorStats& st, bool irregular,
+            std::vector<NavEpoch>& out) {
+    stanceSamples = 0;
+    prevStance = false;
+    NavEpoch& e = out.emplace_back();
+    e.t = s.t;
+    e.detector = st;
+    e.fusion = fusion.attitude();
+    e.est[0] = ins.state();
+    e.info[0] = UpdateInfo{};
+    e.dtClamped = irregular;
+    e.gap = true;
+    staged.push_back({s, 0.0, StepContext{}, Staged::Kind::Hold, std::nullopt});
   }
 
   /// Runs the KF and the OEKF over the staged steps, whose epochs are the
@@ -169,7 +219,10 @@ struct Pipeline::Impl {
     const auto runFilter = [this, n](KfEstimator& est, const auto& take) {
       for (std::size_t i = 0; i < n; ++i) {
         const Staged& st = staged[i];
-        est.step(st.sample, st.dt, st.ctx);
+        if (st.kind == Staged::Kind::Step) {
+          if (st.resume) est.resumeAfterGap(*st.resume);
+          est.step(st.sample, st.dt, st.ctx);
+        }
         take(i, est);
       }
     };
@@ -223,11 +276,18 @@ struct Pipeline::Impl {
   bool prevStance = false;
   std::size_t stanceSamples = 0;
   std::size_t clamped = 0;
+  RunCounters counters;
+  bool bridging = false;
+  double heldFrom = 0.0;
+  std::optional<GapResume> pendingResume;
 
   struct Staged {
+    enum class Kind : std::uint8_t { Step, Hold };
     ImuSample sample;
     double dt;
     StepContext ctx;
+    Kind kind = Kind::Step;
+    std::optional<GapResume> resume;  ///< resume after a gap before this step
   };
   /// Below this a second thread costs more than it saves (~20 us to start,
   /// ~0.4 us of filter per sample).
@@ -267,5 +327,11 @@ std::size_t Pipeline::latencySamples() const {
 }
 std::size_t Pipeline::impulsesReplaced() const { return m_impl->impulses.replaced(); }
 std::size_t Pipeline::clampedSteps() const { return m_impl->clamped; }
+RunCounters Pipeline::counters() const {
+  RunCounters c = m_impl->counters;
+  c.watchdogActions = m_impl->detector.watchdogActions();
+  c.longestNoStanceSeconds = m_impl->detector.longestNoStanceSeconds();
+  return c;
+}
 
 }  // namespace footnav

@@ -25,10 +25,13 @@ inline constexpr std::size_t kEstimatorCount = 3;
 
 /// The detector's per-sample statistics, kept so a window can plot them.
 struct DetectorStats {
-  float accNorm = 0;                        ///< |f|, m/s^2
-  float accVar = 0;                         ///< windowed variance of |f|, (m/s^2)^2
-  float gyroNorm = 0;                       ///< |w|, rad/s
-  float shoe = 0;                           ///< SHOE test statistic T
+  float accNorm = 0;      ///< |f|, m/s^2
+  float accVar = 0;       ///< windowed variance of |f|, (m/s^2)^2
+  float gyroNorm = 0;     ///< |w|, rad/s
+  float shoe = 0;         ///< SHOE test statistic T
+  float stat = 0;         ///< detector statistic s (max of the scaled conditions; < tau: stance)
+  float threshold = 1;    ///< tau in use (1 = the fixed thresholds; adapted or watchdog-raised)
+  bool watchdog = false;  ///< the watchdog raised tau at this sample
   bool c1 = false, c2 = false, c3 = false;  ///< the multi-condition detector's conditions
   bool raw = false;     ///< detector decision before median filter / minimum length
   bool stance = false;  ///< final decision used by the filters
@@ -63,6 +66,20 @@ struct NavEpoch {
   std::array<EstimatorState, kEstimatorCount> est;
   std::array<UpdateInfo, kEstimatorCount> info;
   bool dtClamped = false;  ///< dt outside [0.5, 2] x nominal
+  /// In a gap of the data or after it, before the next stance: the
+  /// estimators hold their state (nothing integrated); the track breaks
+  /// before the next epoch without this flag.
+  bool gap = false;
+};
+
+/// What the pipeline did about gaps and stance detection over a run.
+struct RunCounters {
+  std::size_t gaps = 0;             ///< steps longer than PipelineConfig::gapSeconds
+  double gapSeconds = 0.0;          ///< their total length, s
+  double longestGapSeconds = 0.0;   ///< s
+  double heldSeconds = 0.0;         ///< s held after gaps until a stance (gaps included)
+  std::size_t watchdogActions = 0;  ///< DetectorConfig::watchdog raises
+  double longestNoStanceSeconds = 0.0;
 };
 
 /// Result of the initial alignment (1.3).
@@ -112,6 +129,8 @@ class Pipeline {
   [[nodiscard]] std::size_t clampedSteps() const;
   /// Samples the impulse rejection replaced (PipelineConfig::impulse).
   [[nodiscard]] std::size_t impulsesReplaced() const;
+  /// Gaps bridged, the stance watchdog's actions, the longest stretch without stance.
+  [[nodiscard]] RunCounters counters() const;
 
  private:
   struct Impl;

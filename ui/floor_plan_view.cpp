@@ -85,13 +85,24 @@ void FloorPlanView::extendTracks() {
         if (i < tr.consumed) continue;
         const app::EstRec& est = rec->est[e];
         const QPointF p(est.p[0], est.p[1]);
+        // A gap in the data: the estimators held their state; the line
+        // breaks and starts again at the first epoch after it.
+        if (rec->has(app::kFlagGap)) {
+          tr.gapPending = have[e];
+          continue;
+        }
+        const bool resumed = tr.gapPending;
+        if (resumed) {
+          tr.gapPending = false;
+          tr.breaks.push_back(tr.world.size());
+        }
         if (!have[e]) {
           tr.minX = tr.maxX = p.x();
           tr.minY = tr.maxY = p.y();
           have[e] = true;
         } else {
           const double dx = p.x() - last[e].x(), dy = p.y() - last[e].y();
-          if (dx * dx + dy * dy < tol2) continue;
+          if (!resumed && dx * dx + dy * dy < tol2) continue;
           tr.minX = std::min(tr.minX, p.x());
           tr.maxX = std::max(tr.maxX, p.x());
           tr.minY = std::min(tr.minY, p.y());
@@ -517,12 +528,16 @@ void FloorPlanView::paintTracks(const std::array<qsizetype, kEstimatorCount>& fr
     };
     QPointF prev = map(tr.world[start]);
     int prevX = pixelOf(prev.x()), prevY = pixelOf(prev.y());
+    auto nextBreak = std::upper_bound(tr.breaks.begin(), tr.breaks.end(), start);
     for (qsizetype i = start + 1; i < tr.world.size(); ++i) {
       const QPointF s = map(tr.world[i]);
       const int x = pixelOf(s.x()), y = pixelOf(s.y());
-      if ((x == prevX && y == prevY) ||
-          drawn.insertStep(prevX, prevY, x, y,
-                           segmentKey(pixelKey(prevX, prevY), pixelKey(x, y)))) {
+      if (nextBreak != tr.breaks.end() && *nextBreak == i) {  // no line across a gap
+        ++nextBreak;
+        m_trackRaster.endRun();
+      } else if ((x == prevX && y == prevY) ||
+                 drawn.insertStep(prevX, prevY, x, y,
+                                  segmentKey(pixelKey(prevX, prevY), pixelKey(x, y)))) {
         m_trackRaster.segment(prev * dpr, s * dpr, width);
       } else {
         m_trackRaster.endRun();  // this pixel step is on the layer already

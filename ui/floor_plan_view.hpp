@@ -104,6 +104,8 @@ class FloorPlanView : public QWidget {
   struct Track {
     TrackPoints world;                              // decimated positions (m)
     std::vector<std::uint32_t> index;               // epoch index of each point
+    std::vector<qsizetype> breaks;                  // points that follow a data gap (rising)
+    bool gapPending = false;                        // a gap epoch since the last point
     std::size_t consumed = 0;                       // epochs looked at
     double minX = 0, maxX = 0, minY = 0, maxY = 0;  // bounds of `world` (kept as it grows)
   };

@@ -542,13 +542,17 @@ void MainWindow::updateStatusBar() {
   m_sbSource->setText(source);
   m_sbRate->setText(tr("%1 Hz").arg(st.rateHz, 0, 'f', st.rateHz < 10 ? 1 : 0));
   m_sbSamples->setText(tr("%1 samples").arg(st.samples));
-  m_sbLost->setText(tr("lost %1").arg(st.counters.lostSamples));
+  m_sbLost->setText(st.nav.gaps > 0
+                        ? tr("lost %1, %n gap(s) held", "", static_cast<int>(st.nav.gaps))
+                              .arg(st.counters.lostSamples)
+                        : tr("lost %1").arg(st.counters.lostSamples));
   m_sbCrc->setText(tr("CRC errors %1").arg(st.counters.crcErrors + st.counters.badTextLines));
   if (m_exportMenu) m_exportMenu->setEnabled(m_walk && m_run && m_run->epochs.size() > 0);
   m_sbStance->setText(tr("stance %1 %").arg(100.0 * st.stanceFraction, 0, 'f', 0));
   const bool bad = st.counters.lostSamples > 0 || st.counters.crcErrors > 0;
-  m_sbLost->setStyleSheet(st.counters.lostSamples > 0 ? QStringLiteral("color:#B23B00;")
-                                                      : QString());
+  m_sbLost->setStyleSheet(st.counters.lostSamples > 0 || st.nav.gaps > 0
+                              ? QStringLiteral("color:#B23B00;")
+                              : QString());
   m_sbCrc->setStyleSheet(bad && st.counters.crcErrors > 0 ? QStringLiteral("color:#B23B00;")
                                                           : QString());
   m_sbStance->setStyleSheet(st.stanceWarning ? QStringLiteral("color:#B23B00;font-weight:bold;")

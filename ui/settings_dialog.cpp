@@ -257,8 +257,21 @@ void SettingsDialog::buildTabs() {
         [](PipelineConfig& c) -> double& { return c.dtMaxFactor; }, 1.0, 1000.0);
     t.real(
         "maxStepSeconds", tr("Longest integrated step"), tr("s"),
-        tr("A longer gap (a pause, an unplugged cable) is integrated as this long."),
+        tr("A longer step, short of a gap, is integrated as this long."),
         [](PipelineConfig& c) -> double& { return c.maxStepSeconds; }, 1e-3, 60.0);
+    t.real(
+        "gapSeconds", tr("Gap in the data"), tr("s"),
+        tr("A longer step (lost rows, a reconnect) is never integrated: the estimators hold until "
+           "the next stance and resume there."),
+        [](PipelineConfig& c) -> double& { return c.gapSeconds; }, 1e-3, 60.0);
+    t.real(
+        "gapSpeedSigma", tr("Gap speed uncertainty"), tr("m/s"),
+        tr("Walking-speed uncertainty that widens the position covariance over a gap."),
+        [](PipelineConfig& c) -> double& { return c.gapSpeedSigma; }, 0.0, 10.0);
+    t.real(
+        "gapYawRateSigma", tr("Gap heading uncertainty"), tr("rad/s"),
+        tr("Heading uncertainty gained per second of gap."),
+        [](PipelineConfig& c) -> double& { return c.gapYawRateSigma; }, 0.0, 10.0);
     t.section(tr("Initial alignment"));
     t.real(
         "alignment.maxSeconds", tr("Longest still interval"), tr("s"),
@@ -279,6 +292,19 @@ void SettingsDialog::buildTabs() {
         "alignment.declinationDeg", tr("Magnetic declination"), tr("deg"),
         tr("Angle from true to magnetic north, east positive; turns magnetic heading into true."),
         [](PipelineConfig& c) -> double& { return c.alignment.declinationDeg; }, -180.0, 180.0);
+    t.real(
+        "alignment.quietSigma", tr("Quiet start test"), tr("σ"),
+        tr("The still window ends where the rate leaves this many spreads of its first part (0: "
+           "the whole window)."),
+        [](PipelineConfig& c) -> double& { return c.alignment.quietSigma; }, 0.0, 1000.0);
+    t.real(
+        "alignment.quietFloor", tr("Quiet start floor"), tr("rad/s"),
+        tr("The quiet start test never fires below this rate deviation."),
+        [](PipelineConfig& c) -> double& { return c.alignment.quietFloor; }, 0.0, 10.0);
+    t.real(
+        "alignment.quietGuardSeconds", tr("Quiet start guard"), tr("s"),
+        tr("Dropped before the first motion the quiet start test finds."),
+        [](PipelineConfig& c) -> double& { return c.alignment.quietGuardSeconds; }, 0.0, 10.0);
   }
   {
     SettingsTab t(m_tabs, tr("Attitude fusion"), &m_fields, this);
@@ -374,6 +400,45 @@ void SettingsDialog::buildTabs() {
         "detector.shoeGamma", tr("SHOE threshold γ"), QString(),
         tr("Stance while the SHOE statistic stays below this."),
         [](PipelineConfig& c) -> double& { return c.detector.shoeGamma; }, 0.0, kBig);
+    t.section(tr("Adaptive threshold"));
+    t.flag("detector.adaptive", tr("Adapt to the walk"),
+           tr("Scale the thresholds by tau from the quietest window of the last stride."),
+           [](PipelineConfig& c) -> bool& { return c.detector.adaptive; });
+    t.real(
+        "detector.adaptWindow", tr("Adaptation window"), tr("s"),
+        tr("Searched for the quietest window; at least one stride."),
+        [](PipelineConfig& c) -> double& { return c.detector.adaptWindow; }, 0.01, 60.0);
+    t.real(
+        "detector.adaptQuietSeconds", tr("Quietest window"), tr("s"),
+        tr("Length of the quietest window whose level sets tau."),
+        [](PipelineConfig& c) -> double& { return c.detector.adaptQuietSeconds; }, 0.001, 10.0);
+    t.real(
+        "detector.adaptGain", tr("Adaptation gain"), tr("×"),
+        tr("tau = this times the quiet level (never below 1)."),
+        [](PipelineConfig& c) -> double& { return c.detector.adaptGain; }, 0.0, 100.0);
+    t.real(
+        "detector.adaptMax", tr("Largest adapted tau"), tr("×"),
+        tr("The adapted thresholds never exceed this many times the fixed ones."),
+        [](PipelineConfig& c) -> double& { return c.detector.adaptMax; }, 1.0, 1000.0);
+    t.flag("detector.watchdog", tr("Stance watchdog"),
+           tr("Raise tau while the foot walks without an accepted stance."),
+           [](PipelineConfig& c) -> bool& { return c.detector.watchdog; });
+    t.real(
+        "detector.watchdogStrides", tr("Watchdog after"), tr("strides"),
+        tr("Stride periods without stance before the watchdog acts."),
+        [](PipelineConfig& c) -> double& { return c.detector.watchdogStrides; }, 0.1, 100.0);
+    t.real(
+        "detector.watchdogBoost", tr("Watchdog boost"), tr("×"),
+        tr("Factor tau is raised by at each action."),
+        [](PipelineConfig& c) -> double& { return c.detector.watchdogBoost; }, 1.0, 100.0);
+    t.real(
+        "detector.watchdogMax", tr("Watchdog largest tau"), tr("×"),
+        tr("The watchdog never raises tau above this."),
+        [](PipelineConfig& c) -> double& { return c.detector.watchdogMax; }, 1.0, 1000.0);
+    t.real(
+        "detector.gaitGyro", tr("Gait rate"), tr("rad/s"),
+        tr("Peak rate of the last window above which the foot is taken to be walking."),
+        [](PipelineConfig& c) -> double& { return c.detector.gaitGyro; }, 0.0, 1000.0);
   }
   {
     SettingsTab t(m_tabs, tr("KF"), &m_fields, this);
@@ -425,6 +490,9 @@ void SettingsDialog::buildTabs() {
         "kf.sigmaPositionHold", tr("Position hold noise"), tr("m"),
         tr("Standard deviation of the position hold pseudo-measurement."),
         [](PipelineConfig& c) -> double& { return c.kf.sigmaPositionHold; }, 0.0, kInf);
+    t.flag("kf.headingConsider", tr("Heading as consider state"),
+           tr("Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt)."),
+           [](PipelineConfig& c) -> bool& { return c.kf.headingConsider; });
     t.flag("kf.zaru", tr("Zero angular-rate update"),
            tr("In stance, also measure that the angular rate is zero (observes the gyro bias)."),
            [](PipelineConfig& c) -> bool& { return c.kf.zaru; });

@@ -132,9 +132,13 @@ ZuptPanel::ZuptPanel(QWidget* parent) : Panel(parent) {
   const int gyro = m_gyro->addLine(tr("|ω|"), theme::axisColor(0));
   m_gyro->setSecondaryAxis(tr("(m/s²)²"));
   const int var = m_gyro->addLine(tr("σ²|a|"), QColor(0x8E, 0x44, 0xAD), true);
-  m_gyro->setGroupFiller({gyro, var}, epochGroupFiller<2>(&m_state, [](const app::EpochRec& e) {
-                           return std::array<double, 2>{e.gyroNorm, e.accVar};
-                         }));
+  // The adapted threshold: T_ω times the detector's tau (1 = the fixed one).
+  const int adapted = m_gyro->addLine(tr("adapted T ω"), theme::thresholdColor());
+  m_gyro->setGroupFiller(
+      {gyro, var, adapted}, epochGroupFiller<3>(&m_state, [this](const app::EpochRec& e) {
+        const double tw = m_state.run ? m_state.run->config().detector.gyroMax : 0.0;
+        return std::array<double, 3>{e.gyroNorm, e.accVar, tw * e.detThreshold};
+      }));
   m_gyro->setBands([this](double t0, double t1, std::vector<TimeChart::Band>& out) {
     stanceBands(m_state, t0, t1, out);
   });

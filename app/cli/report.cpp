@@ -194,9 +194,17 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
               {"skipped_rows", stats.log.skippedRows},
               // Beside cli.md's keys: what the pipeline changed or clamped.
               {"impulses_replaced", stats.impulsesReplaced},
-              {"irregular_steps", stats.irregularSteps}};
+              {"irregular_steps", stats.irregularSteps},
+              {"missing_rows", stats.log.missingRows},
+              // Gaps never integrated: held until the next stance (Pipeline::counters).
+              {"gaps", stats.counters.gaps},
+              {"gap_s", round6(stats.counters.gapSeconds)},
+              {"longest_gap_s", round6(stats.counters.longestGapSeconds)},
+              {"held_s", round6(stats.counters.heldSeconds)}};
   j["zupt"] = {{"intervals", run.zupt().size()},
-               {"stationary_fraction", round6(run.stationaryFraction())}};
+               {"stationary_fraction", round6(run.stationaryFraction())},
+               {"longest_without_stance_s", round6(stats.counters.longestNoStanceSeconds)},
+               {"watchdog_actions", stats.counters.watchdogActions}};
   j["alignment"] = {{"seconds", round6(stats.alignment.seconds)},
                     {"heading_deg", round6(stats.alignment.headingDeg)},
                     {"heading_source", stats.alignment.headingSource}};
@@ -264,9 +272,20 @@ void printMetricsTable(const nlohmann::json& m) {
               log["samples"].get<long long>(), log["duration_s"].get<double>(),
               log["rate_hz"].get<double>(), log["lost_samples"].get<long long>(),
               log["skipped_rows"].get<long long>());
-  std::printf("zupt: %lld stationary intervals, %.1f %% of samples stationary\n",
-              m["zupt"]["intervals"].get<long long>(),
-              100.0 * m["zupt"]["stationary_fraction"].get<double>());
+  std::printf(
+      "zupt: %lld stationary intervals, %.1f %% of samples stationary, longest without "
+      "stance %.2f s, watchdog acted %lld times\n",
+      m["zupt"]["intervals"].get<long long>(),
+      100.0 * m["zupt"]["stationary_fraction"].get<double>(),
+      m["zupt"]["longest_without_stance_s"].get<double>(),
+      m["zupt"]["watchdog_actions"].get<long long>());
+  if (log["gaps"].get<long long>() > 0) {
+    std::printf(
+        "gaps: %lld in the data (%.2f s, longest %.2f s), never integrated: held %.2f s "
+        "until the next stance\n",
+        log["gaps"].get<long long>(), log["gap_s"].get<double>(),
+        log["longest_gap_s"].get<double>(), log["held_s"].get<double>());
+  }
   std::printf("heading: %.2f deg from %s\n\n", m["alignment"]["heading_deg"].get<double>(),
               m["alignment"]["heading_source"].get<std::string>().c_str());
   bool table = false;  // the Table 4 header only above rows that fill it

@@ -73,12 +73,14 @@ struct RunStats {
   Alignment alignment;
   std::size_t irregularSteps = 0;    ///< dt outside the nominal band (Pipeline::clampedSteps)
   std::size_t impulsesReplaced = 0;  ///< Pipeline::impulsesReplaced
+  RunCounters counters;              ///< Pipeline::counters (gaps, stance watchdog)
 
   /// What the pipeline itself reports: alignment and its counters.
   void takeFrom(const Pipeline& p) {
     alignment = p.alignment();
     irregularSteps = p.clampedSteps();
     impulsesReplaced = p.impulsesReplaced();
+    counters = p.counters();
   }
 };
 

@@ -17,6 +17,10 @@ class AttitudeFusion {
   void reset(const Quat& q, const Vec3& gyroBias, double magFieldUt, double magDipDeg,
              double declinationRad);
 
+  /// Sets the attitude (after a gap in the data), keeping the integral term
+  /// and the magnetometer references.
+  void setAttitude(const Quat& q) { m_q = q.normalized(); }
+
   /// One step (3.2 steps 1-7). `stance` opens the accelerometer gate (3.3).
   void update(const ImuSample& s, double dt, bool stance);
 

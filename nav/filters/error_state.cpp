@@ -110,6 +110,39 @@ void ErrorStateCore::applyFading(double mu, bool velocityOnly) {
   m_p.diagonal() += m_qd;
 }
 
+void ErrorStateCore::resumeAfterGap(const Vec3& displacement, const Quat& q, double positionSigma,
+                                    double yawSigma) {
+  m_x.p += displacement;
+  m_x.v.setZero();
+  m_x.q = q.normalized();
+  // The biases keep their estimates and covariance; position, velocity and
+  // attitude start over from what the gap leaves known.
+  const Mat15 keep = m_p;
+  m_p.topRows<9>().setZero();
+  m_p.leftCols<9>().setZero();
+  m_p.bottomRightCorner<6, 6>() = keep.bottomRightCorner<6, 6>();
+  const double pv = keep.block<3, 3>(kIdxP, kIdxP).trace() / 3.0;
+  for (int i = 0; i < 3; ++i) {
+    m_p(kIdxP + i, kIdxP + i) = pv + (i < 2 ? positionSigma * positionSigma : 0.01);
+    m_p(kIdxV + i, kIdxV + i) = 0.05 * 0.05;
+  }
+  const double tilt = 2.0 * kDegToRad;
+  m_p(kIdxTheta, kIdxTheta) = tilt * tilt;
+  m_p(kIdxTheta + 1, kIdxTheta + 1) = tilt * tilt;
+  m_p(kIdxTheta + 2, kIdxTheta + 2) = keep(kIdxTheta + 2, kIdxTheta + 2) + yawSigma * yawSigma;
+  m_fresh = false;
+}
+
+ConsiderSet ErrorStateCore::headingConsiderSet() const {
+  ConsiderSet c;
+  c.count = 2;
+  c.dir[0].setZero();
+  c.dir[0](kIdxTheta + 2) = 1.0;  // yaw (dtheta in n, about up)
+  c.dir[1].setZero();
+  c.dir[1].segment<3>(kIdxBg) = m_x.q.conjugate() * Vec3::UnitZ();  // body vertical, unit
+  return c;
+}
+
 void ErrorStateCore::inject(const Vec15& dx) {
   // 2.5: inject into the nominal state and reset the error state to zero.
   m_x.p += dx.segment<3>(kIdxP);

@@ -22,6 +22,15 @@ inline constexpr int kIdxTheta = 6;
 inline constexpr int kIdxBa = 9;
 inline constexpr int kIdxBg = 12;
 
+/// Directions of the error state that a measurement must not correct
+/// (Schmidt "consider" states): the gain's component along each is removed,
+/// and the Joseph form, exact for any gain, keeps P honest about them. At
+/// most two orthonormal directions.
+struct ConsiderSet {
+  int count = 0;
+  std::array<Vec15, 2> dir{Vec15::Zero(), Vec15::Zero()};
+};
+
 class ErrorStateCore {
  public:
   void reset(const EstimatorState& x0, const InitialUncertainty& p0);
@@ -43,9 +52,18 @@ class ErrorStateCore {
   /// (weights = 1: the optimal gain; 6.4 otherwise); P by the Joseph form,
   /// exact for any gain (2.5, seed paper eq. 16). Injects and resets dx.
   /// Returns the error-state estimate dx that was injected.
+  /// With `consider`, the gain leaves those directions of dx untouched
+  /// (K' = (I - sum a a^T) K) and P is updated by the Joseph form of K'.
   template <int M>
   Vec15 update(const Eigen::Matrix<double, M, 1>& innovation, const std::array<int, M>& idx,
-               const Eigen::Matrix<double, M, M>& r, const Eigen::Matrix<double, M, 1>& weights);
+               const Eigen::Matrix<double, M, M>& r, const Eigen::Matrix<double, M, 1>& weights,
+               const ConsiderSet* consider = nullptr);
+
+  /// The consider set of a zero-velocity (or position) measurement: yaw and
+  /// the gyro bias along the body's vertical, which ZUPT observes only
+  /// through the swing's accelerations, where every unmodelled effect (lever
+  /// arm, foot roll in stance, clipping) would be read as a heading error.
+  [[nodiscard]] ConsiderSet headingConsiderSet() const;
 
   /// H P H^T for a selection H.
   template <int M>
@@ -55,6 +73,12 @@ class ErrorStateCore {
       for (int j = 0; j < M; ++j) s(i, j) = m_p(idx[i], idx[j]);
     return s;
   }
+
+  /// After a gap: the nominal state jumps by `displacement`, velocity zero,
+  /// attitude `q`; P gains the gap's uncertainty (position, velocity, yaw,
+  /// roll and pitch) and loses its now meaningless cross terms with them.
+  void resumeAfterGap(const Vec3& displacement, const Quat& q, double positionSigma,
+                      double yawSigma);
 
   [[nodiscard]] EstimatorState& state() { return m_x; }
   [[nodiscard]] const EstimatorState& state() const { return m_x; }
@@ -66,6 +90,9 @@ class ErrorStateCore {
 
  private:
   void inject(const Vec15& dx);
+  template <int K>
+  void subtractSymmetric(const Eigen::Matrix<double, 15, K>& z,
+                         const Eigen::Matrix<double, K, K>& mid);
 
   EstimatorState m_x;
   Mat15 m_p = Mat15::Zero();
@@ -75,10 +102,31 @@ class ErrorStateCore {
   MechanizationStep m_step;
 };
 
+template <int K>
+void ErrorStateCore::subtractSymmetric(const Eigen::Matrix<double, 15, K>& z,
+                                       const Eigen::Matrix<double, K, K>& mid) {
+  // P -= Z Mid Z^T, formed column by column on the upper triangle and
+  // mirrored below so P stays exactly symmetric (Mid is symmetric).
+  const Eigen::Matrix<double, 15, K> tt = z * mid;  // (Mid Z^T)^T
+  double* p = m_p.data();                           // column-major: P(i, j) = p[15 j + i]
+  // Unrolled, every inner loop has a fixed length.
+#pragma GCC unroll 15
+  for (int j = 0; j < 15; ++j) {
+    double* col = p + 15 * j;
+    for (int k = 0; k < K; ++k) {
+      const double tjk = tt(j, k);
+      const double* uk = z.col(k).data();
+      for (int i = 0; i <= j; ++i) col[i] -= uk[i] * tjk;
+    }
+    for (int i = 0; i < j; ++i) p[15 * i + j] = col[i];  // the mirror, row j
+  }
+}
+
 template <int M>
 Vec15 ErrorStateCore::update(const Eigen::Matrix<double, M, 1>& innovation,
                              const std::array<int, M>& idx, const Eigen::Matrix<double, M, M>& r,
-                             const Eigen::Matrix<double, M, 1>& weights) {
+                             const Eigen::Matrix<double, M, 1>& weights,
+                             const ConsiderSet* consider) {
   using MatM = Eigen::Matrix<double, M, M>;
   using Mat15M = Eigen::Matrix<double, 15, M>;
   Mat15M ut;  // P H^T = (H P)^T: H selects states, P is symmetric, so columns
@@ -88,28 +136,38 @@ Vec15 ErrorStateCore::update(const Eigen::Matrix<double, M, 1>& innovation,
   // zero: Eigen's closed-form fixed-size inverse is exact enough and cheap.
   // The weighted gain (6.4) is K~ = K F = P H^T G with G = S^-1 F.
   const MatM gm = s.inverse() * weights.asDiagonal();
-  const Vec15 dx = ut * (gm * innovation);
   // Joseph form, exact for any gain (2.5, seed paper eq. 16), with U = H P:
   //   (I-K~H) P (I-K~H)^T + K~ R K~^T = P - K~HP - (K~HP)^T + K~ S K~^T
   //                                  = P - U^T (G + G^T - G S G^T) U,
   // a symmetric rank-M correction (G = S^-1 with the optimal gain: the
   // textbook P - K S K^T). Formed column by column, the upper triangle
   // mirrored below so P stays exactly symmetric.
+  if (consider != nullptr && consider->count > 0) {
+    // K' = D K with D = I - sum a a^T: X = D P H^T. Joseph form of K' = X G:
+    //   P - X G U - U^T G^T X^T + X G S G^T X^T = P - Z Mid Z^T,
+    //   Z = [X, U^T], Mid = [[-G S G^T, G], [G^T, 0]] (symmetric).
+    Mat15M x = ut;
+    for (int k = 0; k < consider->count; ++k) {
+      const Vec15& a = consider->dir[static_cast<std::size_t>(k)];
+      x -= a * (a.transpose() * ut);
+    }
+    const Vec15 dxc = x * (gm * innovation);
+    Eigen::Matrix<double, 15, 2 * M> z;
+    z << x, ut;
+    Eigen::Matrix<double, 2 * M, 2 * M> mid2 = Eigen::Matrix<double, 2 * M, 2 * M>::Zero();
+    MatM gsg = gm * s * gm.transpose();
+    mid2.template topLeftCorner<M, M>() = -0.5 * (gsg + gsg.transpose());
+    mid2.template topRightCorner<M, M>() = gm;
+    mid2.template bottomLeftCorner<M, M>() = gm.transpose();
+    subtractSymmetric<2 * M>(z, mid2);
+    m_fresh = false;
+    inject(dxc);
+    return dxc;
+  }
+  const Vec15 dx = ut * (gm * innovation);
   MatM mid = gm + gm.transpose() - gm * s * gm.transpose();
   mid = (0.5 * (mid + mid.transpose())).eval();
-  const Mat15M tt = ut * mid;  // (mid U)^T
-  double* p = m_p.data();      // column-major: P(i, j) = p[15 j + i]
-  // Unrolled, every inner loop has a fixed length.
-#pragma GCC unroll 15
-  for (int j = 0; j < 15; ++j) {
-    double* col = p + 15 * j;
-    for (int k = 0; k < M; ++k) {
-      const double tjk = tt(j, k);
-      const double* uk = ut.col(k).data();
-      for (int i = 0; i <= j; ++i) col[i] -= uk[i] * tjk;
-    }
-    for (int i = 0; i < j; ++i) p[15 * i + j] = col[i];  // the mirror, row j
-  }
+  subtractSymmetric<M>(ut, mid);
   m_fresh = false;
   inject(dx);
   return dx;

@@ -42,11 +42,68 @@ Vec3 activationWeights(const Vec3& v, const Mat3& s, double kappa) {
 }
 }  // namespace
 
+Quat relevelKeepingYaw(const Quat& before, const Vec3& upBody) {
+  const Quat tilt = Quat::FromTwoVectors(upBody.normalized(), Vec3::UnitZ());
+  const Vec3 rpy = rollPitchYaw(tilt);
+  return fromRollPitchYaw(rpy.x(), rpy.y(), yawOf(before)).normalized();
+}
+
+// ---------------------------------------------------------------- gaps
+
+namespace {
+constexpr double kWalkWindowSeconds = 4.0;  ///< strides averaged for the walking velocity
+}  // namespace
+
+void Estimator::noteStance(const ImuSample& s, const StepContext& ctx) {
+  if (!ctx.stance) return;
+  const Vec3& p = state().p;
+  if (ctx.stanceSamples == 0) {
+    m_anchors.push_back({s.t, p});
+    std::size_t drop = 0;
+    while (drop + 1 < m_anchors.size() && m_anchors[drop].t < s.t - kWalkWindowSeconds) ++drop;
+    m_anchors.erase(m_anchors.begin(), m_anchors.begin() + static_cast<std::ptrdiff_t>(drop));
+  }
+  m_haveStance = true;
+  m_lastStanceT = s.t;
+  m_lastStanceP = p;
+}
+
+Vec3 Estimator::resumePosition(double t, double turn, double& seconds) const {
+  if (!m_haveStance) {
+    seconds = 0.0;
+    return state().p;
+  }
+  seconds = std::max(0.0, t - m_lastStanceT);
+  Vec3 v = Vec3::Zero();
+  if (m_anchors.size() >= 2) {
+    const Anchor& a = m_anchors.front();
+    const double span = m_lastStanceT - a.t;
+    // Horizontal only: a gap on a staircase is not bridged upwards.
+    if (span >= 0.8) v.head<2>() = (m_lastStanceP - a.p).head<2>() / span;
+  }
+  v = Eigen::AngleAxisd(0.5 * turn, Vec3::UnitZ()) * v;
+  return m_lastStanceP + v * seconds;
+}
+
+void Estimator::clearStanceHistory() {
+  m_anchors.clear();
+  m_haveStance = false;
+}
+
 // ---------------------------------------------------------------- INS
+
+void InsEstimator::resumeAfterGap(const GapResume& g) {
+  double seconds = 0.0;
+  m_x.p = resumePosition(g.t, g.turn, seconds);
+  m_x.v.setZero();
+  m_x.q = relevelKeepingYaw(m_x.q, g.up);
+  m_info = UpdateInfo{};
+}
 
 void InsEstimator::reset(const EstimatorInit& init) {
   m_x = initialState(init);
   m_info = UpdateInfo{};
+  clearStanceHistory();
 }
 
 void InsEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
@@ -65,6 +122,7 @@ void InsEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
     m_info.updated = true;
     m_x.v.setZero();
   }
+  noteStance(s, ctx);
 }
 
 // ---------------------------------------------------------------- KF
@@ -86,6 +144,18 @@ void KfEstimator::reset(const EstimatorInit& init) {
   m_zaruCount = 0;
   m_zaruSum.setZero();
   m_info = UpdateInfo{};
+  clearStanceHistory();
+}
+
+void KfEstimator::resumeAfterGap(const GapResume& g) {
+  double seconds = 0.0;
+  const Vec3 p = resumePosition(g.t, g.turn, seconds);
+  m_core.resumeAfterGap(p - m_core.state().p, relevelKeepingYaw(m_core.state().q, g.up),
+                        g.speedSigma * seconds, g.yawRateSigma * seconds);
+  m_holdPosition = m_core.state().p;
+  m_zaruCount = 0;
+  m_zaruSum.setZero();
+  m_info = UpdateInfo{};
 }
 
 void KfEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
@@ -95,6 +165,7 @@ void KfEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
   zuptUpdate(s, ctx);
   stancePseudoMeasurements(s, ctx);
   headingUpdate(s, ctx);
+  noteStance(s, ctx);
 }
 
 void KfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& /*ctx*/) {
@@ -105,11 +176,16 @@ void KfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& /*ctx*/)
   const Mat3 s = m_core.hpht<3>(kVel) + r;
   if (m_kf.innovationClip > 0.0) w = activationWeights(v, s, m_kf.innovationClip);
   m_info.nis = nis3(v, s);
-  m_core.update<3>(v, kVel, r, w);
+  const ConsiderSet c = considerSet();
+  m_core.update<3>(v, kVel, r, w, &c);
   m_info.updated = true;
   m_info.innovation = v;
   m_info.weights = w;
   m_info.rDiag = r.diagonal();
+}
+
+ConsiderSet KfEstimator::considerSet() const {
+  return m_kf.headingConsider ? m_core.headingConsiderSet() : ConsiderSet{};
 }
 
 void KfEstimator::stancePseudoMeasurements(const ImuSample& s, const StepContext& ctx) {
@@ -119,7 +195,8 @@ void KfEstimator::stancePseudoMeasurements(const ImuSample& s, const StepContext
     } else {
       const Vec3 v = m_holdPosition - m_core.state().p;
       const Mat3 r = Mat3::Identity() * (m_kf.sigmaPositionHold * m_kf.sigmaPositionHold);
-      m_core.update<3>(v, kPos, r, Vec3::Ones());
+      const ConsiderSet c = considerSet();
+      m_core.update<3>(v, kPos, r, Vec3::Ones(), &c);
     }
   }
   // Zero angular rate in the core of the stance, while the foot is not
@@ -157,8 +234,13 @@ void KfEstimator::headingUpdate(const ImuSample& s, const StepContext& ctx) {
   if (!magneticGate(q, s.mag, m_magRef, m_dipRefDeg, m_mag.fieldTolerance, m_mag.dipToleranceDeg))
     return;
   const double z = magneticYawError(q, s.mag, m_declination);
-  if (std::abs(z) > m_mag.innovationGateDeg * kDegToRad) return;
   const double sigma = m_mag.sigmaDeg * kDegToRad;
+  // The gate widens with the filter's own yaw uncertainty (3 sigma of the
+  // innovation), so a heading that a gap left unknown can be found again.
+  const double yawVar = m_core.covariance()(kIdxTheta + 2, kIdxTheta + 2);
+  const double gate =
+      std::max(m_mag.innovationGateDeg * kDegToRad, 3.0 * std::sqrt(yawVar + sigma * sigma));
+  if (std::abs(z) > gate) return;
   m_core.update<1>(Eigen::Matrix<double, 1, 1>(z), kYaw, Eigen::Matrix<double, 1, 1>(sigma * sigma),
                    Eigen::Matrix<double, 1, 1>(1.0));
   m_info.headingAided = true;
@@ -187,6 +269,13 @@ void OekfEstimator::reset(const EstimatorInit& init) {
   m_slideSamples.reserve(2 * m_slideOnset + 1);
 }
 
+void OekfEstimator::resumeAfterGap(const GapResume& g) {
+  KfEstimator::resumeAfterGap(g);
+  m_slide = Slide{};
+  m_window.clear();
+  m_slideSamples.clear();
+}
+
 void OekfEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) {
   m_info = UpdateInfo{};
   m_core.predict(s, dt, m_kf.noise, m_gravity);
@@ -198,6 +287,7 @@ void OekfEstimator::step(const ImuSample& s, double dt, const StepContext& ctx) 
   zuptUpdate(s, ctx);
   stancePseudoMeasurements(s, ctx);
   headingUpdate(s, ctx);
+  noteStance(s, ctx);
 }
 
 void OekfEstimator::restartSlideTest(const Vec3& prevV) {
@@ -350,7 +440,8 @@ void OekfEstimator::zuptUpdate(const ImuSample& /*s*/, const StepContext& ctx) {
     for (int i = 0; i < 3; ++i) rUsed(i, i) /= f(i) * f(i);
     gainWeights = Vec3::Ones();
   }
-  const Vec15 dx = m_core.update<3>(v, kVel, rUsed, gainWeights);
+  const ConsiderSet c = considerSet();
+  const Vec15 dx = m_core.update<3>(v, kVel, rUsed, gainWeights, &c);
   // 15: simplified Sage-Husa, residual form (5.2) [I-6], frozen on faults and
   // at the first updates of a stance (8.1).
   if (m_oekf.sageHusa && !diverged && !outlier &&

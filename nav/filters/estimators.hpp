@@ -28,6 +28,23 @@ struct StepContext {
   Quat fusionAfter = Quat::Identity();   ///< and after it
 };
 
+/// How an estimator resumes at the first stance after a gap in the data
+/// (PipelineConfig::gapSeconds): nothing was integrated across it.
+struct GapResume {
+  double t = 0.0;           ///< s, the first stance sample after the gap
+  Vec3 up = Vec3::UnitZ();  ///< body-frame "up" from this stance's specific force
+  /// rad, how far the foot turned over the gap, from the magnetometer (0
+  /// without one): the walking direction is taken to have turned half of it
+  /// by the middle of the gap.
+  double turn = 0.0;
+  double speedSigma = 0.3;    ///< m/s
+  double yawRateSigma = 0.2;  ///< rad/s
+};
+
+/// The attitude after a gap: roll and pitch from the stance's specific
+/// force, yaw kept from before it.
+[[nodiscard]] Quat relevelKeepingYaw(const Quat& before, const Vec3& upBody);
+
 /// Starting point shared by the estimators.
 struct EstimatorInit {
   Alignment alignment;
@@ -42,11 +59,31 @@ class Estimator {
   virtual ~Estimator() = default;
   virtual void reset(const EstimatorInit& init) = 0;
   virtual void step(const ImuSample& s, double dt, const StepContext& ctx) = 0;
+  /// Resumes after a gap (GapResume); the next step() is this stance's.
+  virtual void resumeAfterGap(const GapResume& g) = 0;
   [[nodiscard]] virtual const EstimatorState& state() const = 0;
   [[nodiscard]] const UpdateInfo& info() const { return m_info; }
 
  protected:
+  /// Keeps the stance history resumeAfterGap() needs; each step() calls it.
+  void noteStance(const ImuSample& s, const StepContext& ctx);
+  /// Where the foot stands at `t` after a gap: the last stance's position
+  /// plus the walking velocity of the strides before it times the time
+  /// since; and that time.
+  [[nodiscard]] Vec3 resumePosition(double t, double turn, double& seconds) const;
+  void clearStanceHistory();
+
   UpdateInfo m_info;
+
+ private:
+  struct Anchor {
+    double t;
+    Vec3 p;
+  };
+  std::vector<Anchor> m_anchors;  ///< stance starts of the last few seconds
+  bool m_haveStance = false;
+  double m_lastStanceT = 0.0;
+  Vec3 m_lastStanceP = Vec3::Zero();
 };
 
 class InsEstimator final : public Estimator {
@@ -54,6 +91,7 @@ class InsEstimator final : public Estimator {
   explicit InsEstimator(double gravity) : m_gravity(gravity) {}
   void reset(const EstimatorInit& init) override;
   void step(const ImuSample& s, double dt, const StepContext& ctx) override;
+  void resumeAfterGap(const GapResume& g) override;
   [[nodiscard]] const EstimatorState& state() const override { return m_x; }
 
  private:
@@ -66,6 +104,7 @@ class KfEstimator : public Estimator {
   KfEstimator(const KfConfig& kf, const MagAidingConfig& mag, double gravity);
   void reset(const EstimatorInit& init) override;
   void step(const ImuSample& s, double dt, const StepContext& ctx) override;
+  void resumeAfterGap(const GapResume& g) override;
   [[nodiscard]] const EstimatorState& state() const override { return m_core.state(); }
   [[nodiscard]] const ErrorStateCore& core() const { return m_core; }
 
@@ -74,6 +113,8 @@ class KfEstimator : public Estimator {
   virtual void zuptUpdate(const ImuSample& s, const StepContext& ctx);
   void headingUpdate(const ImuSample& s, const StepContext& ctx);
   void stancePseudoMeasurements(const ImuSample& s, const StepContext& ctx);
+  /// What the zero-velocity and position updates leave alone (KfConfig::headingConsider).
+  [[nodiscard]] ConsiderSet considerSet() const;
 
   KfConfig m_kf;
   MagAidingConfig m_mag;
@@ -95,6 +136,7 @@ class OekfEstimator final : public KfEstimator {
                 double gravity);
   void reset(const EstimatorInit& init) override;
   void step(const ImuSample& s, double dt, const StepContext& ctx) override;
+  void resumeAfterGap(const GapResume& g) override;
   [[nodiscard]] const Mat3& measurementNoise() const { return m_r; }
 
  protected:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace footnav {
 namespace {
@@ -16,6 +17,11 @@ std::size_t halfWindow(double seconds, double rateHz, std::size_t minHalf) {
 ZuptDetector::ZuptDetector(const DetectorConfig& cfg, double gravity, double rateHz)
     : m_cfg(cfg),
       m_gravity(gravity),
+      m_rateHz(rateHz > 0.0 ? rateHz : 100.0),
+      m_quietN(std::max<std::size_t>(
+          1, static_cast<std::size_t>(std::lround(cfg.adaptQuietSeconds * m_rateHz)))),
+      m_adaptN(std::max<std::size_t>(
+          2, static_cast<std::size_t>(std::lround(cfg.adaptWindow * m_rateHz)))),
       m_varHalf(halfWindow(cfg.varianceWindow, rateHz, 1)),
       m_shoeHalf(halfWindow(cfg.shoeWindow, rateHz, 0)),
       // The variance is plotted for both detectors: look ahead far enough for it.
@@ -111,9 +117,85 @@ void ZuptDetector::computeRaw(std::size_t k) {
   st.c1 = x.accNorm > m_cfg.accMin && x.accNorm < m_cfg.accMax;  // eq. 6
   st.c2 = var < m_cfg.accVarMax;                                 // eq. 7
   st.c3 = st.gyroNorm < m_cfg.gyroMax;                           // eq. 8
-  st.raw = m_cfg.type == DetectorType::Shoe ? (t / w < m_cfg.shoeGamma)
-                                            : (st.c1 && st.c2 && st.c3);  // AND
+  // Each condition as a ratio (< 1: it holds), s the largest: s < 1 is
+  // exactly the AND of eqs. 6-8 (or SHOE's T < gamma).
+  double stat = 0.0;
+  if (m_cfg.type == DetectorType::Shoe) {
+    stat = std::sqrt(std::max(0.0, t / w) / m_cfg.shoeGamma);
+  } else {
+    const double mid = 0.5 * (m_cfg.accMin + m_cfg.accMax);
+    const double half = std::max(1e-9, 0.5 * (m_cfg.accMax - m_cfg.accMin));
+    stat = std::max({std::abs(x.accNorm - mid) / half, var / m_cfg.accVarMax,
+                     static_cast<double>(st.gyroNorm) / m_cfg.gyroMax});
+  }
+  const double tau = threshold(stat, st.gyroNorm);
+  st.stat = static_cast<float>(stat);
+  st.threshold = static_cast<float>(tau);
+  st.watchdog = m_boostedNow;
+  m_boostedNow = false;
+  st.raw = stat < tau;
   m_raw.push_back(st);
+}
+
+double ZuptDetector::threshold(double stat, double gyroNorm) {
+  const std::size_t k = m_rawCount++;
+  if (!m_cfg.adaptive && !m_cfg.watchdog) return 1.0;
+  // The quiet level: the smallest mean of s over quietN samples within the
+  // last adaptN (causal; the stance of the current stride counts once it
+  // has been seen).
+  m_quietRing.push_back(stat);
+  m_quietSum += stat;
+  if (m_quietRing.size() > m_quietN) {
+    m_quietSum -= m_quietRing.front();
+    m_quietRing.pop_front();
+  }
+  const double mean = m_quietSum / static_cast<double>(m_quietRing.size());
+  while (!m_minQ.empty() && m_minQ.back().second >= mean) m_minQ.pop_back();
+  m_minQ.emplace_back(k, mean);
+  while (m_minQ.front().first + m_adaptN <= k) m_minQ.pop_front();
+  while (!m_maxW.empty() && m_maxW.back().second <= gyroNorm) m_maxW.pop_back();
+  m_maxW.emplace_back(k, gyroNorm);
+  while (m_maxW.front().first + m_adaptN <= k) m_maxW.pop_front();
+  double tau = 1.0;
+  if (m_cfg.adaptive && k + 1 >= m_adaptN) {
+    tau = std::clamp(m_cfg.adaptGain * m_minQ.front().second, 1.0, std::max(1.0, m_cfg.adaptMax));
+  }
+  if (m_cfg.watchdog) tau = std::min(tau * m_boost, std::max(tau, m_cfg.watchdogMax));
+  return tau;
+}
+
+void ZuptDetector::watch(std::size_t k, bool stance) {
+  if (stance && !m_prevStance) {  // a stance begins
+    if (m_seenStance) {
+      m_periods.push_back(k - m_lastStanceStart);
+      if (m_periods.size() > 5) m_periods.pop_front();
+      m_longestNoStance = std::max(m_longestNoStance, k - m_lastStanceEnd);
+    }
+    m_lastStanceStart = k;
+    m_seenStance = true;
+    // Stances are back: the boost relaxes, a step per stance.
+    m_boost = std::max(1.0, m_boost / std::sqrt(m_cfg.watchdogBoost));
+  }
+  if (stance) m_lastStanceEnd = k + 1;
+  m_prevStance = stance;
+  // Also before the first stance: a walk that starts moving unseen.
+  if (!m_cfg.watchdog || stance) return;
+  // The stride period: the median of the last few stance-to-stance times
+  // (1.2 s until there are any).
+  std::vector<std::size_t> p(m_periods.begin(), m_periods.end());
+  std::size_t period = static_cast<std::size_t>(std::lround(1.2 * m_rateHz));
+  if (!p.empty()) {
+    std::nth_element(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(p.size() / 2), p.end());
+    period = p[p.size() / 2];
+  }
+  const auto late = static_cast<std::size_t>(m_cfg.watchdogStrides * static_cast<double>(period));
+  const bool walking = !m_maxW.empty() && m_maxW.front().second > m_cfg.gaitGyro;
+  if (!walking || k < m_lastStanceEnd + late || k < m_nextBoostAt) return;
+  if (m_boost * m_cfg.watchdogBoost > m_cfg.watchdogMax + 1e-9) return;
+  m_boost *= m_cfg.watchdogBoost;
+  ++m_watchdogActions;
+  m_boostedNow = true;
+  m_nextBoostAt = k + period / 2;
 }
 
 void ZuptDetector::computeMedian(std::size_t k) {
@@ -135,6 +217,7 @@ void ZuptDetector::computeFinal(std::size_t k) {
     stance = run >= m_minRun;
   }
   st.stance = stance;
+  watch(k, stance);
   m_out.push_back(st);
 }
 

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <utility>
 
 namespace footnav {
 
@@ -33,6 +34,12 @@ class ZuptDetector {
   [[nodiscard]] std::size_t shoeHalfWindow() const { return m_shoeHalf; }
   [[nodiscard]] std::size_t medianHalfWindow() const { return m_medianHalf; }
   [[nodiscard]] std::size_t minRun() const { return m_minRun; }
+  /// Times the stance watchdog raised the threshold (DetectorConfig::watchdog).
+  [[nodiscard]] std::size_t watchdogActions() const { return m_watchdogActions; }
+  /// Longest run of final decisions without stance after the first stance, s.
+  [[nodiscard]] double longestNoStanceSeconds() const {
+    return static_cast<double>(m_longestNoStance) / m_rateHz;
+  }
 
  private:
   struct Input {
@@ -47,8 +54,34 @@ class ZuptDetector {
   [[nodiscard]] const Input& in(std::size_t k) const { return m_in[k - m_inBase]; }
   [[nodiscard]] bool med(std::size_t k) const { return m_med[k - m_medBase] != 0; }
 
+  /// tau for sample k from the quiet level and the watchdog boost.
+  [[nodiscard]] double threshold(double stat, double gyroNorm);
+  void watch(std::size_t k, bool stance);
+
   DetectorConfig m_cfg;
   double m_gravity;
+  double m_rateHz;
+  // Adaptation: a running mean of s over the quiet window, and the minimum of
+  // that mean over the adaptation window (a monotonic deque), plus the peak
+  // |w| over the same window (is the foot walking?).
+  std::size_t m_quietN = 1;
+  std::size_t m_adaptN = 1;
+  std::deque<double> m_quietRing;
+  double m_quietSum = 0.0;
+  std::deque<std::pair<std::size_t, double>> m_minQ;
+  std::deque<std::pair<std::size_t, double>> m_maxW;
+  std::size_t m_rawCount = 0;
+  // Watchdog (on final decisions).
+  double m_boost = 1.0;
+  bool m_prevStance = false;
+  bool m_seenStance = false;
+  std::size_t m_lastStanceEnd = 0;  ///< sample after the last stance sample
+  std::size_t m_lastStanceStart = 0;
+  std::size_t m_nextBoostAt = 0;
+  std::deque<std::size_t> m_periods;  ///< recent stance-start to stance-start, samples
+  std::size_t m_watchdogActions = 0;
+  std::size_t m_longestNoStance = 0;
+  bool m_boostedNow = false;
   std::size_t m_varHalf;
   std::size_t m_shoeHalf;
   std::size_t m_half;

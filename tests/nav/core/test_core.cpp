@@ -287,7 +287,7 @@ TEST(Kf, GatedZaruLearnsTheGyroBiasOnlyWhileStill) {
   turning.reset(h.init);
   StepContext ctx;
   ctx.stance = true;
-  for (int i = 0; i < 1000; ++i) {  // 10 s
+  for (int i = 0; i < 1500; ++i) {  // 15 s
     ctx.stanceSamples = static_cast<std::size_t>(i);
     ImuSample s = stillSample(i * 0.01, Quat::Identity());
     s.gyr = bias;

@@ -1,0 +1,155 @@
+// Gaps in the data are never integrated (PipelineConfig::gapSeconds), and the
+// adaptive stance detector with its watchdog finds stances that the fixed
+// thresholds miss (DetectorConfig::adaptive, watchdog).
+#include "nav/eval/metrics.hpp"
+#include "nav/pipeline.hpp"
+#include "nav/sim/simulator.hpp"
+#include "nav/zupt/detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace footnav {
+namespace {
+
+struct Result {
+  std::vector<NavEpoch> epochs;
+  RunCounters counters;
+};
+
+Result run(const std::vector<ImuSample>& samples, const PipelineConfig& cfg, double rate,
+           const StartPose& start = {}) {
+  Result r;
+  Pipeline p(cfg, start, rate);
+  p.push(std::span<const ImuSample>(samples), r.epochs);
+  p.finish(r.epochs);
+  r.counters = p.counters();
+  return r;
+}
+
+sim::SimResult squareWalk(bool mag) {
+  sim::SimConfig c;
+  c.route = "square";
+  c.seed = 4;
+  c.magnetometer = mag;
+  return sim::simulate(c);
+}
+
+/// Removes `seconds` of samples starting at `fraction` of the walk.
+std::vector<ImuSample> withGap(const std::vector<ImuSample>& s, double fraction, double seconds,
+                               double rate) {
+  const auto i0 = static_cast<std::size_t>(fraction * static_cast<double>(s.size()));
+  const auto n = static_cast<std::size_t>(seconds * rate);
+  std::vector<ImuSample> out(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i0));
+  out.insert(out.end(), s.begin() + static_cast<std::ptrdiff_t>(i0 + n), s.end());
+  return out;
+}
+
+double rmse(const std::vector<NavEpoch>& e, std::size_t est, const std::vector<TruthPoint>& truth) {
+  std::vector<eval::TrackPoint> t;
+  for (const NavEpoch& x : e) t.push_back({x.t, x.est[est].p});
+  return eval::errorsAgainstTruth(t, truth).rmse2d;
+}
+
+TEST(Gaps, NeverIntegratedAndCounted) {
+  const sim::SimResult w = squareWalk(true);
+  const auto gapped = withGap(w.log.samples, 0.35, 1.5, w.log.rateHz);
+  StartPose start;
+  start.position = w.truth.front().p;
+  const Result r = run(gapped, PipelineConfig{}, w.log.rateHz, start);
+  EXPECT_EQ(r.counters.gaps, 1u);
+  EXPECT_NEAR(r.counters.longestGapSeconds, 1.5, 0.02);
+  EXPECT_GE(r.counters.heldSeconds, r.counters.gapSeconds);
+  // Held epochs (after the gap, before the next stance) do not move.
+  for (std::size_t i = 1; i < r.epochs.size(); ++i) {
+    if (!r.epochs[i].gap) continue;
+    if (r.epochs[i - 1].gap) {
+      for (std::size_t k = 0; k < kEstimatorCount; ++k)
+        EXPECT_EQ(r.epochs[i].est[k].p, r.epochs[i - 1].est[k].p);
+    }
+  }
+  // Every estimator stays on the walk (integrated blindly, the 1.5 s made metres).
+  for (std::size_t k = 0; k < kEstimatorCount; ++k) EXPECT_LT(rmse(r.epochs, k, w.truth), 0.5);
+  PipelineConfig blind;
+  blind.gapSeconds = 100.0;  // the old behaviour: integrated as one clamped step
+  const Result b = run(gapped, blind, w.log.rateHz, start);
+  EXPECT_GT(rmse(b.epochs, 2, w.truth), rmse(r.epochs, 2, w.truth));
+}
+
+TEST(Gaps, CleanWalkUnchanged) {
+  const sim::SimResult w = squareWalk(true);
+  const Result r = run(w.log.samples, PipelineConfig{}, w.log.rateHz);
+  EXPECT_EQ(r.counters.gaps, 0u);
+  for (const NavEpoch& e : r.epochs) EXPECT_FALSE(e.gap);
+}
+
+TEST(Stance, AdaptiveThresholdFindsStancesTheFixedOneMisses) {
+  const sim::SimResult w = squareWalk(false);
+  // Thresholds below the sensor noise of this walk: the fixed detector
+  // finds almost nothing after the still start.
+  PipelineConfig strict;
+  strict.detector.gyroMax = 0.001;
+  strict.detector.accVarMax = 1e-6;
+  strict.detector.adaptMax = 1000.0;
+  strict.detector.watchdogMax = 2000.0;
+  PipelineConfig fixed = strict;
+  fixed.detector.adaptive = false;
+  fixed.detector.watchdog = false;
+  const auto stanceStarts = [](const Result& r) {
+    std::size_t n = 0;
+    bool prev = false;
+    for (const NavEpoch& e : r.epochs) {
+      if (e.detector.stance && !prev) ++n;
+      prev = e.detector.stance;
+    }
+    return n;
+  };
+  StartPose start;
+  start.position = w.truth.front().p;
+  start.headingDeg = w.truth.front().yawDeg;
+  const Result a = run(w.log.samples, strict, w.log.rateHz, start);
+  const Result f = run(w.log.samples, fixed, w.log.rateHz, start);
+  const std::size_t truthStances = w.stanceIntervals.size();
+  EXPECT_LT(stanceStarts(f), truthStances / 2);
+  EXPECT_GE(stanceStarts(a), truthStances * 8 / 10);
+  EXPECT_LT(a.counters.longestNoStanceSeconds, 3.0);
+  EXPECT_LT(rmse(a.epochs, 2, w.truth), rmse(f.epochs, 2, w.truth));
+  // The threshold in use is reported with every sample.
+  const float maxTau =
+      std::max_element(a.epochs.begin(), a.epochs.end(), [](const NavEpoch& x, const NavEpoch& y) {
+        return x.detector.threshold < y.detector.threshold;
+      })->detector.threshold;
+  EXPECT_GT(maxTau, 1.5f);
+}
+
+TEST(Stance, DefaultsLeaveOrdinaryWalkingAlone) {
+  // The simulated walk meets the fixed thresholds in every stride: tau stays
+  // at 1 through the walking, and the watchdog never acts.
+  const sim::SimResult w = squareWalk(true);
+  const Result r = run(w.log.samples, PipelineConfig{}, w.log.rateHz);
+  EXPECT_EQ(r.counters.watchdogActions, 0u);
+  std::size_t raised = 0;
+  for (const NavEpoch& e : r.epochs) raised += e.detector.threshold > 1.0f ? 1 : 0;
+  EXPECT_LT(static_cast<double>(raised), 0.05 * static_cast<double>(r.epochs.size()));
+}
+
+TEST(Stance, WatchdogActsWhenTheFootWalksWithoutStance) {
+  const sim::SimResult w = squareWalk(false);
+  PipelineConfig cfg;
+  cfg.detector.adaptive = false;  // the watchdog alone
+  cfg.detector.gyroMax = 0.001;
+  cfg.detector.accVarMax = 1e-6;
+  cfg.detector.watchdogMax = 2000.0;
+  const Result r = run(w.log.samples, cfg, w.log.rateHz);
+  EXPECT_GT(r.counters.watchdogActions, 0u);
+  bool flagged = false;
+  for (const NavEpoch& e : r.epochs) flagged = flagged || e.detector.watchdog;
+  EXPECT_TRUE(flagged);
+}
+
+}  // namespace
+}  // namespace footnav
