@@ -19,13 +19,23 @@ foreach(area core io analysis sim)
   endif()
 endforeach()
 
+# The robustness suite (docs/robustness.md): a library of the walk design and
+# its scoring, the footnav_robustness command over it, and a fixed subset of
+# it among the accuracy tests.
+add_library(footnav_robustness_suite STATIC ${CMAKE_CURRENT_SOURCE_DIR}/robustness/suite.cpp)
+target_include_directories(footnav_robustness_suite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/robustness)
+target_link_libraries(footnav_robustness_suite PUBLIC footnav_nav PRIVATE footnav_warnings)
+add_executable(footnav_robustness ${CMAKE_CURRENT_SOURCE_DIR}/robustness/main.cpp)
+target_link_libraries(footnav_robustness PRIVATE footnav_robustness_suite footnav_warnings)
+set_target_properties(footnav_robustness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 # Accuracy and determinism of the whole pipeline: simulated walks and the real
 # recordings in tests/data (links every nav/ library).
 file(GLOB FOOTNAV_ACCURACY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nav/accuracy/*.cpp)
 if(FOOTNAV_ACCURACY_SOURCES)
   add_executable(footnav_accuracy_tests ${FOOTNAV_ACCURACY_SOURCES})
-  target_link_libraries(footnav_accuracy_tests PRIVATE footnav_nav GTest::gtest GTest::gtest_main
-                        footnav_warnings)
+  target_link_libraries(footnav_accuracy_tests PRIVATE footnav_nav footnav_robustness_suite
+                        GTest::gtest GTest::gtest_main footnav_warnings)
   target_compile_definitions(footnav_accuracy_tests PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}")
   gtest_discover_tests(footnav_accuracy_tests DISCOVERY_TIMEOUT 120 TEST_PREFIX "nav.accuracy."
                        PROPERTIES LABELS "nav;slow" TIMEOUT 900)

@@ -7,23 +7,69 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <span>
+#include <type_traits>
 
 namespace footnav::cli {
 namespace {
 
-/// --noise JSON: any NoiseModel field by name, the rest from the paper model.
-sim::NoiseModel noiseFromJson(const std::string& path) {
+nlohmann::json readJsonObject(const std::string& path, const char* what) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open the noise file");
+  if (!in) throw std::invalid_argument(path + ": cannot open the " + what + " file");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw std::invalid_argument(path + ": not valid JSON (" + e.what() + ")");
   }
-  sim::NoiseModel n = sim::NoiseModel::paper();
+  if (!j.is_object()) {
+    throw std::invalid_argument(path + ": the " + std::string(what) + " must be a JSON object");
+  }
+  return j;
+}
+
+/// Sets the named fields of a JSON object ("preset" excepted); unknown keys and
+/// non-numbers are errors naming the key.
+template <typename Field>
+void applyFields(const nlohmann::json& j, const std::string& path, const char* what,
+                 std::span<const Field, std::dynamic_extent> fields) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it.key() == "preset") continue;
+    bool known = false;
+    for (const auto& [name, ptr] : fields) {
+      if (it.key() != name) continue;
+      known = true;
+      using T = std::remove_pointer_t<decltype(ptr)>;
+      if constexpr (std::is_same_v<T, bool>) {
+        if (!it.value().is_boolean())
+          throw std::invalid_argument(path + ": '" + name + "' must be true or false");
+        *ptr = it.value().get<bool>();
+      } else {
+        if (!it.value().is_number())
+          throw std::invalid_argument(path + ": '" + name + "' must be a number");
+        *ptr = it.value().get<double>();
+      }
+    }
+    if (!known) {
+      throw std::invalid_argument(path + ": unknown " + std::string(what) + " key '" + it.key() +
+                                  "'");
+    }
+  }
+}
+
+std::string presetOf(const nlohmann::json& j, const std::string& path, const char* fallback) {
+  if (!j.contains("preset")) return fallback;
+  if (!j["preset"].is_string()) throw std::invalid_argument(path + ": 'preset' must be a name");
+  return j["preset"].get<std::string>();
+}
+
+/// --noise JSON: any NoiseModel field by name, the rest from "preset" (default paper).
+sim::NoiseModel noiseFromJson(const std::string& path) {
+  const nlohmann::json j = readJsonObject(path, "noise");
+  sim::NoiseModel n = sim::NoiseModel::preset(presetOf(j, path, "paper"));
   const std::pair<const char*, double*> fields[] = {{"accNoiseDensity", &n.accNoiseDensity},
                                                     {"gyrNoiseDensity", &n.gyrNoiseDensity},
                                                     {"accBiasInstability", &n.accBiasInstability},
@@ -37,21 +83,60 @@ sim::NoiseModel noiseFromJson(const std::string& path) {
                                                     {"gyrQuantum", &n.gyrQuantum},
                                                     {"accRange", &n.accRange},
                                                     {"gyrRange", &n.gyrRange},
-                                                    {"magNoise", &n.magNoise}};
-  if (!j.is_object()) throw std::invalid_argument(path + ": the noise model must be a JSON object");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    bool known = false;
-    for (const auto& [name, ptr] : fields) {
-      if (it.key() == name) {
-        if (!it.value().is_number())
-          throw std::invalid_argument(path + ": '" + name + "' must be a number");
-        *ptr = it.value().get<double>();
-        known = true;
-      }
-    }
-    if (!known) throw std::invalid_argument(path + ": unknown noise key '" + it.key() + "'");
-  }
+                                                    {"magRange", &n.magRange},
+                                                    {"magNoise", &n.magNoise},
+                                                    {"accScaleFactor", &n.accScaleFactor},
+                                                    {"gyrScaleFactor", &n.gyrScaleFactor},
+                                                    {"accMisalignment", &n.accMisalignment},
+                                                    {"gyrMisalignment", &n.gyrMisalignment},
+                                                    {"gyrGSensitivity", &n.gyrGSensitivity}};
+  applyFields<std::pair<const char*, double*>>(j, path, "noise", fields);
   return n;
+}
+
+/// --gait JSON: any GaitConfig field by name, the rest from "preset" (default paper).
+sim::GaitConfig gaitFromJson(const std::string& path) {
+  const nlohmann::json j = readJsonObject(path, "gait");
+  sim::GaitConfig g = sim::GaitConfig::preset(presetOf(j, path, "paper"));
+  const std::pair<const char*, double*> fields[] = {
+      {"strideLength", &g.strideLength},
+      {"strideTime", &g.strideTime},
+      {"stanceFraction", &g.stanceFraction},
+      {"runStrideLength", &g.runStrideLength},
+      {"runStrideTime", &g.runStrideTime},
+      {"runStanceFraction", &g.runStanceFraction},
+      {"turnInPlaceSeconds", &g.turnInPlaceSeconds},
+      {"swingHeight", &g.swingHeight},
+      {"heelOffPitchDeg", &g.heelOffPitchDeg},
+      {"swingRollDeg", &g.swingRollDeg},
+      {"mountRollDeg", &g.mountRollDeg},
+      {"mountPitchDeg", &g.mountPitchDeg},
+      {"loadingFraction", &g.loadingFraction},
+      {"heelRiseFraction", &g.heelRiseFraction},
+      {"strikePitchDeg", &g.strikePitchDeg},
+      {"toeOffPitchDeg", &g.toeOffPitchDeg},
+      {"heelLeverM", &g.heelLeverM},
+      {"toeLeverM", &g.toeLeverM},
+      {"imuHeightM", &g.imuHeightM},
+      {"stanceJitterMm", &g.stanceJitterMm},
+      {"stanceJitterDeg", &g.stanceJitterDeg},
+      {"shockG", &g.shockG},
+      {"shockHz", &g.shockHz},
+      {"shockDecayMs", &g.shockDecayMs},
+      {"shockRateDps", &g.shockRateDps},
+      {"climbPerStride", &g.climbPerStride},
+      {"runLoadingFraction", &g.runLoadingFraction},
+      {"runHeelRiseFraction", &g.runHeelRiseFraction}};
+  const std::pair<const char*, bool*> flags[] = {{"running", &g.running}};
+  nlohmann::json numbers = j;
+  nlohmann::json booleans = nlohmann::json::object();
+  if (numbers.contains("running")) {
+    booleans["running"] = numbers["running"];
+    numbers.erase("running");
+  }
+  applyFields<std::pair<const char*, double*>>(numbers, path, "gait", fields);
+  applyFields<std::pair<const char*, bool*>>(booleans, path, "gait", flags);
+  return g;
 }
 
 int run(const QStringList& args) {
@@ -64,16 +149,23 @@ int run(const QStringList& args) {
   const QCommandLineOption seed("seed", "Random seed.", "N", "1");
   const QCommandLineOption still("duration-still", "Seconds standing still at start and end.", "S",
                                  "2");
-  const QCommandLineOption noise("noise", "Sensor errors: paper, ideal, or a JSON file.",
-                                 "paper|ideal|JSON", "paper");
+  const QCommandLineOption noise(
+      "noise", "Sensor errors: paper, ideal, consumer, industrial, or a JSON file.", "NAME|JSON",
+      "paper");
   const QCommandLineOption outliers(
-      "outliers", "Faults, e.g. spikes=5,slips=3,lost=10,jitter=200,mag=2.", "SPEC");
+      "outliers", "Faults, e.g. spikes=5,slips=3,lost=10,jitter=200,mag=2,gaps=2 (cli.md).",
+      "SPEC");
+  const QCommandLineOption gait(
+      "gait", "Gait: paper, slow, normal, fast, run, stairs-up, stairs-down, or a JSON file.",
+      "NAME|JSON", "paper");
+  const QCommandLineOption speed("speed", "A realistic walk at this speed (0.3-2.5 m/s).", "M/S");
   const QCommandLineOption running("running", "Run the middle third of the route.");
   const QCommandLineOption noMag("no-magnetometer", "Simulate a 6-axis IMU.");
   const QCommandLineOption laps(
       "laps", "Walk the route N times (closed routes loop, open ones go back and forth).", "N",
       "1");
-  p.addOptions({route, out, truth, rate, seed, still, noise, outliers, running, noMag, laps});
+  p.addOptions(
+      {route, out, truth, rate, seed, still, noise, outliers, gait, speed, running, noMag, laps});
   if (auto rc = parseArgs(p, args, "Write a synthetic foot-mounted walk and its ground truth."))
     return *rc;
   const QString cmd = QStringLiteral("simulate");
@@ -86,6 +178,7 @@ int run(const QStringList& args) {
   cfg.rateHz = p.value(rate).toDouble(&ok);
   if (!ok || !(cfg.rateHz >= 10.0 && cfg.rateHz <= 2000.0))
     return usageError(cmd, "--rate takes a number from 10 to 2000");
+  if (p.isSet(gait) && p.isSet(speed)) return usageError(cmd, "give --gait or --speed, not both");
   cfg.seed = p.value(seed).toULongLong(&ok);
   if (!ok) return usageError(cmd, "--seed takes a non-negative integer");
   cfg.stillSeconds = p.value(still).toDouble(&ok);
@@ -94,7 +187,6 @@ int run(const QStringList& args) {
   cfg.laps = p.value(laps).toInt(&ok);
   if (!ok || cfg.laps < 1 || cfg.laps > 100000)
     return usageError(cmd, "--laps takes a whole number from 1");
-  cfg.gait.running = p.isSet(running);
   cfg.magnetometer = !p.isSet(noMag);
   try {
     if (p.isSet(outliers)) cfg.faults = sim::FaultConfig::parse(p.value(outliers).toStdString());
@@ -103,12 +195,25 @@ int run(const QStringList& args) {
   }
   try {
     const QString n = p.value(noise);
-    if (n == "paper")
-      cfg.noise = sim::NoiseModel::paper();
-    else if (n == "ideal")
-      cfg.noise = sim::NoiseModel::ideal();
-    else
+    const std::vector<std::string> noiseNames = sim::NoiseModel::presetNames();
+    if (std::find(noiseNames.begin(), noiseNames.end(), n.toStdString()) != noiseNames.end())
+      cfg.noise = sim::NoiseModel::preset(n.toStdString());
+    else if (QFileInfo(n).isFile())
       cfg.noise = noiseFromJson(n.toStdString());
+    else
+      (void)sim::NoiseModel::preset(n.toStdString());  // throws with the list of names
+    if (p.isSet(speed)) {
+      const double v = p.value(speed).toDouble(&ok);
+      if (!ok || !(v >= 0.3 && v <= 2.5)) return usageError(cmd, "--speed takes 0.3 to 2.5 m/s");
+      cfg.gait = sim::GaitConfig::forSpeed(v);
+    } else {
+      const std::string g = p.value(gait).toStdString();
+      if (QFileInfo(p.value(gait)).isFile())
+        cfg.gait = gaitFromJson(g);
+      else
+        cfg.gait = sim::GaitConfig::preset(g);
+    }
+    if (p.isSet(running)) cfg.gait.running = true;
     const QString r = p.value(route);
     if (QFileInfo(r).isFile()) {
       cfg.waypoints = io::readCheckpoints(r.toStdString());

@@ -11,9 +11,12 @@
 namespace footnav::sim {
 namespace {
 
-constexpr std::array<std::string_view, 11> kKeys{"spikes",     "slips",  "skids",     "lost",
-                                                 "jitter",     "mag",    "spike_acc", "spike_gyr",
-                                                 "slip_speed", "skid_m", "mag_ut"};
+constexpr std::array<std::string_view, 22> kKeys{
+    "spikes",    "slips",     "skids",         "lost",          "jitter", "mag",
+    "spike_acc", "spike_gyr", "slip_speed",    "skid_m",        "mag_ut", "spike_len",
+    "spike_any", "slip_m",    "spike_acc_min", "spike_gyr_min", "clip_g", "clip_dps",
+    "gaps",      "gap_s",     "gap_min_s",     "gap_kind"};
+constexpr std::array<std::string_view, 4> kGapKinds{"drop", "nan", "jump", "mixed"};
 constexpr int kMaxCount = 1000000;
 
 std::string_view trim(std::string_view s) {
@@ -81,11 +84,49 @@ bool assign(FaultConfig& f, std::string_view key, std::string_view value) {
   if (key == "spike_gyr") f.spikeGyr = parseAmount(value, ok);
   if (key == "slip_speed") f.slipSpeed = parseAmount(value, ok);
   if (key == "mag_ut") f.magDisturbanceUt = parseAmount(value, ok);
+  if (key == "spike_len") {
+    f.spikeSamples = parseCount(value, ok);
+    ok = ok && f.spikeSamples >= 1 && f.spikeSamples <= 100;
+  }
+  if (key == "spike_any") {
+    const int v = parseCount(value, ok);
+    ok = ok && v <= 1;
+    f.spikeAnywhere = v == 1;
+  }
+  if (key == "slip_m") f.slipDistance = parseAmount(value, ok);
+  if (key == "spike_acc_min") f.spikeAccMin = parseAmount(value, ok);
+  if (key == "spike_gyr_min") f.spikeGyrMin = parseAmount(value, ok);
+  if (key == "clip_g") f.clipAccG = parseAmount(value, ok);
+  if (key == "clip_dps") f.clipGyrDps = parseAmount(value, ok);
+  if (key == "gaps") f.gaps = parseCount(value, ok);
+  if (key == "gap_s") f.gapSeconds = parseAmount(value, ok);
+  if (key == "gap_min_s") f.gapMinSeconds = parseAmount(value, ok);
+  if (key == "gap_kind") {
+    for (std::size_t i = 0; i < kGapKinds.size(); ++i) {
+      if (value == kGapKinds[i]) {
+        f.gapKind = static_cast<FaultConfig::GapKind>(i);
+        ok = true;
+      }
+    }
+  }
   return ok;
 }
 
+std::string_view gapKindName(FaultConfig::GapKind k) {
+  return kGapKinds[static_cast<std::size_t>(k)];
+}
+
 bool isCountKey(std::string_view key) {
-  return key == "spikes" || key == "slips" || key == "skids" || key == "lost" || key == "mag";
+  return key == "spikes" || key == "slips" || key == "skids" || key == "lost" || key == "mag" ||
+         key == "gaps";
+}
+
+std::string valueRule(std::string_view key) {
+  if (isCountKey(key)) return "value must be a whole number from 0 to " + std::to_string(kMaxCount);
+  if (key == "spike_len") return "value must be a whole number from 1 to 100";
+  if (key == "spike_any") return "value must be 0 or 1";
+  if (key == "gap_kind") return "value must be drop, nan, jump or mixed";
+  return "value must be a finite number >= 0";
 }
 
 }  // namespace
@@ -114,18 +155,14 @@ FaultConfig FaultConfig::parse(const std::string& spec) {
     }
     if (seen[k]) fail(spec, item, text, quote(key) + " given twice");
     seen[k] = true;
-    if (!assign(f, key, value)) {
-      fail(spec, item, text,
-           isCountKey(key) ? "value must be a whole number from 0 to " + std::to_string(kMaxCount)
-                           : "value must be a finite number >= 0");
-    }
+    if (!assign(f, key, value)) fail(spec, item, text, valueRule(key));
   }
   return f;
 }
 
 bool FaultConfig::any() const {
   return spikes > 0 || slips > 0 || skids > 0 || lostSamples > 0 || jitterUs > 0.0 ||
-         magDisturbances > 0;
+         magDisturbances > 0 || gaps > 0 || clipAccG > 0.0 || clipGyrDps > 0.0;
 }
 
 std::string FaultConfig::toString() const {
@@ -146,6 +183,17 @@ std::string FaultConfig::toString() const {
   if (slipSpeed != d.slipSpeed) add("slip_speed=" + number(slipSpeed));
   if (skidDistance != d.skidDistance) add("skid_m=" + number(skidDistance));
   if (magDisturbanceUt != d.magDisturbanceUt) add("mag_ut=" + number(magDisturbanceUt));
+  if (spikeSamples != d.spikeSamples) add("spike_len=" + std::to_string(spikeSamples));
+  if (spikeAnywhere) add("spike_any=1");
+  if (spikeAccMin != d.spikeAccMin) add("spike_acc_min=" + number(spikeAccMin));
+  if (spikeGyrMin != d.spikeGyrMin) add("spike_gyr_min=" + number(spikeGyrMin));
+  if (slipDistance != d.slipDistance) add("slip_m=" + number(slipDistance));
+  if (clipAccG > 0.0) add("clip_g=" + number(clipAccG));
+  if (clipGyrDps > 0.0) add("clip_dps=" + number(clipGyrDps));
+  if (gaps > 0) add("gaps=" + std::to_string(gaps));
+  if (gapSeconds != d.gapSeconds) add("gap_s=" + number(gapSeconds));
+  if (gapMinSeconds != d.gapMinSeconds) add("gap_min_s=" + number(gapMinSeconds));
+  if (gapKind != d.gapKind) add("gap_kind=" + std::string(gapKindName(gapKind)));
   return s.empty() ? "none" : s;
 }
 

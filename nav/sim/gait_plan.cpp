@@ -1,7 +1,10 @@
 #include "nav/sim/gait_plan.hpp"
 
+#include "nav/sim/random.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace footnav::sim {
 namespace {
@@ -79,14 +82,19 @@ void setYaws(FootfallPlan& plan, const GaitConfig& g) {
 }
 
 struct StrideTiming {
-  double stance = 0.0;
+  double stance = 0.0;  ///< ground contact, heel strike to toe-off
   double swing = 0.0;
+  double load = 0.0;  ///< heel strike to foot flat
+  double rise = 0.0;  ///< heel rise to toe-off
 };
 
 StrideTiming timing(const GaitConfig& g, bool running) {
   const double cycle = running ? g.runStrideTime : g.strideTime;
   const double frac = running ? g.runStanceFraction : g.stanceFraction;
-  return {cycle * frac, cycle * (1.0 - frac)};
+  const double stance = cycle * frac;
+  return {stance, cycle * (1.0 - frac),
+          stance * (running ? g.runLoadingFraction : g.loadingFraction),
+          stance * (running ? g.runHeelRiseFraction : g.heelRiseFraction)};
 }
 
 Phase stance(double t0, double dur, const Vec3& p, double yaw) {
@@ -98,6 +106,43 @@ Phase stance(double t0, double dur, const Vec3& p, double yaw) {
   ph.plannedEnd = p;
   ph.yaw0 = yaw;
   return ph;
+}
+
+/// Heel-to-toe roll of a stance: loading after a heel strike (`load` s),
+/// heel rise before a toe-off (`rise` s).
+void setRoll(Phase& ph, const GaitConfig& g, double load, double rise) {
+  ph.heelLever = Vec3(g.heelLeverM, 0.0, g.imuHeightM);
+  ph.toeLever = Vec3(-g.toeLeverM, 0.0, g.imuHeightM);
+  if (load > 0.0) {
+    ph.loadSeconds = load;
+    ph.pitchIn = -g.strikePitchDeg * kDegToRad;
+  }
+  if (rise > 0.0) {
+    ph.riseSeconds = rise;
+    ph.pitchOut = g.toeOffPitchDeg * kDegToRad;
+  }
+}
+
+/// Each swing starts at its stance's toe-off attitude and position offset and
+/// ends at the next stance's heel-strike ones.
+void linkRoll(std::vector<Phase>& phases) {
+  for (std::size_t i = 1; i + 1 < phases.size(); ++i) {
+    Phase& sw = phases[i];
+    if (sw.kind != Phase::Kind::Swing) continue;
+    const Phase& prev = phases[i - 1];
+    const Phase& next = phases[i + 1];
+    Vec3 v;
+    Vec3 a;
+    if (prev.kind == Phase::Kind::Stance && prev.riseSeconds > 0.0) {
+      sw.pitch0 = prev.pitchOut;
+      rollOffset(prev.yaw0, prev.pitchOut, 0.0, 0.0, prev.toeLever, sw.off0, v, a);
+    }
+    if (next.kind == Phase::Kind::Stance && next.loadSeconds > 0.0) {
+      sw.pitch1 = next.pitchIn;
+      rollOffset(next.yaw0, next.pitchIn, 0.0, 0.0,
+                 next.pitchIn <= 0.0 ? next.heelLever : next.toeLever, sw.off1, v, a);
+    }
+  }
 }
 
 }  // namespace
@@ -133,6 +178,9 @@ FootfallPlan planFootfalls(const std::vector<Checkpoint>& route, const GaitConfi
     a0 += len;
   }
   setYaws(plan, g);
+  for (std::size_t j = 0; j < plan.footfalls.size(); ++j) {
+    plan.footfalls[j].pos.z() = static_cast<double>(j) * g.climbPerStride;
+  }
   return plan;
 }
 
@@ -143,12 +191,15 @@ std::vector<Phase> planPhases(const FootfallPlan& plan, const GaitConfig& g, dou
   double yaw = f[0].yawOut;  // unwrapped, continuous
   phases.push_back(stance(t, stillSeconds, f[0].pos, yaw));
   t += stillSeconds;
+  const StrideTiming first = timing(g, plan.runningStride.front());
+  setRoll(phases.back(), g, 0.0, std::min(first.rise, 0.5 * stillSeconds));
   for (std::size_t j = 0; j + 1 < f.size(); ++j) {
     const bool run = plan.runningStride[j];
     const StrideTiming tm = timing(g, run);
     if (j > 0) {
       phases.push_back(stance(t, tm.stance, f[j].pos, yaw));
       t += tm.stance;
+      setRoll(phases.back(), g, tm.load, f[j].pivot ? 0.0 : tm.rise);
       if (f[j].pivot) {
         Phase pv;
         pv.kind = Phase::Kind::Swing;
@@ -163,6 +214,7 @@ std::vector<Phase> planPhases(const FootfallPlan& plan, const GaitConfig& g, dou
         yaw += pv.dyaw;
         phases.push_back(stance(t, tm.stance, f[j].pos, yaw));
         t += tm.stance;
+        setRoll(phases.back(), g, 0.0, tm.rise);
       }
     }
     Phase sw;
@@ -182,7 +234,30 @@ std::vector<Phase> planPhases(const FootfallPlan& plan, const GaitConfig& g, dou
     yaw += sw.dyaw;
   }
   phases.push_back(stance(t, stillSeconds, f.back().pos, yaw));
+  const StrideTiming last = timing(g, plan.runningStride.back());
+  setRoll(phases.back(), g, std::min(last.load, 0.5 * stillSeconds), 0.0);
+  linkRoll(phases);
   return phases;
+}
+
+void addStanceMotion(std::vector<Phase>& phases, const GaitConfig& g, std::uint64_t seed,
+                     std::uint64_t stream) {
+  if (g.stanceJitterMm <= 0.0 && g.stanceJitterDeg <= 0.0) return;
+  Rng rng(seed, stream);
+  // Two sines of relative amplitudes 1 and 0.5: rms 0.79 of the first's amplitude.
+  constexpr double kRmsOfTwoSines = 0.7906;
+  for (Phase& ph : phases) {
+    if (ph.kind != Phase::Kind::Stance) continue;
+    ph.wobbles = true;
+    for (std::size_t i = 0; i < 6; ++i) {
+      const double rms = i < 3 ? g.stanceJitterMm * 1e-3 : g.stanceJitterDeg * kDegToRad;
+      ph.wobble.amp[i] = rms / kRmsOfTwoSines * rng.uniform(0.5, 1.5);
+      ph.wobble.w1[i] = 2.0 * kPi * rng.uniform(2.0, 12.0);
+      ph.wobble.w2[i] = 2.0 * kPi * rng.uniform(2.0, 12.0);
+      ph.wobble.ph1[i] = rng.uniform(-kPi, kPi);
+      ph.wobble.ph2[i] = rng.uniform(-kPi, kPi);
+    }
+  }
 }
 
 void chainPositions(std::vector<Phase>& phases) {
@@ -192,6 +267,72 @@ void chainPositions(std::vector<Phase>& phases) {
     ph.p0 = prev.p0 + prev.dp;
     if (ph.kind == Phase::Kind::Swing) ph.dp = ph.plannedEnd - ph.p0;
   }
+}
+
+}  // namespace footnav::sim
+
+namespace footnav::sim {
+
+GaitConfig GaitConfig::forSpeed(double speed) {
+  if (!(std::isfinite(speed) && speed >= 0.3 && speed <= 2.5)) {
+    throw std::invalid_argument("gait: walking speed must be between 0.3 and 2.5 m/s");
+  }
+  const double v = speed;
+  GaitConfig g;
+  g.strideTime = 0.72 + 0.37 / v;
+  g.strideLength = v * g.strideTime;
+  g.stanceFraction = 0.70 - 0.06 * v;
+  g.loadingFraction = 0.13;
+  g.heelRiseFraction = std::clamp(0.30 + 0.10 * v, 0.3, 0.5);
+  g.strikePitchDeg = 12.0 + 8.0 * v;
+  g.toeOffPitchDeg = 35.0 + 12.0 * v;
+  g.heelOffPitchDeg = 10.0 + 5.0 * v;
+  g.swingHeight = 0.10 + 0.04 * v;
+  g.stanceJitterMm = 0.3;
+  g.stanceJitterDeg = 0.2;
+  g.shockG = 2.0 + 3.0 * v;
+  g.shockRateDps = 30.0 + 40.0 * v;
+  g.runStrideLength = 2.1;
+  g.runStrideTime = 0.7;
+  g.runStanceFraction = 0.33;
+  g.runLoadingFraction = 0.2;
+  g.runHeelRiseFraction = 0.5;
+  return g;
+}
+
+std::vector<std::string> GaitConfig::presetNames() {
+  return {"paper", "slow", "normal", "fast", "run", "stairs-up", "stairs-down"};
+}
+
+GaitConfig GaitConfig::preset(const std::string& name) {
+  if (name == "paper") return GaitConfig{};
+  if (name == "slow") return forSpeed(0.6);
+  if (name == "normal") return forSpeed(1.3);
+  if (name == "fast") return forSpeed(1.9);
+  if (name == "run") {
+    GaitConfig g = forSpeed(1.3);
+    g.running = true;
+    g.shockG = 10.0;
+    return g;
+  }
+  if (name == "stairs-up" || name == "stairs-down") {
+    const bool up = name == "stairs-up";
+    GaitConfig g = forSpeed(0.5);
+    g.strideLength = 0.6;  // two treads of 0.30 m
+    g.strideTime = up ? 1.3 : 1.2;
+    g.climbPerStride = up ? 0.34 : -0.34;  // two risers of 0.17 m
+    g.swingHeight = 0.08;
+    g.loadingFraction = up ? 0.05 : 0.10;  // forefoot first going down, flat going up
+    g.strikePitchDeg = up ? 5.0 : -10.0;   // stepping down lands toe first
+    g.shockG = up ? 2.0 : 5.0;
+    return g;
+  }
+  std::string known;
+  for (const std::string& n : presetNames()) {
+    if (!known.empty()) known += ", ";
+    known += n;
+  }
+  throw std::invalid_argument("unknown gait \"" + name + "\" (known gaits: " + known + ")");
 }
 
 }  // namespace footnav::sim

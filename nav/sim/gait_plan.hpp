@@ -5,6 +5,7 @@
 #include "nav/sim/simulator.hpp"
 #include "nav/sim/trajectory.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace footnav::sim {
@@ -33,6 +34,11 @@ struct FootfallPlan {
 /// The phases: still, (swing, stance)..., swing, still. Yaw continuous (unwrapped).
 [[nodiscard]] std::vector<Phase> planPhases(const FootfallPlan& plan, const GaitConfig& gait,
                                             double stillSeconds);
+
+/// Stance micro-motion (GaitConfig::stanceJitterMm / Deg): draws each
+/// stance's wobble from its own random stream. No-op when both are 0.
+void addStanceMotion(std::vector<Phase>& phases, const GaitConfig& gait, std::uint64_t seed,
+                     std::uint64_t stream);
 
 /// Re-chains positions after stances got slides: each phase starts where the
 /// previous ended; swings still land on their planned footfall.

@@ -8,6 +8,18 @@ namespace {
 
 Vec3 normal3(Rng& rng, double std) { return Vec3(rng.normal(), rng.normal(), rng.normal()) * std; }
 
+/// I + diag(scale) + off-diagonal misalignment terms.
+Mat3 sensorMatrix(double scale, double misalignment, Rng& rng) {
+  Mat3 m = Mat3::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double std = i == j ? scale : misalignment;
+      if (std > 0.0) m(i, j) += rng.normal() * std;
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 ImuErrorModel::Axis3 ImuErrorModel::makeAxis(double density, double instability, double randomWalk,
@@ -22,8 +34,18 @@ ImuErrorModel::Axis3 ImuErrorModel::makeAxis(double density, double instability,
   return ax;
 }
 
-ImuErrorModel::ImuErrorModel(const NoiseModel& m, double rateHz, Rng& rng) : m_enabled(m.enabled) {
+ImuErrorModel::ImuErrorModel(const NoiseModel& m, double rateHz, Rng& rng, Rng& calib)
+    : m_enabled(m.enabled) {
   if (!m_enabled) return;
+  m_hasMatrices = m.accScaleFactor > 0.0 || m.accMisalignment > 0.0 || m.gyrScaleFactor > 0.0 ||
+                  m.gyrMisalignment > 0.0 || m.gyrGSensitivity > 0.0;
+  if (m_hasMatrices) {
+    m_accM = sensorMatrix(m.accScaleFactor, m.accMisalignment, calib);
+    m_gyrM = sensorMatrix(m.gyrScaleFactor, m.gyrMisalignment, calib);
+    if (m.gyrGSensitivity > 0.0) {
+      for (int i = 0; i < 9; ++i) m_gyrG(i / 3, i % 3) = calib.normal() * m.gyrGSensitivity;
+    }
+  }
   m_phi = m.biasCorrelationTime > 0.0 ? std::exp(-1.0 / (rateHz * m.biasCorrelationTime)) : 0.0;
   m_acc = makeAxis(m.accNoiseDensity, m.accBiasInstability, m.accRandomWalk, m.accTurnOnBias,
                    rateHz, m_phi, rng);
@@ -40,6 +62,10 @@ void ImuErrorModel::step(Axis3& ax, Vec3& reading, Rng& rng) const {
 
 void ImuErrorModel::addErrors(Vec3& acc, Vec3& gyr, Rng& rng) {
   if (!m_enabled) return;
+  if (m_hasMatrices) {
+    gyr = m_gyrM * gyr + m_gyrG * acc;
+    acc = m_accM * acc;
+  }
   step(m_acc, acc, rng);
   step(m_gyr, gyr, rng);
 }

@@ -10,10 +10,13 @@ namespace footnav::sim {
 
 class ImuErrorModel {
  public:
-  /// Draws the turn-on biases and the initial (stationary) Gauss-Markov state.
-  ImuErrorModel(const NoiseModel& model, double rateHz, Rng& rng);
+  /// Draws the turn-on biases and the initial (stationary) Gauss-Markov state
+  /// from `rng`, the scale factors, misalignments and g-sensitivity from `calib`
+  /// (its own stream, so those terms off leave the noise draws as they were).
+  ImuErrorModel(const NoiseModel& model, double rateHz, Rng& rng, Rng& calib);
 
-  /// Adds the current errors to one sample's readings, then steps the bias processes.
+  /// Adds the current errors to one sample's readings, then steps the bias
+  /// processes: gyr = Mg gyr + G acc, acc = Ma acc, then biases and noise.
   void addErrors(Vec3& acc, Vec3& gyr, Rng& rng);
 
  private:
@@ -32,7 +35,11 @@ class ImuErrorModel {
   void step(Axis3& ax, Vec3& reading, Rng& rng) const;
 
   bool m_enabled = false;
-  double m_phi = 1.0;  ///< Gauss-Markov decay per sample, exp(-dt / T_c)
+  bool m_hasMatrices = false;
+  Mat3 m_accM = Mat3::Identity();  ///< scale factor and misalignment
+  Mat3 m_gyrM = Mat3::Identity();
+  Mat3 m_gyrG = Mat3::Zero();  ///< g-sensitivity, rad/s per m/s^2
+  double m_phi = 1.0;          ///< Gauss-Markov decay per sample, exp(-dt / T_c)
   Axis3 m_acc;
   Axis3 m_gyr;
 };

@@ -57,10 +57,32 @@ struct NoiseModel {
   double magRange = 80.0;               ///< uT, saturation (Table 1: +-80 uT)
   /// uT per sample std: Table 1's 200 uG/sqrt(Hz) = 0.02 uT/sqrt(Hz) at 100 Hz.
   double magNoise = 0.2;
+  /// Per-axis scale-factor error, std of the fraction drawn per axis per walk
+  /// (0.01 = 1 %): reading = (1 + s_i) * true. 0 in the paper model.
+  double accScaleFactor = 0.0;
+  double gyrScaleFactor = 0.0;  ///< the same for the gyro
+  /// rad, std of each of the six off-diagonal terms of the sensor's axis
+  /// misalignment (non-orthogonality plus mounting of the die), drawn per walk.
+  double accMisalignment = 0.0;
+  double gyrMisalignment = 0.0;  ///< the same for the gyro
+  /// rad/s per m/s^2: std of each element of the gyro's g-sensitivity matrix
+  /// (the gyro reads G * specific force on top of the rate), drawn per walk.
+  double gyrGSensitivity = 0.0;
   bool enabled = true;  ///< false = ideal sensors ("ideal"): no noise, bias, quantum or range
 
   [[nodiscard]] static NoiseModel paper();
   [[nodiscard]] static NoiseModel ideal();
+  /// A consumer 6-axis MEMS part at its datasheet's typical figures
+  /// (BMI160 / ICM-20948 / LSM6DSx class, docs/simulator.md): +-16 g, +-2000 deg/s.
+  [[nodiscard]] static NoiseModel consumer();
+  /// An industrial factory-calibrated IMU (ADIS1647x / ADIS1650x class).
+  [[nodiscard]] static NoiseModel industrial();
+  /// "paper", "ideal", "consumer", "industrial"; throws std::invalid_argument
+  /// listing the names on an unknown one.
+  [[nodiscard]] static NoiseModel preset(const std::string& name);
+  [[nodiscard]] static std::vector<std::string> presetNames();
+  /// The preset this model equals, or "custom".
+  [[nodiscard]] std::string name() const;
   [[nodiscard]] bool operator==(const NoiseModel&) const = default;
 };
 
@@ -91,8 +113,38 @@ struct FaultConfig {
   int magDisturbances = 0;         ///< 2-5 s segments where a local field adds to the magnetometer
   double magDisturbanceUt = 30.0;  ///< uT, magnitude of that local field (random direction)
 
+  /// Samples per spike: each spike lasts 1..spikeSamples consecutive samples
+  /// (drawn per spike, one random direction, amplitude drawn per sample). 1 = today's.
+  int spikeSamples = 1;
+  /// Spikes anywhere between the first and the last stride (swing and stance),
+  /// not only in stances.
+  bool spikeAnywhere = false;
+  /// m/s^2: when > 0, each spike's amplitude is drawn uniformly in
+  /// [spikeAccMin, spikeAcc] instead of being spikeAcc.
+  double spikeAccMin = 0.0;
+  double spikeGyrMin = 0.0;  ///< rad/s, the same for the gyro part
+  /// m, > 0: slips slide a distance drawn in [slipDistance / 3, slipDistance]
+  /// over the middle 80 % of the stance (the slipSpeed and acceleration caps off).
+  double slipDistance = 0.0;
+  /// g, > 0: the accelerometer saturates at +-clipAccG (below its range): a
+  /// sensor configured for a smaller range than the gait needs.
+  double clipAccG = 0.0;
+  double clipGyrDps = 0.0;  ///< deg/s, the same for the gyro
+  /// Data gaps between the first and the last stride, 2 s apart at least:
+  /// the log loses gapMinSeconds..gapSeconds of rows (Drop), has them as NaN
+  /// rows (Nan), or its clock jumps forward by that much with no row missing
+  /// (Jump). The truth keeps every true sample (Drop, Nan) or follows the
+  /// log's clock (Jump), so a track can be scored across the gap.
+  int gaps = 0;
+  double gapSeconds = 3.0;     ///< s, longest gap
+  double gapMinSeconds = 1.0;  ///< s, shortest gap
+  enum class GapKind { Drop, Nan, Jump, Mixed };
+  GapKind gapKind = GapKind::Drop;  ///< Mixed: each gap's kind drawn
+
   /// Parses "spikes=5,slips=3,lost=10,jitter=200,mag=2" (cli --outliers / --faults);
-  /// also spike_acc, spike_gyr, slip_speed, mag_ut. Empty = no faults.
+  /// also spike_acc, spike_gyr, slip_speed, mag_ut, spike_len, spike_any,
+  /// spike_acc_min, spike_gyr_min, slip_m, clip_g, clip_dps, gaps, gap_s,
+  /// gap_min_s, gap_kind (drop|nan|jump|mixed). Empty = no faults.
   /// Throws std::invalid_argument naming the item and what is wrong.
   [[nodiscard]] static FaultConfig parse(const std::string& spec);
   /// The spec parse() reads back ("none" when nothing is injected).
@@ -121,6 +173,49 @@ struct GaitConfig {
   double swingRollDeg = 4.0;      ///< peak roll (eversion) during a swing
   double mountRollDeg = 0.0;      ///< IMU mounting tilt on the foot (constant)
   double mountPitchDeg = 0.0;
+
+  // Realism (docs/simulator.md). Every default is off: today's idealised foot.
+  /// Heel-to-toe roll: share of each ground contact (stanceFraction of the
+  /// cycle) spent rolling from heel strike to foot flat, and from heel rise to
+  /// toe-off. The foot is flat for the rest (SimResult::stanceIntervals).
+  double loadingFraction = 0.0;
+  double heelRiseFraction = 0.0;
+  double strikePitchDeg = 20.0;  ///< toe-up pitch at heel strike (with loadingFraction > 0)
+  double toeOffPitchDeg = 45.0;  ///< toe-down pitch at toe-off (with heelRiseFraction > 0)
+  double heelLeverM = 0.10;      ///< m, IMU ahead of the heel's contact point (roll pivot)
+  double toeLeverM = 0.08;       ///< m, IMU behind the toe's (metatarsal) pivot
+  double imuHeightM = 0.06;      ///< m, IMU above the sole
+  /// Micro-motion of a foot that stands: rms of a smooth 2-12 Hz wobble per
+  /// axis, position (mm) and attitude (deg), under a bump envelope over every
+  /// stance (the still periods too). Part of the truth.
+  double stanceJitterMm = 0.0;
+  double stanceJitterDeg = 0.0;
+  /// Heel-strike shock: a damped oscillation of the sensor at every heel
+  /// strike, peak shockG (g, each strike 0.5-1 x), at shockHz with decay time
+  /// shockDecayMs, mostly along the body's z and -x; net velocity change zero.
+  /// The sensor's own ringing (mount, housing): the truth does not carry its
+  /// sub-3-mm displacement.
+  double shockG = 0.0;
+  double shockHz = 35.0;
+  double shockDecayMs = 10.0;
+  double shockRateDps = 0.0;  ///< deg/s, peak gyro ringing of the same shock
+  /// m up per stride (stairs: two steps of 0.17 m = 0.34; negative = down).
+  double climbPerStride = 0.0;
+  /// Roll fractions of a running stride (see loadingFraction).
+  double runLoadingFraction = 0.0;
+  double runHeelRiseFraction = 0.0;
+
+  /// A realistic walk at `speed` m/s (0.3-2.5): stride time 0.72 + 0.37 / v s
+  /// (1.0-1.2 s at 1.0-1.4 m/s), stride length v * T, contact 0.70 - 0.06 v of
+  /// the cycle with heel-to-toe roll (foot flat from ~8 % of the cycle to heel
+  /// rise), stance micro-motion and a heel-strike shock growing with speed.
+  [[nodiscard]] static GaitConfig forSpeed(double speed);
+  /// "paper" (= GaitConfig{}, idealised), "slow" (0.6 m/s), "normal" (1.3),
+  /// "fast" (1.9), "run" (normal walk, the middle third run at ~3 m/s),
+  /// "stairs-up", "stairs-down" (0.34 m per stride, 0.6 m strides).
+  [[nodiscard]] static GaitConfig preset(const std::string& name);
+  [[nodiscard]] static std::vector<std::string> presetNames();
+  [[nodiscard]] bool operator==(const GaitConfig&) const = default;
 };
 
 struct SimConfig {
@@ -168,16 +263,30 @@ struct FaultRecord {
   std::vector<LostRun> lostRuns;
   std::vector<std::pair<double, double>> magDisturbances;  ///< [t0, t1]
   int lostSamples = 0;                                     ///< total removed
+  struct Gap {
+    double t0 = 0.0;  ///< true time of the first affected sample
+    double seconds = 0.0;
+    FaultConfig::GapKind kind = FaultConfig::GapKind::Drop;
+    std::uint64_t firstSeq = 0;
+    std::size_t samples = 0;  ///< rows missing (Drop) or NaN (Nan); 0 for Jump
+  };
+  std::vector<Gap> gaps;
+  std::vector<double> shockTimes;  ///< heel strikes that rang (true t)
 };
 
 /// What `simulate` made. Truth (and states) are per log sample, at the true
-/// sample time (equal to the log's t unless timestamp jitter was injected).
+/// sample time (equal to the log's t unless timestamp jitter was injected),
+/// except with gaps (FaultConfig::gaps): the truth and states keep the
+/// samples a Drop gap removed, and follow the log's clock after a Jump.
 struct SimResult {
   io::WalkLog log;
   std::vector<TruthPoint> truth;
   std::vector<TruthState> states;  ///< empty unless SimConfig::fullTruth
   /// true [t0, t1] the foot stood flat on the ground (a slip slides inside one)
   std::vector<std::pair<double, double>> stanceIntervals;
+  /// true [t0, t1] of each ground contact, heel strike to toe-off (equal to
+  /// stanceIntervals without heel-to-toe roll)
+  std::vector<std::pair<double, double>> contactIntervals;
   std::vector<Checkpoint> route;  ///< the waypoints walked
   FaultRecord faults;
 };

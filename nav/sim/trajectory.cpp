@@ -93,19 +93,92 @@ void Trajectory::evalStance(const Phase& ph, double t, Kinematics& k, Vec3& eule
   k.a.setZero();
   euler = Vec3(0.0, 0.0, ph.yaw0);
   eulerRate.setZero();
-  if (ph.dp.isZero(0.0) || t <= ph.slideT0) return;
-  if (t >= ph.slideT1) {
-    k.p = ph.p0 + ph.dp;
-    return;
+  if (!ph.dp.isZero(0.0) && t > ph.slideT0) {
+    if (t >= ph.slideT1) {
+      k.p = ph.p0 + ph.dp;
+    } else {
+      const double dur = ph.slideT1 - ph.slideT0;
+      double s = 0.0;
+      double s1 = 0.0;
+      double s2 = 0.0;
+      kMinJerk.eval((t - ph.slideT0) / dur, s, s1, s2);
+      k.p = ph.p0 + ph.dp * s;
+      k.v = ph.dp * (s1 / dur);
+      k.a = ph.dp * (s2 / (dur * dur));
+    }
   }
-  const double dur = ph.slideT1 - ph.slideT0;
+  addRoll(ph, t, k, euler, eulerRate);
+  if (ph.wobbles) addWobble(ph, t, k, euler, eulerRate);
+}
+
+void Trajectory::addRoll(const Phase& ph, double t, Kinematics& k, Vec3& euler,
+                         Vec3& eulerRate) const {
+  double th = 0.0;
+  double th1 = 0.0;
+  double th2 = 0.0;
+  const Vec3* lever = nullptr;
   double s = 0.0;
   double s1 = 0.0;
   double s2 = 0.0;
-  kMinJerk.eval((t - ph.slideT0) / dur, s, s1, s2);
-  k.p = ph.p0 + ph.dp * s;
-  k.v = ph.dp * (s1 / dur);
-  k.a = ph.dp * (s2 / (dur * dur));
+  if (ph.loadSeconds > 0.0 && t < ph.t0 + ph.loadSeconds) {
+    const double d = ph.loadSeconds;
+    kMinJerk.eval(std::max(0.0, (t - ph.t0) / d), s, s1, s2);
+    th = ph.pitchIn * (1.0 - s);
+    th1 = -ph.pitchIn * s1 / d;
+    th2 = -ph.pitchIn * s2 / (d * d);
+    lever = ph.pitchIn <= 0.0 ? &ph.heelLever : &ph.toeLever;  // toe-first landing: about the toe
+  } else if (ph.riseSeconds > 0.0 && t > ph.t1 - ph.riseSeconds) {
+    const double d = ph.riseSeconds;
+    kMinJerk.eval(std::min(1.0, (t - (ph.t1 - d)) / d), s, s1, s2);
+    th = ph.pitchOut * s;
+    th1 = ph.pitchOut * s1 / d;
+    th2 = ph.pitchOut * s2 / (d * d);
+    lever = &ph.toeLever;
+  }
+  if (lever == nullptr) return;
+  Vec3 p;
+  Vec3 v;
+  Vec3 a;
+  rollOffset(ph.yaw0, th, th1, th2, *lever, p, v, a);
+  k.p += p;
+  k.v += v;
+  k.a += a;
+  euler.y() += th;
+  eulerRate.y() += th1;
+}
+
+void Trajectory::addWobble(const Phase& ph, double t, Kinematics& k, Vec3& euler,
+                           Vec3& eulerRate) const {
+  const double dur = ph.t1 - ph.t0;
+  if (dur <= 0.0) return;
+  double b = 0.0;
+  double b1 = 0.0;
+  double b2 = 0.0;
+  kBump.eval(std::clamp((t - ph.t0) / dur, 0.0, 1.0), b, b1, b2);
+  b1 /= dur;
+  b2 /= dur * dur;
+  const double tt = t - ph.t0;
+  const Phase::Wobble& w = ph.wobble;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const double x1 = w.w1[i] * tt + w.ph1[i];
+    const double x2 = w.w2[i] * tt + w.ph2[i];
+    const double j = w.amp[i] * (std::sin(x1) + 0.5 * std::sin(x2));
+    const double j1 = w.amp[i] * (w.w1[i] * std::cos(x1) + 0.5 * w.w2[i] * std::cos(x2));
+    const double j2 =
+        -w.amp[i] * (w.w1[i] * w.w1[i] * std::sin(x1) + 0.5 * w.w2[i] * w.w2[i] * std::sin(x2));
+    const double d = b * j;
+    const double d1 = b1 * j + b * j1;
+    const double d2 = b2 * j + 2.0 * b1 * j1 + b * j2;
+    const auto axis = static_cast<Eigen::Index>(i % 3);
+    if (i < 3) {
+      k.p[axis] += d;
+      k.v[axis] += d1;
+      k.a[axis] += d2;
+    } else {
+      euler[axis] += d;
+      eulerRate[axis] += d1;
+    }
+  }
 }
 
 void Trajectory::evalSwing(const Phase& ph, double t, Kinematics& k, Vec3& euler,
@@ -125,11 +198,15 @@ void Trajectory::evalSwing(const Phase& ph, double t, Kinematics& k, Vec3& euler
   kBump.eval(tau, b, b1, b2);
   pitchShape().eval(tau, pt, pt1, pt2);
   const Vec3 up = Vec3::UnitZ() * ph.lift;
-  k.p = ph.p0 + ph.dp * s + up * b;
-  k.v = (ph.dp * s1 + up * b1) / dur;
-  k.a = (ph.dp * s2 + up * b2) / (dur * dur);
-  euler = Vec3(ph.rollAmp * b, ph.pitchAmp * pt, ph.yaw0 + ph.dyaw * s);
-  eulerRate = Vec3(ph.rollAmp * b1, ph.pitchAmp * pt1, ph.dyaw * s1) / dur;
+  // With heel-to-toe roll the swing starts and ends where the IMU is at
+  // toe-off and heel strike, off0 / off1 away from the flat-foot positions.
+  const Vec3 dp = ph.dp + ph.off1 - ph.off0;
+  const double dpitch = ph.pitch1 - ph.pitch0;
+  k.p = ph.p0 + ph.off0 + dp * s + up * b;
+  k.v = (dp * s1 + up * b1) / dur;
+  k.a = (dp * s2 + up * b2) / (dur * dur);
+  euler = Vec3(ph.rollAmp * b, ph.pitchAmp * pt + ph.pitch0 + dpitch * s, ph.yaw0 + ph.dyaw * s);
+  eulerRate = Vec3(ph.rollAmp * b1, ph.pitchAmp * pt1 + dpitch * s1, ph.dyaw * s1) / dur;
 }
 
 Kinematics Trajectory::at(double t, std::size_t& hint) const {
@@ -155,6 +232,22 @@ Kinematics Trajectory::at(double t, std::size_t& hint) const {
 Kinematics Trajectory::at(double t) const {
   std::size_t hint = 0;
   return at(t, hint);
+}
+
+void rollOffset(double yaw, double pitch, double pitchRate, double pitchAcc, const Vec3& lever,
+                Vec3& p, Vec3& v, Vec3& a) {
+  // Ry(pitch) * lever and its derivatives with respect to the pitch.
+  const double c = std::cos(pitch);
+  const double sn = std::sin(pitch);
+  const double lx = lever.x();
+  const double lz = lever.z();
+  const Vec3 r0(lx * c + lz * sn, lever.y(), -lx * sn + lz * c);
+  const Vec3 d1(-lx * sn + lz * c, 0.0, -lx * c - lz * sn);
+  const Vec3 d2(-lx * c - lz * sn, 0.0, lx * sn - lz * c);
+  const Eigen::AngleAxisd rz(yaw, Vec3::UnitZ());
+  p = rz * (r0 - lever);
+  v = rz * (d1 * pitchRate);
+  a = rz * (d2 * (pitchRate * pitchRate) + d1 * pitchAcc);
 }
 
 Vec3 specificForce(const Kinematics& k) {

@@ -6,6 +6,7 @@
 
 #include "nav/types.hpp"
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -29,7 +30,40 @@ struct Phase {
   double rollAmp = 0.0;            ///< rad, swing
   double slideT0 = 0.0;            ///< stance slide interval (when dp != 0)
   double slideT1 = 0.0;
+  // Heel-to-toe roll of a stance: the foot pitches from pitchIn (toe up, < 0)
+  // to flat over loadSeconds about the heel, and from flat to pitchOut (toe
+  // down) over riseSeconds about the toe; the IMU sits at heelLever /
+  // toeLever (foot frame) from those pivots. A swing starts at pitch0 and
+  // ends at pitch1 (its neighbours' roll) and at the offsets off0 / off1 of
+  // the IMU from its stances' flat positions.
+  double pitchIn = 0.0;
+  double pitchOut = 0.0;
+  double loadSeconds = 0.0;
+  double riseSeconds = 0.0;
+  Vec3 heelLever = Vec3::Zero();
+  Vec3 toeLever = Vec3::Zero();
+  double pitch0 = 0.0;
+  double pitch1 = 0.0;
+  Vec3 off0 = Vec3::Zero();
+  Vec3 off1 = Vec3::Zero();
+  /// Stance micro-motion: per degree of freedom (x, y, z in m, nav frame;
+  /// roll, pitch, yaw in rad) two sines under a bump envelope over the stance.
+  struct Wobble {
+    std::array<double, 6> amp{};
+    std::array<double, 6> w1{};  ///< rad/s
+    std::array<double, 6> w2{};
+    std::array<double, 6> ph1{};
+    std::array<double, 6> ph2{};
+  };
+  bool wobbles = false;
+  Wobble wobble;
 };
+
+/// The IMU's offset (nav frame) from its flat-foot position when the foot
+/// pitches by `pitch` about a pivot at `lever` from the IMU (foot frame),
+/// with its first two time derivatives for the pitch's rates.
+void rollOffset(double yaw, double pitch, double pitchRate, double pitchAcc, const Vec3& lever,
+                Vec3& p, Vec3& v, Vec3& a);
 
 /// The kinematic truth at one instant.
 struct Kinematics {
@@ -56,6 +90,8 @@ class Trajectory {
   [[nodiscard]] std::size_t find(double t, std::size_t hint) const;
   void evalStance(const Phase& ph, double t, Kinematics& k, Vec3& euler, Vec3& eulerRate) const;
   void evalSwing(const Phase& ph, double t, Kinematics& k, Vec3& euler, Vec3& eulerRate) const;
+  void addRoll(const Phase& ph, double t, Kinematics& k, Vec3& euler, Vec3& eulerRate) const;
+  void addWobble(const Phase& ph, double t, Kinematics& k, Vec3& euler, Vec3& eulerRate) const;
 
   std::vector<Phase> m_phases;
   Quat m_mount;

@@ -32,7 +32,8 @@ double stdOf(const std::vector<double>& x) {
 /// Errors an ImuErrorModel adds to zero readings, `n` samples, axis x of acc.
 std::vector<double> accErrors(const NoiseModel& m, double rate, std::size_t n, std::uint64_t seed) {
   Rng rng(seed, 7);
-  ImuErrorModel model(m, rate, rng);
+  Rng calib(seed, 8);
+  ImuErrorModel model(m, rate, rng, calib);
   std::vector<double> out;
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 acc = Vec3::Zero();
