@@ -27,7 +27,12 @@ target_include_directories(footnav_robustness_suite PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(footnav_robustness_suite PUBLIC footnav_nav PRIVATE footnav_warnings)
 add_executable(footnav_robustness ${CMAKE_CURRENT_SOURCE_DIR}/robustness/main.cpp)
 target_link_libraries(footnav_robustness PRIVATE footnav_robustness_suite footnav_warnings)
-set_target_properties(footnav_robustness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# footnav_simcal: the simulator against the real walks (docs/simulator.md).
+add_executable(footnav_simcal ${CMAKE_CURRENT_SOURCE_DIR}/robustness/calibrate.cpp)
+target_link_libraries(footnav_simcal PRIVATE footnav_nav footnav_warnings)
+target_compile_definitions(footnav_simcal PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}")
+set_target_properties(footnav_robustness footnav_simcal PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${CMAKE_BINARY_DIR}/bin)
 
 # Accuracy and determinism of the whole pipeline: simulated walks and the real
 # recordings in tests/data (links every nav/ library).

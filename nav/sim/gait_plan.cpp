@@ -288,9 +288,11 @@ GaitConfig GaitConfig::forSpeed(double speed) {
   g.toeOffPitchDeg = 35.0 + 12.0 * v;
   g.heelOffPitchDeg = 10.0 + 5.0 * v;
   g.swingHeight = 0.10 + 0.04 * v;
-  g.stanceJitterMm = 0.3;
-  g.stanceJitterDeg = 0.2;
-  g.shockG = 2.0 + 3.0 * v;
+  g.stanceJitterMm = 0.05;
+  g.stanceJitterDeg = 0.15;
+  g.shockG = std::min(10.0, 3.0 + 5.0 * v);
+  g.shockHz = 60.0;
+  g.shockDecayMs = 20.0;
   g.shockRateDps = 30.0 + 40.0 * v;
   g.runStrideLength = 2.1;
   g.runStrideTime = 0.7;
@@ -319,7 +321,8 @@ GaitConfig GaitConfig::preset(const std::string& name) {
     const bool up = name == "stairs-up";
     GaitConfig g = forSpeed(0.5);
     g.strideLength = 0.6;  // two treads of 0.30 m
-    g.strideTime = up ? 1.3 : 1.2;
+    g.strideTime = up ? 1.05 : 1.0;
+    g.heelRiseFraction = 0.35;
     g.climbPerStride = up ? 0.34 : -0.34;  // two risers of 0.17 m
     g.swingHeight = 0.08;
     g.loadingFraction = up ? 0.05 : 0.10;  // forefoot first going down, flat going up

@@ -500,7 +500,14 @@ class SensorChain {
       const double clip = c.faults.clipGyrDps * kDegToRad;
       m_gyrRange = m_gyrRange > 0.0 ? std::min(m_gyrRange, clip) : clip;
     }
-    m_omega = 2.0 * kPi * c.gait.shockHz;
+    // The sensor's anti-alias filter (a cut-off of 0.4 x the output
+    // rate) passes a ringing above it attenuated,
+    // and nothing above 0.3 x the rate (it would alias, here onto a net
+    // velocity change).
+    const double cutoff = 0.4 * c.rateHz;
+    const double f = c.gait.shockHz;
+    m_shockGain = 1.0 / std::sqrt(1.0 + (f / cutoff) * (f / cutoff));
+    m_omega = 2.0 * kPi * std::min(f, 0.3 * c.rateHz);
     m_tau = c.gait.shockDecayMs * 1e-3;
   }
 
@@ -537,8 +544,8 @@ class SensorChain {
     const double c = std::cos(m_omega * u);
     const double sn = std::sin(m_omega * u);
     const double wt = m_omega * m_tau;
-    s.acc += sh.acc * (e * (c - 2.0 * sn / wt + (1.0 - c) / (wt * wt)));
-    s.gyr += sh.gyr * (e * (sn - (1.0 - c) / wt));
+    s.acc += sh.acc * (m_shockGain * e * (c - 2.0 * sn / wt + (1.0 - c) / (wt * wt)));
+    s.gyr += sh.gyr * (m_shockGain * e * (sn - (1.0 - c) / wt));
   }
 
   Vec3 magnetometer(const Quat& q, double t, const std::vector<MagEvent>& events) {
@@ -562,8 +569,9 @@ class SensorChain {
   Vec3 m_earth = Vec3::Zero();
   double m_accRange = 0.0;  ///< m/s^2, 0 = none (the range, or the clip fault's)
   double m_gyrRange = 0.0;
-  double m_omega = 0.0;  ///< shock ringing, rad/s
-  double m_tau = 0.0;    ///< shock decay, s
+  double m_omega = 0.0;      ///< shock ringing, rad/s
+  double m_tau = 0.0;        ///< shock decay, s
+  double m_shockGain = 1.0;  ///< the anti-alias filter's gain at the ringing
   std::size_t m_spike = 0;
   std::size_t m_shock = 0;
   std::size_t m_magEvent = 0;

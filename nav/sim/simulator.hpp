@@ -186,15 +186,16 @@ struct GaitConfig {
   double toeLeverM = 0.08;       ///< m, IMU behind the toe's (metatarsal) pivot
   double imuHeightM = 0.06;      ///< m, IMU above the sole
   /// Micro-motion of a foot that stands: rms of a smooth 2-12 Hz wobble per
-  /// axis, position (mm) and attitude (deg), under a bump envelope over every
-  /// stance (the still periods too). Part of the truth.
+  /// axis, position (mm) and attitude (deg), under a flat-top envelope over
+  /// every stance (the still periods too). Part of the truth.
   double stanceJitterMm = 0.0;
   double stanceJitterDeg = 0.0;
   /// Heel-strike shock: a damped oscillation of the sensor at every heel
   /// strike, peak shockG (g, each strike 0.5-1 x), at shockHz with decay time
   /// shockDecayMs, mostly along the body's z and -x; net velocity change zero.
   /// The sensor's own ringing (mount, housing): the truth does not carry its
-  /// sub-3-mm displacement.
+  /// few-mm displacement. Seen through the sensor's anti-alias filter (cut-off
+  /// 0.4 x the rate): attenuated above it, moved below 0.3 x the rate.
   double shockG = 0.0;
   double shockHz = 35.0;
   double shockDecayMs = 10.0;

@@ -151,12 +151,25 @@ void Trajectory::addWobble(const Phase& ph, double t, Kinematics& k, Vec3& euler
                            Vec3& eulerRate) const {
   const double dur = ph.t1 - ph.t0;
   if (dur <= 0.0) return;
-  double b = 0.0;
-  double b1 = 0.0;
-  double b2 = 0.0;
-  kBump.eval(std::clamp((t - ph.t0) / dur, 0.0, 1.0), b, b1, b2);
-  b1 /= dur;
-  b2 /= dur * dur;
+  // Flat-top envelope: minimum-jerk ramps over the first and last 15 % of the stance.
+  const double ramp = 0.15 * dur;
+  double r = 0.0;
+  double r1 = 0.0;
+  double r2 = 0.0;
+  double f = 0.0;
+  double f1 = 0.0;
+  double f2 = 0.0;
+  kMinJerk.eval(std::clamp((t - ph.t0) / ramp, 0.0, 1.0), r, r1, r2);
+  kMinJerk.eval(std::clamp((ph.t1 - t) / ramp, 0.0, 1.0), f, f1, f2);
+  if (t - ph.t0 >= ramp) r1 = r2 = 0.0;
+  if (ph.t1 - t >= ramp) f1 = f2 = 0.0;
+  r1 /= ramp;
+  r2 /= ramp * ramp;
+  f1 /= -ramp;  // d/dt of (t1 - t) / ramp is -1 / ramp
+  f2 /= ramp * ramp;
+  const double b = r * f;
+  const double b1 = r1 * f + r * f1;
+  const double b2 = r2 * f + 2.0 * r1 * f1 + r * f2;
   const double tt = t - ph.t0;
   const Phase::Wobble& w = ph.wobble;
   for (std::size_t i = 0; i < 6; ++i) {
