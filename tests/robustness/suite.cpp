@@ -219,6 +219,12 @@ WalkSpec makeWalk(int seed, const std::string& gait, const std::string& imu,
   const bool mag = imu.find("-nomag") == std::string::npos;
   c.magnetometer = mag;
   c.noise = sim::NoiseModel::preset(imu.substr(0, imu.find('-')));
+  if (imu.rfind("paper", 0) == 0) {
+    // The paper's noise with a modern part's ranges: its +-450 deg/s would
+    // clip every fast swing, and saturation is a fault class of its own.
+    c.noise.accRange = 16.0 * kStandardGravity;
+    c.noise.gyrRange = 2000.0 * kDegToRad;
+  }
   c.faults = sim::FaultConfig::parse(faultSpec(fault, c.rateHz));
   c.fullTruth = false;
   return w;
