@@ -152,8 +152,8 @@ int main(int argc, char** argv) {
                results.size(), samples, secs, threads);
 
   if (title.empty()) {
-    title = "Robustness suite, " + split + " half" + (split == "all" ? "s" : "") + ", " +
-            std::to_string(results.size()) + " walks, config " +
+    title = "Robustness suite, " + (split == "all" ? std::string("both halves") : split + " half") +
+            ", " + std::to_string(results.size()) + " walks, config " +
             (configPath.empty() ? std::string("defaults") : configPath);
   }
   const std::string md = robustness::markdown(results, title);
