@@ -330,12 +330,8 @@ GaitConfig GaitConfig::preset(const std::string& name) {
     g.shockG = up ? 2.0 : 5.0;
     return g;
   }
-  std::string known;
-  for (const std::string& n : presetNames()) {
-    if (!known.empty()) known += ", ";
-    known += n;
-  }
-  throw std::invalid_argument("unknown gait \"" + name + "\" (known gaits: " + known + ")");
+  throw std::invalid_argument("unknown gait \"" + name +
+                              "\" (known gaits: " + joinNames(presetNames()) + ")");
 }
 
 }  // namespace footnav::sim

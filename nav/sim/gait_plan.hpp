@@ -6,6 +6,7 @@
 #include "nav/sim/trajectory.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace footnav::sim {
@@ -43,6 +44,9 @@ void addStanceMotion(std::vector<Phase>& phases, const GaitConfig& gait, std::ui
 /// Re-chains positions after stances got slides: each phase starts where the
 /// previous ended; swings still land on their planned footfall.
 void chainPositions(std::vector<Phase>& phases);
+
+/// "a, b, c": the names an unknown-name error lists.
+[[nodiscard]] std::string joinNames(const std::vector<std::string>& names);
 
 /// Wraps an angle to (-pi, pi].
 [[nodiscard]] double wrapPi(double a);

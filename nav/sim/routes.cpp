@@ -1,4 +1,5 @@
 // Named routes (simulator.hpp). "paper" is the seed paper's section 3.2 route.
+#include "nav/sim/gait_plan.hpp"
 #include "nav/sim/simulator.hpp"
 
 #include <stdexcept>
@@ -18,12 +19,17 @@ std::vector<Checkpoint> namedRoute(const std::string& name) {
   if (name == "corridor") {
     return {{0.0, 0.0, "start"}, {30.0, 0.0, "turn"}, {0.0, 0.0, "end"}};
   }
+  throw std::invalid_argument("unknown route \"" + name +
+                              "\" (known routes: " + joinNames(routeNames()) + ")");
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
   std::string known;
-  for (const std::string& n : routeNames()) {
+  for (const std::string& n : names) {
     if (!known.empty()) known += ", ";
     known += n;
   }
-  throw std::invalid_argument("unknown route \"" + name + "\" (known routes: " + known + ")");
+  return known;
 }
 
 }  // namespace footnav::sim

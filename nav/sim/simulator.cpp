@@ -683,12 +683,8 @@ NoiseModel NoiseModel::preset(const std::string& name) {
   if (name == "ideal") return ideal();
   if (name == "consumer") return consumer();
   if (name == "industrial") return industrial();
-  std::string known;
-  for (const std::string& k : presetNames()) {
-    if (!known.empty()) known += ", ";
-    known += k;
-  }
-  throw std::invalid_argument("unknown noise model \"" + name + "\" (known: " + known + ")");
+  throw std::invalid_argument("unknown noise model \"" + name +
+                              "\" (known: " + joinNames(presetNames()) + ")");
 }
 
 std::string NoiseModel::name() const {

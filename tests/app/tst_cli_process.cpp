@@ -153,6 +153,52 @@ class TestCliProcess : public QObject {
         3);
   }
 
+  // Issue 12's simulator: grades, gaits and the new faults from the command
+  // line; gaps leave NaN rows that process reads only with --skip-bad-rows.
+  void simulateRealisticWalksAndGaps() {
+    const Run r = cli({"simulate", "--route", "square", "--gait", "fast", "--noise", "consumer",
+                       "--rate", "200", "--outliers", "gaps=1,gap_kind=nan,spikes=3,spike_len=2",
+                       "--out", path("real.csv"), "--truth", path("real_truth.csv")});
+    QCOMPARE(r.code, 0);
+    QFile log(path("real.csv"));
+    QVERIFY(log.open(QIODevice::ReadOnly));
+    const QByteArray head = log.read(4096);
+    QVERIFY2(head.contains("noise=consumer") || head.contains("consumer"), head.constData());
+    QVERIFY2(head.contains("gaps=1"), head.constData());
+    QCOMPARE(cli({"process", path("real.csv"), "--truth", path("real_truth.csv")}).code, 3);
+    const Run skip = cli({"process", path("real.csv"), "--truth", path("real_truth.csv"),
+                          "--skip-bad-rows", "--json"});
+    QCOMPARE(skip.code, 0);
+    QFile g(path("gait.json"));
+    QVERIFY(g.open(QIODevice::WriteOnly));
+    g.write(R"({"preset": "normal", "shockG": 15, "running": true})");
+    g.close();
+    QCOMPARE(cli({"simulate", "--route", "paper", "--gait", path("gait.json"), "--out",
+                  path("g.csv"), "--truth", path("gt.csv")})
+                 .code,
+             0);
+    QFile badGait(path("badgait.json"));
+    QVERIFY(badGait.open(QIODevice::WriteOnly));
+    badGait.write(R"({"shockGee": 15})");
+    badGait.close();
+    const Run bad = cli({"simulate", "--route", "paper", "--gait", path("badgait.json"), "--out",
+                         path("g.csv"), "--truth", path("gt.csv")});
+    QCOMPARE(bad.code, 3);
+    QVERIFY2(bad.err.contains("shockGee"), bad.err.constData());
+    QCOMPARE(cli({"simulate", "--route", "paper", "--gait", "hopping", "--out", path("g.csv"),
+                  "--truth", path("gt.csv")})
+                 .code,
+             3);
+    QCOMPARE(cli({"simulate", "--route", "paper", "--speed", "9", "--out", path("g.csv"), "--truth",
+                  path("gt.csv")})
+                 .code,
+             2);
+    QCOMPARE(cli({"simulate", "--route", "paper", "--outliers", "gap_kind=later", "--out",
+                  path("g.csv"), "--truth", path("gt.csv")})
+                 .code,
+             2);
+  }
+
   void configFileIsAppliedAndValidated() {
     QFile c(path("cfg.json"));
     QVERIFY(c.open(QIODevice::WriteOnly));

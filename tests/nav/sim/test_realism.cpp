@@ -14,11 +14,6 @@
 namespace footnav::sim {
 namespace {
 
-Vec3 rateFromQuats(const Quat& q0, const Quat& q1, double h) {
-  const Eigen::AngleAxisd aa(q0.conjugate() * q1);
-  return aa.axis() * aa.angle() / h;
-}
-
 SimConfig realistic(const std::string& gait, double rate, bool ideal) {
   SimConfig c;
   c.route = "paper";
@@ -37,28 +32,15 @@ TEST(SimRealism, AnalyticDerivativesMatchNumericWithRollAndMicroMotion) {
     auto phases = planPhases(planFootfalls(namedRoute("paper"), g), g, 2.0);
     addStanceMotion(phases, g, 7, 99);
     const Trajectory traj(std::move(phases), Quat::Identity());
-    const double h = 1e-5;
+    const testing::DerivativeErrors e = testing::derivativeErrors(traj, 0.00713);
+    // Continuity: never faster than a fast foot between two samples 7 ms apart.
     double worstP = 0.0;
-    double worstV = 0.0;
-    double worstA = 0.0;
-    double worstW = 0.0;
-    double prevT = -1.0;
-    Kinematics prev;
-    for (double t = 0.0013; t < traj.duration() - h; t += 0.00713) {
-      const Kinematics k0 = traj.at(t - h);
-      const Kinematics k = traj.at(t);
-      const Kinematics k1 = traj.at(t + h);
-      worstV = std::max(worstV, ((k1.p - k0.p) / (2 * h) - k.v).norm());
-      worstA = std::max(worstA, ((k1.v - k0.v) / (2 * h) - k.a).norm());
-      worstW = std::max(worstW, (rateFromQuats(k0.q, k1.q, 2 * h) - k.w).norm());
-      // continuity: 7 ms apart never jumps by more than a fast foot moves in that time
-      if (prevT >= 0.0) worstP = std::max(worstP, (k.p - prev.p).norm() / (t - prevT));
-      prev = k;
-      prevT = t;
+    for (double t = 0.007; t < traj.duration(); t += 0.00713) {
+      worstP = std::max(worstP, (traj.at(t).p - traj.at(t - 0.007).p).norm() / 0.007);
     }
-    EXPECT_LT(worstV, 1e-6) << name;
-    EXPECT_LT(worstA, 1e-4) << name;
-    EXPECT_LT(worstW, 1e-5) << name;
+    EXPECT_LT(e.v, 1e-6) << name;
+    EXPECT_LT(e.a, 1e-4) << name;
+    EXPECT_LT(e.w, 1e-5) << name;
     EXPECT_LT(worstP, 12.0) << name << ": the position jumps (m/s over 7 ms)";
   }
 }

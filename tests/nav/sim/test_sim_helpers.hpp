@@ -3,6 +3,9 @@
 #pragma once
 
 #include "nav/sim/simulator.hpp"
+#include "nav/sim/trajectory.hpp"
+
+#include <algorithm>
 
 #include <vector>
 
@@ -87,6 +90,35 @@ inline std::vector<NavState> integrateMidpoint(const std::vector<ImuSample>& imu
     out.push_back(s);
   }
   return out;
+}
+
+/// Angular rate from two attitudes h apart: 2 log(q0^-1 q1) / h.
+inline Vec3 rateFromQuats(const Quat& q0, const Quat& q1, double h) {
+  const Eigen::AngleAxisd aa(q0.conjugate() * q1);
+  return aa.axis() * aa.angle() / h;
+}
+
+/// Worst gap between the analytic derivatives of a trajectory and central
+/// differences (h = 1e-5 s), sampled every `step` s from t = 0.0013 s.
+struct DerivativeErrors {
+  double v = 0.0;  ///< m/s
+  double a = 0.0;  ///< m/s^2
+  double w = 0.0;  ///< rad/s
+};
+
+inline DerivativeErrors derivativeErrors(const Trajectory& traj, double step) {
+  const double h = 1e-5;
+  DerivativeErrors e;
+  for (double t = 0.0013; t < traj.duration() - h; t += step) {
+    const Kinematics k0 = traj.at(t - h);
+    const Kinematics k = traj.at(t);
+    const Kinematics k1 = traj.at(t + h);
+    e.v = std::max(e.v, ((k1.p - k0.p) / (2 * h) - k.v).norm());
+    e.a = std::max(e.a, ((k1.v - k0.v) / (2 * h) - k.a).norm());
+    // Rate at t from the attitudes at t - h and t + h (central, body frame).
+    e.w = std::max(e.w, (rateFromQuats(k0.q, k1.q, 2 * h) - k.w).norm());
+  }
+  return e;
 }
 
 }  // namespace footnav::sim::testing

@@ -22,12 +22,6 @@ SimConfig idealConfig(const std::string& route = "paper", double rate = 100.0) {
   return c;
 }
 
-/// Angular rate from two attitudes h apart: 2 log(q0^-1 q1) / h.
-Vec3 rateFromQuats(const Quat& q0, const Quat& q1, double h) {
-  const Eigen::AngleAxisd aa(q0.conjugate() * q1);
-  return aa.axis() * aa.angle() / h;
-}
-
 TEST(SimTrajectory, AnalyticDerivativesMatchNumeric) {
   for (bool running : {false, true}) {
     GaitConfig g;
@@ -38,22 +32,10 @@ TEST(SimTrajectory, AnalyticDerivativesMatchNumeric) {
     const Quat mount = Quat(Eigen::AngleAxisd(-5.0 * kDegToRad, Vec3::UnitY())) *
                        Quat(Eigen::AngleAxisd(3.0 * kDegToRad, Vec3::UnitX()));
     const Trajectory traj(planPhases(plan, g, 2.0), mount);
-    const double h = 1e-5;
-    double worstV = 0.0;
-    double worstA = 0.0;
-    double worstW = 0.0;
-    for (double t = 0.0013; t < traj.duration() - h; t += 0.0371) {
-      const Kinematics k0 = traj.at(t - h);
-      const Kinematics k = traj.at(t);
-      const Kinematics k1 = traj.at(t + h);
-      worstV = std::max(worstV, ((k1.p - k0.p) / (2 * h) - k.v).norm());
-      worstA = std::max(worstA, ((k1.v - k0.v) / (2 * h) - k.a).norm());
-      // Rate at t from the attitudes at t - h and t + h (central, body frame).
-      worstW = std::max(worstW, (rateFromQuats(k0.q, k1.q, 2 * h) - k.w).norm());
-    }
-    EXPECT_LT(worstV, 1e-6) << "running=" << running;
-    EXPECT_LT(worstA, 1e-4) << "running=" << running;
-    EXPECT_LT(worstW, 1e-5) << "running=" << running;
+    const testing::DerivativeErrors e = testing::derivativeErrors(traj, 0.0371);
+    EXPECT_LT(e.v, 1e-6) << "running=" << running;
+    EXPECT_LT(e.a, 1e-4) << "running=" << running;
+    EXPECT_LT(e.w, 1e-5) << "running=" << running;
   }
 }
 
