@@ -5,6 +5,8 @@
 #include "nav/sim/simulator.hpp"
 #include "nav/sim/trajectory.hpp"
 
+#include <cstdint>
+#include <string>
 #include <vector>
 
 namespace footnav::sim {
@@ -34,9 +36,17 @@ struct FootfallPlan {
 [[nodiscard]] std::vector<Phase> planPhases(const FootfallPlan& plan, const GaitConfig& gait,
                                             double stillSeconds);
 
+/// Stance micro-motion (GaitConfig::stanceJitterMm / Deg): draws each
+/// stance's wobble from its own random stream. No-op when both are 0.
+void addStanceMotion(std::vector<Phase>& phases, const GaitConfig& gait, std::uint64_t seed,
+                     std::uint64_t stream);
+
 /// Re-chains positions after stances got slides: each phase starts where the
 /// previous ended; swings still land on their planned footfall.
 void chainPositions(std::vector<Phase>& phases);
+
+/// "a, b, c": the names an unknown-name error lists.
+[[nodiscard]] std::string joinNames(const std::vector<std::string>& names);
 
 /// Wraps an angle to (-pi, pi].
 [[nodiscard]] double wrapPi(double a);
