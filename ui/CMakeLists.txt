@@ -5,7 +5,7 @@ file(GLOB FOOTNAV_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 list(FILTER FOOTNAV_UI_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(footnav_ui STATIC ${FOOTNAV_UI_SOURCES})
 target_include_directories(footnav_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(footnav_ui PUBLIC footnav_app Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::PrintSupport
+target_link_libraries(footnav_ui PUBLIC footnav_app footnav_figures Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::PrintSupport
                       PRIVATE footnav_warnings)
 
 # Icons and the demo floor plan, compiled in under :/footnav/.

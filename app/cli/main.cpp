@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QGuiApplication>
 
 #include <cstdio>
 #include <cstring>
@@ -28,19 +29,26 @@ void printUsage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Qt Charts (analyze --plot) needs a QApplication; everything else runs on a
+  // Qt Charts (analyze --plot) needs a QApplication; `figures` draws with QPainter
+  // alone and needs a QGuiApplication (fonts); everything else runs on a
   // QCoreApplication so footnav-cli works on a headless box without a display.
   bool gui = false;
+  const bool figures = argc > 1 && std::strcmp(argv[1], "figures") == 0;
   if (argc > 1 && std::strcmp(argv[1], "analyze") == 0) {
     for (int i = 2; i < argc; ++i) {
       gui = gui || std::strcmp(argv[i], "--plot") == 0 || std::strncmp(argv[i], "--plot=", 7) == 0;
     }
   }
-  if (gui && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+  if ((gui || figures) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
     qputenv("QT_QPA_PLATFORM", "offscreen");
-  const std::unique_ptr<QCoreApplication> app =
-      gui ? std::make_unique<QApplication>(argc, argv)
-          : std::make_unique<QCoreApplication>(argc, argv);
+  std::unique_ptr<QCoreApplication> app;
+  if (gui) {
+    app = std::make_unique<QApplication>(argc, argv);
+  } else if (figures) {
+    app = std::make_unique<QGuiApplication>(argc, argv);
+  } else {
+    app = std::make_unique<QCoreApplication>(argc, argv);
+  }
   QCoreApplication::setApplicationName(QStringLiteral("footnav-cli"));
   QCoreApplication::setOrganizationName(QStringLiteral("footnav"));
   QCoreApplication::setApplicationVersion(QStringLiteral(FOOTNAV_VERSION));

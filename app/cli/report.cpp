@@ -100,6 +100,7 @@ void RunCollector::add(const NavEpoch& e) {
     r.zupt = e.detector.stance;
     m_rows[i].push_back(r);
   }
+  if (m_keepEpochs) m_epochs.push_back(app::toRecord(e));
   if (e.detector.stance) {
     ++m_stance;
     if (!m_inStance) m_stanceStart = e.t;
@@ -121,9 +122,11 @@ double RunCollector::stationaryFraction() const {
   return m_count > 0 ? static_cast<double>(m_stance) / static_cast<double>(m_count) : 0.0;
 }
 
-RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& stats) {
+RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& stats,
+                    bool keepEpochs) {
   const auto t0 = std::chrono::steady_clock::now();
   RunCollector run(setup.filters);
+  run.keepEpochs(keepEpochs);
   for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
     if (setup.filters[static_cast<std::size_t>(id)])
       io::detail::reserveHuge(run.rows(id), log.samples.size());

@@ -2,6 +2,7 @@
 // three tracks, compute the metrics JSON of cli.md and write the track files.
 #pragma once
 
+#include "app/walk.hpp"
 #include "nav/config.hpp"
 #include "nav/eval/metrics.hpp"
 #include "nav/io/log_io.hpp"
@@ -52,10 +53,16 @@ class RunCollector {
   [[nodiscard]] const std::vector<std::pair<double, double>>& zupt() const { return m_zupt; }
   [[nodiscard]] double stationaryFraction() const;
   void close();  ///< closes an open stance interval at the last sample
+  /// Also keep every epoch in the window's compact form (detector statistics,
+  /// fusion attitude): `figures` plots them beside the tracks.
+  void keepEpochs(bool on) { m_keepEpochs = on; }
+  [[nodiscard]] const std::vector<app::EpochRec>& epochs() const { return m_epochs; }
 
  private:
   std::array<bool, kEstimatorCount> m_filters;
   std::array<std::vector<io::TrackRow>, kEstimatorCount> m_rows;
+  std::vector<app::EpochRec> m_epochs;
+  bool m_keepEpochs = false;
   std::vector<std::pair<double, double>> m_zupt;
   std::size_t m_count = 0;
   std::size_t m_stance = 0;
@@ -83,7 +90,9 @@ struct RunStats {
 };
 
 /// Runs the pipeline over a whole log (the offline path of `process`).
-[[nodiscard]] RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& stats);
+/// With `keepEpochs` the collector also keeps the epochs (RunCollector::keepEpochs).
+[[nodiscard]] RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& stats,
+                                  bool keepEpochs = false);
 
 /// Applies "heading@1m" where cli.md asks for it; returns true if it did.
 bool alignHeadingsIfNeeded(RunCollector& run, const RunSetup& setup, bool logHasMag);
