@@ -449,33 +449,51 @@ bool writeFigure(const Figure& fig, const QString& path, const QString& format, 
   return fail(QStringLiteral("unknown format '%1' (png, svg or pdf)").arg(format));
 }
 
-QList<QPointF> decimate(const QList<QPointF>& pts, int columns) {
-  if (columns < 1 || pts.size() <= 4 * columns) return pts;
-  const double t0 = pts.front().x();
-  const double t1 = pts.back().x();
-  if (!(t1 > t0)) return pts;
-  QList<QPointF> out;
-  out.reserve(2 * columns + 2);
-  qsizetype i = 0;
-  for (int c = 0; c < columns && i < pts.size(); ++c) {
+namespace {
+
+/// Min/max per column over a run without gaps.
+void decimateRun(const QList<QPointF>& pts, qsizetype from, qsizetype to, int columns,
+                 QList<QPointF>& out) {
+  const double t0 = pts[from].x();
+  const double t1 = pts[to - 1].x();
+  if (to - from <= 4 * columns || !(t1 > t0)) {
+    for (qsizetype i = from; i < to; ++i) out << pts[i];
+    return;
+  }
+  qsizetype i = from;
+  for (int c = 0; c < columns && i < to; ++c) {
     const double edge = t0 + (t1 - t0) * (c + 1) / columns;
-    qsizetype lo = -1, hi = -1;
-    bool gap = false;
-    for (; i < pts.size() && (pts[i].x() <= edge || c == columns - 1); ++i) {
-      if (!std::isfinite(pts[i].y())) {
-        gap = true;
-        continue;
-      }
-      if (lo < 0 || pts[i].y() < pts[lo].y()) lo = i;
-      if (hi < 0 || pts[i].y() > pts[hi].y()) hi = i;
-    }
-    if (lo < 0) {
-      if (gap) out << QPointF(edge, std::numeric_limits<double>::quiet_NaN());
-      continue;
+    qsizetype lo = i, hi = i;
+    for (; i < to && (pts[i].x() <= edge || c == columns - 1); ++i) {
+      if (pts[i].y() < pts[lo].y()) lo = i;
+      if (pts[i].y() > pts[hi].y()) hi = i;
     }
     out << pts[std::min(lo, hi)];
     if (lo != hi) out << pts[std::max(lo, hi)];
-    if (gap) out << QPointF(edge, std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
+}  // namespace
+
+QList<QPointF> decimate(const QList<QPointF>& pts, int columns) {
+  if (columns < 1 || pts.size() <= 4 * columns) return pts;
+  const double span = pts.back().x() - pts.front().x();
+  if (!(span > 0.0)) return pts;
+  // Runs between NaN gaps are decimated apart (a wrapped angle never joins +180 to -180).
+  QList<QPointF> out;
+  out.reserve(2 * columns + 16);
+  qsizetype i = 0;
+  while (i < pts.size()) {
+    if (!std::isfinite(pts[i].y())) {
+      if (!out.isEmpty() && std::isfinite(out.back().y())) out << pts[i];
+      ++i;
+      continue;
+    }
+    qsizetype j = i;
+    while (j < pts.size() && std::isfinite(pts[j].y())) ++j;
+    const double share = (pts[j - 1].x() - pts[i].x()) / span;
+    decimateRun(pts, i, j, std::max(1, static_cast<int>(std::ceil(share * columns))), out);
+    i = j;
   }
   return out;
 }
