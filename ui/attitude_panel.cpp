@@ -8,7 +8,8 @@
 
 namespace footnav::ui {
 
-AttitudePanel::AttitudePanel(QWidget* parent) : Panel(parent) {
+AttitudePanel::AttitudePanel(QWidget* parent)
+    : Panel(parent), m_raw(new DerivedSeries(&DerivedSeries::rawAttitude, this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
   layout->setSpacing(2);
@@ -21,6 +22,11 @@ AttitudePanel::AttitudePanel(QWidget* parent) : Panel(parent) {
   }
   m_source->setCurrentIndex(3);
   header->addWidget(m_source);
+  m_rawBox = new QCheckBox(tr("Raw measurement"));
+  m_rawBox->setToolTip(
+      tr("Overlay the raw attitude: roll and pitch from the accelerometer, "
+         "yaw from the tilt-compensated magnetometer"));
+  header->addWidget(m_rawBox);
   header->addStretch(1);
   layout->addLayout(header);
 
@@ -33,6 +39,23 @@ AttitudePanel::AttitudePanel(QWidget* parent) : Panel(parent) {
                             const std::array<float, 3>& a = rpy(e);
                             return std::array<double, 3>{a[0], a[1], a[2]};
                           }));
+  for (int a = 0; a < 3; ++a) {
+    QColor c = theme::axisColor(a);
+    c.setAlpha(120);
+    m_rawLines.push_back(m_chart->addLine(tr("raw %1").arg(names[a]), c, false, 1.0));
+    m_chart->setLineVisible(m_rawLines.back(), false);
+  }
+  m_chart->setGroupFiller(
+      m_rawLines, [this](double t0, double t1, int cols, QList<QPointF>* const* outs) {
+        const DerivedStore* st = m_raw->store();
+        if (!st) return;
+        fillGroup<3>(
+            *st, st->size(), t0, t1, cols, [](const DerivedRec& r) { return r.t; },
+            [](const DerivedRec& r) {
+              return std::array<double, 3>{r.a[0], r.a[1], r.a[2]};
+            },
+            outs);
+      });
   m_chart->setMinSpan(20.0);
   connect(m_chart, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
   body->addWidget(m_chart, 3);
@@ -40,11 +63,29 @@ AttitudePanel::AttitudePanel(QWidget* parent) : Panel(parent) {
   body->addWidget(m_indicator, 2);
   layout->addLayout(body, 1);
   m_sourceIndex = m_source->currentData().toInt();
-  connect(m_source, &QComboBox::currentIndexChanged, this, [this] {
-    m_sourceIndex = m_source->currentData().toInt();
+  connect(m_rawBox, &QCheckBox::toggled, this, &AttitudePanel::setRawShown);
+  connect(m_raw, &DerivedSeries::ready, this, [this] {
     m_key = {};
     refresh(m_state);
   });
+  connect(m_source, &QComboBox::currentIndexChanged, this, [this] {
+    m_sourceIndex = m_source->currentData().toInt();
+    connect(m_rawBox, &QCheckBox::toggled, this, &AttitudePanel::setRawShown);
+    connect(m_raw, &DerivedSeries::ready, this, [this] {
+      m_key = {};
+      refresh(m_state);
+    });
+    m_key = {};
+    refresh(m_state);
+  });
+}
+
+void AttitudePanel::setRawShown(bool on) {
+  if (m_rawBox->isChecked() != on) m_rawBox->setChecked(on);
+  m_raw->setEnabled(on);
+  for (int l : m_rawLines) m_chart->setLineVisible(l, on);
+  m_key = {};
+  refresh(m_state);
 }
 
 const std::array<float, 3>& AttitudePanel::rpy(const app::EpochRec& e) const {
@@ -54,6 +95,7 @@ const std::array<float, 3>& AttitudePanel::rpy(const app::EpochRec& e) const {
 
 void AttitudePanel::refresh(const ViewState& state) {
   m_state = state;
+  m_raw->update(state);
   const RefreshKey key = refreshKey(state, width() + height());
   if (key == m_key) {
     setCursorTime(state.cursor);

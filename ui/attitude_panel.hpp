@@ -3,8 +3,10 @@
 #pragma once
 
 #include "ui/attitude_indicator.hpp"
+#include "ui/derived_series.hpp"
 #include "ui/panel.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 
 namespace footnav::ui {
@@ -17,6 +19,9 @@ class AttitudePanel : public Panel {
   void setCursorTime(double t) override;
   [[nodiscard]] AttitudeIndicator* indicator() const { return m_indicator; }
   [[nodiscard]] TimeChart* chart() const { return m_chart; }
+  /// Raw attitude (accelerometer tilt, magnetometer heading) beside the chosen one (Figure 12).
+  void setRawShown(bool on);
+  [[nodiscard]] const DerivedSeries& raw() const { return *m_raw; }
 
  private:
   /// -1 = fusion, else the estimator index.
@@ -29,6 +34,9 @@ class AttitudePanel : public Panel {
   int m_sourceIndex = 2;  ///< m_source's data, kept: rpy() is called for every epoch
   TimeChart* m_chart;
   AttitudeIndicator* m_indicator;
+  QCheckBox* m_rawBox;
+  DerivedSeries* m_raw;
+  std::vector<int> m_rawLines;
 };
 
 }  // namespace footnav::ui

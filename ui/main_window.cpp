@@ -7,6 +7,7 @@
 #include "ui/banner.hpp"
 #include "ui/connection_bar.hpp"
 #include "ui/errors_panel.hpp"
+#include "ui/figures/paper_figures.hpp"
 #include "ui/floor_plan_panel.hpp"
 #include "ui/i18n.hpp"
 #include "ui/raw_panel.hpp"
@@ -593,6 +594,10 @@ void MainWindow::buildExportMenu(QMenu* file) {
                                                       tr("PDF document (*.pdf)"));
     if (!path.isEmpty()) exportReportTo(path);
   });
+  m_exportMenu->addAction(tr("Paper figures (Figures 8-17, Tables 2-4)…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Folder for the paper figures"));
+    if (!dir.isEmpty()) exportPaperFiguresTo(dir);
+  });
   m_exportMenu->addSeparator();
   m_exportMenu->addAction(tr("Screenshot of the window…"), this,
                           [this] { askScreenshot(nullptr, tr("the window")); });
@@ -686,6 +691,33 @@ void MainWindow::exportReportTo(const QString& path) {
     const app::WalkExportData data = app::exportDataFromWalk(*walk);
     const app::ReportResult r = app::writeReportPdf(path, data, opt);
     return ExportOutcome{r.ok, r.message};
+  });
+}
+
+void MainWindow::exportPaperFiguresTo(const QString& dir) {
+  if (!m_walk || !m_run) {
+    reportExport(false, tr("There is no walk to export."));
+    return;
+  }
+  // Issue 17: the same figures as `footnav-cli figures`, the pipeline run again in
+  // the export thread over the samples seen so far.
+  runExport([walk = m_walk, dir] {
+    try {
+      const figures::PaperFigures figs =
+          figures::buildPaperFigures(figures::paperInputsFromWalk(*walk));
+      figures::WriteOptions opt;
+      opt.dir = dir;
+      const figures::WriteResult r = figures::writePaperFigures(figs, opt);
+      if (!r.ok) return ExportOutcome{false, r.error};
+      QString msg = tr("Wrote %n paper figure(s) and table(s) to %1", nullptr,
+                       static_cast<int>(figs.figures.size() + figs.tables.size()))
+                        .arg(dir);
+      if (!figs.notMade.isEmpty()) msg += tr("; not made: see README.txt");
+      return ExportOutcome{true, msg};
+    } catch (const std::exception& e) {
+      return ExportOutcome{false,
+                           tr("Paper figures not made: %1").arg(QString::fromUtf8(e.what()))};
+    }
   });
 }
 

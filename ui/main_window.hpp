@@ -69,6 +69,8 @@ class MainWindow : public QMainWindow {
   void exportTracksTo(app::TrackFormat format, const QString& path);
   /// The one-page PDF report, with the floor plan and its calibration when loaded.
   void exportReportTo(const QString& path);
+  /// The seed paper's Figures 8-17 and Tables 2-4 into `dir` (as `footnav-cli figures`).
+  void exportPaperFiguresTo(const QString& dir);
   /// PNG or SVG (by suffix) of `widget` (nullptr: the whole window), on the GUI thread.
   app::ImageExportResult exportScreenshotTo(QWidget* widget, const QString& path);
   /// Edit > Settings: a non-modal dialog on the current parameters.

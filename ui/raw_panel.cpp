@@ -7,7 +7,8 @@
 
 namespace footnav::ui {
 
-RawPanel::RawPanel(QWidget* parent) : Panel(parent) {
+RawPanel::RawPanel(QWidget* parent)
+    : Panel(parent), m_denoised(new DerivedSeries(&DerivedSeries::denoise, this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
   layout->setSpacing(2);
@@ -18,6 +19,10 @@ RawPanel::RawPanel(QWidget* parent) : Panel(parent) {
   m_window->setCurrentIndex(1);
   m_window->setToolTip(tr("How much of the live stream the time plots show"));
   header->addWidget(m_window);
+  m_denoiseBox = new QCheckBox(tr("Denoised"));
+  m_denoiseBox->setToolTip(
+      tr("Overlay the wavelet-denoised accelerometer and gyroscope (the prefilter's settings)"));
+  header->addWidget(m_denoiseBox);
   header->addStretch(1);
   m_readout = new QLabel;
   m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -26,6 +31,14 @@ RawPanel::RawPanel(QWidget* parent) : Panel(parent) {
   layout->addLayout(header);
   connect(m_window, &QComboBox::currentIndexChanged, this,
           [this] { emit windowChanged(windowSeconds()); });
+  connect(m_denoiseBox, &QCheckBox::toggled, this, &RawPanel::setDenoisedShown);
+  connect(m_denoised, &DerivedSeries::ready, this, [this] {
+    m_denoiseBox->setToolTip(m_denoised->error().isEmpty()
+                                 ? tr("Wavelet-denoised accelerometer and gyroscope overlaid")
+                                 : tr("Not denoised: %1").arg(m_denoised->error()));
+    m_key = {};
+    refresh(m_state);
+  });
 
   const std::array<QString, 3> titles = {tr("Accelerometer"), tr("Gyroscope"), tr("Magnetometer")};
   const std::array<QString, 3> units = {tr("m/s²"), tr("rad/s"), tr("µT")};
@@ -42,6 +55,27 @@ RawPanel::RawPanel(QWidget* parent) : Panel(parent) {
                             return std::array<double, 3>{v[0], v[1], v[2]};
                           }));
     chart->setMinSpan(c == 0 ? 2.0 : (c == 1 ? 0.5 : 10.0));
+    if (c < 2) {
+      // The denoised overlay: darker, over the raw lines; hidden until switched on.
+      auto& dl = m_denoisedLines[static_cast<std::size_t>(c)];
+      for (int axis = 0; axis < 3; ++axis) {
+        dl.push_back(chart->addLine(tr("%1 denoised").arg(QStringLiteral("xyz").mid(axis, 1)),
+                                    theme::axisColor(axis).darker(160), false, 1.6));
+        chart->setLineVisible(dl.back(), false);
+      }
+      chart->setGroupFiller(
+          dl, [this, c](double t0, double t1, int cols, QList<QPointF>* const* outs) {
+            const DerivedStore* st = m_denoised->store();
+            if (!st) return;
+            fillGroup<3>(
+                *st, st->size(), t0, t1, cols, [](const DerivedRec& r) { return r.t; },
+                [c](const DerivedRec& r) {
+                  const auto& v = c == 0 ? r.a : r.b;
+                  return std::array<double, 3>{v[0], v[1], v[2]};
+                },
+                outs);
+          });
+    }
     if (c == 2) chart->setEmptyText(tr("no magnetometer in this walk"));
     connect(chart, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
     m_charts[static_cast<std::size_t>(c)] = chart;
@@ -49,10 +83,22 @@ RawPanel::RawPanel(QWidget* parent) : Panel(parent) {
   }
 }
 
+void RawPanel::setDenoisedShown(bool on) {
+  if (m_denoiseBox->isChecked() != on) m_denoiseBox->setChecked(on);
+  m_denoised->setEnabled(on);
+  for (int c = 0; c < 2; ++c) {
+    for (int l : m_denoisedLines[static_cast<std::size_t>(c)])
+      m_charts[static_cast<std::size_t>(c)]->setLineVisible(l, on);
+  }
+  m_key = {};
+  refresh(m_state);
+}
+
 double RawPanel::windowSeconds() const { return m_window->currentData().toDouble(); }
 
 void RawPanel::refresh(const ViewState& state) {
   m_state = state;
+  m_denoised->update(state);
   const RefreshKey key = refreshKey(state, width() + height());
   if (key == m_key) {
     setCursorTime(state.cursor);

@@ -2,8 +2,10 @@
 // rolling window (5/10/30/60 s) live, the whole walk on replay.
 #pragma once
 
+#include "ui/derived_series.hpp"
 #include "ui/panel.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
 
@@ -20,6 +22,9 @@ class RawPanel : public Panel {
   /// Rolling window of live plots, seconds.
   [[nodiscard]] double windowSeconds() const;
   [[nodiscard]] TimeChart* chart(int i) const { return m_charts.at(static_cast<std::size_t>(i)); }
+  /// The denoised overlay (Figures 10-11): the prefilter's settings, computed off the GUI thread.
+  void setDenoisedShown(bool on);
+  [[nodiscard]] const DerivedSeries& denoised() const { return *m_denoised; }
 
  signals:
   void windowChanged(double seconds);
@@ -30,6 +35,9 @@ class RawPanel : public Panel {
   std::array<TimeChart*, 3> m_charts{};
   QComboBox* m_window;
   QLabel* m_readout;
+  QCheckBox* m_denoiseBox;
+  DerivedSeries* m_denoised;
+  std::array<std::vector<int>, 2> m_denoisedLines;  ///< acc, gyro charts' overlay lines
 };
 
 }  // namespace footnav::ui

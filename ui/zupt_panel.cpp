@@ -3,8 +3,11 @@
 #include "ui/theme.hpp"
 
 #include <QHBoxLayout>
+
 #include <QPainter>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 namespace footnav::ui {
 
@@ -140,12 +143,67 @@ ZuptPanel::ZuptPanel(QWidget* parent) : Panel(parent) {
   });
   m_gyro->setMinSpan(1.0);
   m_gyro->setMinSpan(1.0, true);
+  // Tab 1: the detector; tab 2: the velocity its stances correct.
+  m_tabs = new QTabWidget;
+  m_tabs->setDocumentMode(true);
+  auto* detector = new QWidget;
+  auto* dl = new QVBoxLayout(detector);
+  dl->setContentsMargins(0, 0, 0, 0);
+  dl->setSpacing(2);
   for (TimeChart* c : {m_acc, m_gyro}) {
     connect(c, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
-    layout->addWidget(c, 1);
+    dl->addWidget(c, 1);
   }
   m_lanes = new LaneStrip;
-  layout->addWidget(m_lanes);
+  dl->addWidget(m_lanes);
+  m_tabs->addTab(detector, tr("Detector"));
+
+  auto* velocity = new QWidget;
+  auto* vl = new QVBoxLayout(velocity);
+  vl->setContentsMargins(0, 0, 0, 0);
+  vl->setSpacing(2);
+  auto* vh = new QHBoxLayout;
+  vh->addWidget(new QLabel(tr("Velocity of:")));
+  m_velocitySource = new QComboBox;
+  for (std::size_t i = 0; i < kEstimatorCount; ++i)
+    m_velocitySource->addItem(theme::estimatorLabel(i), static_cast<int>(i));
+  m_velocitySource->setCurrentIndex(2);
+  vh->addWidget(m_velocitySource);
+  vh->addStretch(1);
+  vl->addLayout(vh);
+  m_velocity = new TimeChart(tr("Velocity (ZUPT-corrected), stance shaded"), tr("m/s"));
+  std::vector<int> vlines;
+  const QStringList names = {tr("east"), tr("north"), tr("up")};
+  for (int a = 0; a < 3; ++a) vlines.push_back(m_velocity->addLine(names[a], theme::axisColor(a)));
+  vlines.push_back(m_velocity->addLine(tr("ground speed"), theme::truthColor(), false, 1.8));
+  m_velocity->setGroupFiller(vlines, epochGroupFiller<4>(&m_state, [this](const app::EpochRec& e) {
+                               const auto& v = e.est[m_velocityEst].vMm;
+                               return std::array<double, 4>{v[0] * 1e-3, v[1] * 1e-3, v[2] * 1e-3,
+                                                            std::hypot(v[0], v[1]) * 1e-3};
+                             }));
+  m_velocity->setBands([this](double t0, double t1, std::vector<TimeChart::Band>& out) {
+    stanceBands(m_state, t0, t1, out);
+  });
+  m_velocity->setMinSpan(0.5);
+  connect(m_velocity, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
+  vl->addWidget(m_velocity, 1);
+  m_tabs->addTab(velocity, tr("Velocity"));
+  layout->addWidget(m_tabs, 1);
+  connect(m_velocitySource, &QComboBox::currentIndexChanged, this,
+          [this] { showVelocity(m_velocitySource->currentData().toInt()); });
+  connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+    m_key = {};
+
+    refresh(m_state);
+  });
+}
+
+void ZuptPanel::showVelocity(int estimator) {
+  m_velocityEst = static_cast<std::size_t>(std::clamp(estimator, 0, 2));
+  if (m_velocitySource->currentIndex() != estimator) m_velocitySource->setCurrentIndex(estimator);
+  m_tabs->setCurrentIndex(1);
+  m_key = {};
+  refresh(m_state);
 }
 
 void ZuptPanel::updateThresholds() {
@@ -169,6 +227,12 @@ void ZuptPanel::refresh(const ViewState& state) {
     return;
   }
   m_key = key;
+  if (m_tabs->currentIndex() == 1) {
+    // Only the visible tab is drawn.
+    m_velocity->refresh(state.t0, state.t1);
+    setCursorTime(state.cursor);
+    return;
+  }
   m_acc->refresh(state.t0, state.t1);
   m_gyro->refresh(state.t0, state.t1);
   const QRectF plot = m_acc->chart()->plotArea();
@@ -178,6 +242,7 @@ void ZuptPanel::refresh(const ViewState& state) {
 }
 
 void ZuptPanel::setCursorTime(double t) {
+  m_velocity->setCursorTime(t);
   m_acc->setCursorTime(t);
   m_gyro->setCursorTime(t);
   m_lanes->setCursorTime(t);

@@ -6,7 +6,9 @@
 
 #include "ui/panel.hpp"
 
+#include <QComboBox>
 #include <QLabel>
+#include <QTabWidget>
 
 #include <cstdint>
 #include <memory>
@@ -54,6 +56,9 @@ class ZuptPanel : public Panel {
   void setStance(double fraction, bool warning);
   [[nodiscard]] bool warningShown() const { return !m_warning->isHidden(); }
   [[nodiscard]] TimeChart* accChart() const { return m_acc; }
+  /// The "Velocity" tab (Figure 14): east, north, up and ground speed of one estimator.
+  [[nodiscard]] TimeChart* velocityChart() const { return m_velocity; }
+  void showVelocity(int estimator);
 
  private:
   void updateThresholds();
@@ -63,6 +68,10 @@ class ZuptPanel : public Panel {
   TimeChart* m_acc;
   TimeChart* m_gyro;
   LaneStrip* m_lanes;
+  QTabWidget* m_tabs;
+  TimeChart* m_velocity;
+  QComboBox* m_velocitySource;
+  std::size_t m_velocityEst = 2;  ///< the combo's estimator, kept: read for every epoch
   QLabel* m_fraction;
   QLabel* m_warning;
   const void* m_thresholdRun = nullptr;

@@ -364,12 +364,9 @@ Figure attitudeFigure(const WalkContext& c) {
                       QStringLiteral("angle (°)"));
   std::array<QList<QPointF>, 3> pa, pb;
   bool anyMag = false;
-  std::vector<ImuSample> one(1);
   for (const ImuSample& s : raw) {
     if (s.t < c.t0) continue;
-    one[0] = s;
-    const Vec3 rpy =
-        rollPitchYaw(alignStill(one, c.in->setup.config.alignment, std::nullopt).q) * kRadToDeg;
+    const Vec3 rpy = measuredRollPitchYawDeg(s, c.in->setup.config.alignment);
     pa[0] << QPointF(s.t, rpy.x());
     pa[1] << QPointF(s.t, rpy.y());
     if (s.hasMag()) {
@@ -590,6 +587,29 @@ QString describe(const QString& name, const io::WalkLog& log) {
 }
 
 }  // namespace
+
+Vec3 measuredRollPitchYawDeg(const ImuSample& s, const AlignmentConfig& cfg) {
+  Vec3 rpy = rollPitchYaw(alignStill({s}, cfg, std::nullopt).q) * kRadToDeg;
+  if (!s.hasMag()) rpy.z() = kNaNd;
+  return rpy;
+}
+
+PaperInputs paperInputsFromWalk(const app::Walk& walk) {
+  PaperInputs in;
+  in.walkName = walk.name();
+  const std::size_t n = walk.samples.size();
+  in.walk.samples.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) in.walk.samples.push_back(app::toSample(walk.samples[i]));
+  in.walk.rateHz = walk.rateHz;
+  in.walk.hasMag = walk.hasMag;
+  in.walk.meta = walk.meta;
+  if (const auto run = walk.run()) in.setup.config = run->config();
+  if (walk.truthPeriod <= 0.0) in.setup.truth = walk.truth;
+  in.setup.checkpoints = walk.checkpoints;
+  in.setup.headingDeg = walk.start.headingDeg;
+  in.setup.logName = walk.name().toStdString();
+  return in;
+}
 
 PaperFigures buildPaperFigures(const PaperInputs& in) {
   PaperFigures out;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "app/cli/report.hpp"
+#include "app/walk.hpp"
 #include "nav/analysis/allan.hpp"
 #include "nav/analysis/noise_fit.hpp"
 #include "nav/io/log_io.hpp"
@@ -59,6 +60,15 @@ struct PaperFigures {
 /// figure and table the inputs allow. Throws std::exception on bad input
 /// (e.g. a walk too short to denoise is reported in notMade instead).
 [[nodiscard]] PaperFigures buildPaperFigures(const PaperInputs& in);
+
+/// The raw attitude measurement of one sample (Figure 12a): the alignment's own
+/// tilt from gravity and tilt-compensated magnetometer heading (algorithms.md 1.3)
+/// on that sample alone; roll, pitch, yaw in degrees, yaw NaN without a reading.
+[[nodiscard]] Vec3 measuredRollPitchYawDeg(const ImuSample& s, const AlignmentConfig& cfg);
+
+/// The inputs of a walk the window holds: its samples (up to the count seen now),
+/// its timed reference (not the demo's looping one), start pose and the run's config.
+[[nodiscard]] PaperInputs paperInputsFromWalk(const app::Walk& walk);
 
 struct WriteOptions {
   QString dir;
