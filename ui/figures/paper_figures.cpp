@@ -11,6 +11,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QFontMetricsF>
+#include <QLocale>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
@@ -176,7 +177,7 @@ PaperTable noiseTable(const StillResult& still, fa::SensorKind kind) {
         << QString::fromStdString(proto.unit);
     for (std::size_t i = 0; i < 3; ++i) {
       row << (v[i] ? QString::number(*v[i], 'g', 5) : QStringLiteral("unresolved"));
-      csv << (v[i] ? QString::number(*v[i], 'g', 17) : QString());
+      csv << (v[i] ? QString::number(*v[i], 'g', QLocale::FloatingPointShortest) : QString());
     }
     t.rows.push_back(row);
     t.csv.push_back(csv);
@@ -222,7 +223,7 @@ PaperTable table4(const nlohmann::json& metrics) {
   t.rows.push_back(range);
   for (const Row& r : rows) {
     QStringList csv{QString::fromLatin1(r.key)};
-    for (const auto* a : axes) csv << QString::number((*a)[r.key].get<double>(), 'g', 17);
+    for (const auto* a : axes) csv << QString::number((*a)[r.key].get<double>(), 'g', QLocale::FloatingPointShortest);
     t.csv.push_back(csv);
     if (r.key[0] == 'm') continue;  // min and max: the "Range of error" row
     QStringList row{QString::fromLatin1(r.label)};
