@@ -223,7 +223,8 @@ PaperTable table4(const nlohmann::json& metrics) {
   t.rows.push_back(range);
   for (const Row& r : rows) {
     QStringList csv{QString::fromLatin1(r.key)};
-    for (const auto* a : axes) csv << QString::number((*a)[r.key].get<double>(), 'g', QLocale::FloatingPointShortest);
+    for (const auto* a : axes)
+      csv << QString::number((*a)[r.key].get<double>(), 'g', QLocale::FloatingPointShortest);
     t.csv.push_back(csv);
     if (r.key[0] == 'm') continue;  // min and max: the "Range of error" row
     QStringList row{QString::fromLatin1(r.label)};
@@ -350,13 +351,19 @@ Figure waveletFigure(const WalkContext& c, const std::vector<ImuSample>& dn) {
   return f;
 }
 
+Figure titled(const char* number, const char* caption, const QString& source) {
+  Figure f;
+  f.number = QString::fromLatin1(number);
+  f.caption = QString::fromLatin1(caption);
+  f.source = source;
+  return f;
+}
+
 Figure attitudeFigure(const WalkContext& c) {
   const auto& raw = c.in->walk.samples;
   const auto& epochs = c.run->epochs();
-  Figure f;
-  f.number = QStringLiteral("Figure 12");
-  f.caption = QStringLiteral("Raw attitude measurement against the attitude fusion output");
-  f.source = c.source;
+  Figure f =
+      titled("Figure 12", "Raw attitude measurement against the attitude fusion output", c.source);
   const QString names[] = {QStringLiteral("roll"), QStringLiteral("pitch"), QStringLiteral("yaw")};
   Panel a = timePanel(QStringLiteral("(a) The initial attitude measurement (accelerometer tilt, "
                                      "tilt-compensated magnetometer heading)"),
@@ -456,10 +463,8 @@ Figure zuptFigure(const WalkContext& c) {
 Figure velocityFigure(const WalkContext& c) {
   const auto& raw = c.in->walk.samples;
   const auto& epochs = c.run->epochs();
-  Figure f;
-  f.number = QStringLiteral("Figure 14");
-  f.caption = QStringLiteral("Velocity without and with the zero-velocity correction");
-  f.source = c.source;
+  Figure f =
+      titled("Figure 14", "Velocity without and with the zero-velocity correction", c.source);
   const QString comp[] = {QStringLiteral("east"), QStringLiteral("north"), QStringLiteral("up")};
   Panel a = timePanel(
       QStringLiteral("(a) Without correction: strapdown with the fusion attitude, no ZUPT"),
