@@ -26,7 +26,9 @@ target_compile_definitions(footnav_nav_sim PRIVATE FOOTNAV_VERSION="${PROJECT_VE
 find_package(Threads REQUIRED)  # Pipeline's second filter thread
 footnav_nav_library(footnav_nav_core DIRS . attitude zupt ins filters eval DEPS footnav_nav_analysis
                     Threads::Threads)
+# Map matching against a floor plan (a post-stage of the pipeline).
+footnav_nav_library(footnav_nav_map DIRS map DEPS footnav_nav_core footnav_nav_sim)
 
 add_library(footnav_nav INTERFACE)
-target_link_libraries(footnav_nav INTERFACE footnav_nav_core footnav_nav_sim footnav_nav_analysis
+target_link_libraries(footnav_nav INTERFACE footnav_nav_map footnav_nav_core footnav_nav_sim footnav_nav_analysis
                       footnav_nav_io)

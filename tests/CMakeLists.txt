@@ -7,7 +7,7 @@ include(GoogleTest)
 set(FOOTNAV_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # One GoogleTest program per nav/ area (tests/nav/<area>/*.cpp).
-foreach(area core io analysis sim)
+foreach(area core io analysis sim map)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nav/${area}/*.cpp)
   if(srcs)
     add_executable(footnav_${area}_tests ${srcs})
