@@ -1,10 +1,13 @@
 // footnav-cli process: the whole pipeline over a walk log (cli.md).
 #include "app/cli/common.hpp"
 #include "app/cli/report.hpp"
+#include "app/plan_walls.hpp"
 #include "nav/config_json.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <future>
+#include <optional>
 #include <string>
 
 namespace footnav::cli {
@@ -28,7 +31,24 @@ int run(const QStringList& args) {
   const QCommandLineOption foot("foot", "UCR truth columns: left or right.", "FOOT", "left");
   const QCommandLineOption skipBad("skip-bad-rows",
                                    "Skip (and count) unparsable rows instead of failing.");
-  p.addOptions({truth, checkpoints, out, config, filters, json, heading, format, foot, skipBad});
+  const QCommandLineOption plan(
+      "plan", "Floor plan image (calibrated: PLAN.footnav.json beside it); runs the map estimator.",
+      "PLAN");
+  const QCommandLineOption start(
+      "start",
+      "Where the walk starts on the plan: x,y in metres, walking direction in degrees CCW "
+      "from east (default: the truth's first point and yaw).",
+      "X,Y,YAW_DEG");
+  const QCommandLineOption threshold("wall-threshold",
+                                     "Grey level (0-255) below which a plan pixel is a wall.", "N",
+                                     QString::number(app::kDefaultWallThreshold));
+  const QCommandLineOption particles("map-particles", "Particles of the map estimator.", "N",
+                                     "1000");
+  const QCommandLineOption mapSeed("map-seed", "Random seed of the map estimator.", "N", "1");
+  const QCommandLineOption mapSource("map-source", "Estimator the map filter follows: ins or oekf.",
+                                     "NAME", "ins");
+  p.addOptions({truth, checkpoints, out, config, filters, json, heading, format, foot, skipBad,
+                plan, start, threshold, particles, mapSeed, mapSource});
   p.addPositionalArgument("LOG", "Walk log (footnav CSV v1, x-io NGIMU or UCR layout).");
   if (auto rc = parseArgs(
           p, args, "Run prefilter, attitude fusion, ZUPT, INS, KF and OEKF over a walk log."))
@@ -47,6 +67,41 @@ int run(const QStringList& args) {
   if (p.isSet(heading)) {
     if (const QString e = parseHeading(p.value(heading), setup.headingDeg); !e.isEmpty())
       return usageError(cmd, e);
+  }
+  std::optional<map::MapStart> givenStart;
+  if (p.isSet(start)) {
+    const QStringList parts = p.value(start).split(',');
+    bool okX = false, okY = false, okYaw = false;
+    if (parts.size() == 3) {
+      map::MapStart ms;
+      ms.position = map::Vec2(parts[0].toDouble(&okX), parts[1].toDouble(&okY));
+      ms.yawDeg = parts[2].toDouble(&okYaw);
+      if (okX && okY && okYaw && ms.position.allFinite() && std::isfinite(ms.yawDeg))
+        givenStart = ms;
+    }
+    if (!givenStart) return usageError(cmd, "--start takes X,Y,YAW_DEG (three numbers)");
+  }
+  if ((p.isSet(start) || p.isSet(particles) || p.isSet(mapSeed) || p.isSet(mapSource)) &&
+      !p.isSet(plan)) {
+    return usageError(cmd, "--start, --map-particles, --map-seed and --map-source need --plan");
+  }
+  bool okNum = false;
+  const int wallThreshold = p.value(threshold).toInt(&okNum);
+  if (!okNum || wallThreshold < 1 || wallThreshold > 256)
+    return usageError(cmd, "--wall-threshold takes a grey level from 1 to 256");
+  setup.mapConfig.particles = p.value(particles).toInt(&okNum);
+  if (!okNum || setup.mapConfig.particles < 1 || setup.mapConfig.particles > 100000)
+    return usageError(cmd, "--map-particles takes a whole number from 1 to 100000");
+  setup.mapConfig.seed = p.value(mapSeed).toULongLong(&okNum);
+  if (!okNum) return usageError(cmd, "--map-seed takes a non-negative integer");
+  const QString src = p.value(mapSource).toLower();
+  if (src != "ins" && src != "oekf") return usageError(cmd, "--map-source takes ins or oekf");
+  setup.mapConfig.source = src == "oekf" ? EstimatorId::Oekf : EstimatorId::Ins;
+  if (p.isSet(plan)) {
+    QString why;
+    setup.walls = app::loadPlanWalls(p.value(plan), wallThreshold, &why);
+    if (!setup.walls) return inputError(cmd, why.toStdString());
+    setup.planName = p.value(plan).toStdString();
   }
   io::ReadOptions ro;
   try {
@@ -80,6 +135,15 @@ int run(const QStringList& args) {
     return inputError(cmd, e.what());
   }
   if (log.samples.empty()) return inputError(cmd, setup.logName + ": the log holds no samples");
+  if (setup.walls) {
+    if (givenStart) {
+      setup.mapStart = givenStart;
+    } else if (!setup.truth.empty() && std::isfinite(setup.truth.front().yawDeg)) {
+      setup.mapStart = map::MapStart{setup.truth.front().p.head<2>(), setup.truth.front().yawDeg};
+    } else {
+      return usageError(cmd, "--plan needs --start X,Y,YAW_DEG (or a truth with a yaw column)");
+    }
+  }
   for (const auto& w : log.stats.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 
   RunStats stats;

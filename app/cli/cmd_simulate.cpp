@@ -1,6 +1,8 @@
 // footnav-cli simulate: a synthetic walk and its ground truth (cli.md).
 #include "app/cli/common.hpp"
+#include "app/plan_walls.hpp"
 #include "nav/io/log_io.hpp"
+#include "nav/map/scenario.hpp"
 #include "nav/sim/simulator.hpp"
 
 #include <nlohmann/json.hpp>
@@ -64,8 +66,19 @@ int run(const QStringList& args) {
   const QCommandLineOption seed("seed", "Random seed.", "N", "1");
   const QCommandLineOption still("duration-still", "Seconds standing still at start and end.", "S",
                                  "2");
-  const QCommandLineOption noise("noise", "Sensor errors: paper, ideal, or a JSON file.",
-                                 "paper|ideal|JSON", "paper");
+  const QCommandLineOption noise(
+      "noise", "Sensor errors: paper, ideal, consumer (a consumer gyro, issue 14) or a JSON file.",
+      "paper|ideal|consumer|JSON", "paper");
+  const QCommandLineOption floor(
+      "floor",
+      "Walk a simulated floor plan (office: corridors, rooms, doors; hall: open) instead "
+      "of --route; with --plan-out, write the plan.",
+      "office|hall");
+  const QCommandLineOption floorLength("floor-length", "Route length on the --floor plan, m.", "M",
+                                       "640");
+  const QCommandLineOption planOut(
+      "plan-out", "Write the --floor plan as PNG with its calibration (PLAN.footnav.json).",
+      "PLAN.png");
   const QCommandLineOption outliers(
       "outliers", "Faults, e.g. spikes=5,slips=3,lost=10,jitter=200,mag=2.", "SPEC");
   const QCommandLineOption running("running", "Run the middle third of the route.");
@@ -73,12 +86,15 @@ int run(const QStringList& args) {
   const QCommandLineOption laps(
       "laps", "Walk the route N times (closed routes loop, open ones go back and forth).", "N",
       "1");
-  p.addOptions({route, out, truth, rate, seed, still, noise, outliers, running, noMag, laps});
+  p.addOptions({route, out, truth, rate, seed, still, noise, outliers, running, noMag, laps, floor,
+                floorLength, planOut});
   if (auto rc = parseArgs(p, args, "Write a synthetic foot-mounted walk and its ground truth."))
     return *rc;
   const QString cmd = QStringLiteral("simulate");
-  if (!p.isSet(route) || !p.isSet(out) || !p.isSet(truth))
-    return usageError(cmd, "--route, --out and --truth are required");
+  if ((!p.isSet(route) && !p.isSet(floor)) || !p.isSet(out) || !p.isSet(truth))
+    return usageError(cmd, "--route (or --floor), --out and --truth are required");
+  if (p.isSet(route) && p.isSet(floor)) return usageError(cmd, "give --route or --floor, not both");
+  if (p.isSet(planOut) && !p.isSet(floor)) return usageError(cmd, "--plan-out needs --floor");
   if (!p.positionalArguments().isEmpty()) return usageError(cmd, "takes no positional arguments");
 
   sim::SimConfig cfg;
@@ -107,10 +123,28 @@ int run(const QStringList& args) {
       cfg.noise = sim::NoiseModel::paper();
     else if (n == "ideal")
       cfg.noise = sim::NoiseModel::ideal();
+    else if (n == "consumer")
+      cfg.noise = map::consumerNoise();
     else
       cfg.noise = noiseFromJson(n.toStdString());
     const QString r = p.value(route);
-    if (QFileInfo(r).isFile()) {
+    if (p.isSet(floor)) {
+      const double len = p.value(floorLength).toDouble(&ok);
+      if (!ok || !(len >= 1.0 && len <= 1e6))
+        return usageError(cmd, "--floor-length takes metres from 1 to 1000000");
+      const map::SimFloor fl = map::makeFloor(p.value(floor).toStdString(), cfg.seed, len);
+      cfg.waypoints = fl.route;
+      cfg.route = fl.kind;
+      if (p.isSet(planOut)) {
+        QString why;
+        if (!app::writePlan(map::rasterize(fl), p.value(planOut), &why))
+          return inputError(cmd, why.toStdString());
+      }
+      std::fprintf(stderr,
+                   "simulate: %s floor %.1f x %.1f m, route %.1f m, --start %.3f,%.3f,%.2f\n",
+                   fl.kind.c_str(), fl.width, fl.height, fl.routeLength(), fl.route.front().x,
+                   fl.route.front().y, fl.startYawDeg());
+    } else if (QFileInfo(r).isFile()) {
       cfg.waypoints = io::readCheckpoints(r.toStdString());
       cfg.route = QFileInfo(r).completeBaseName().toStdString();
     } else {

@@ -88,6 +88,32 @@ StartPose startPose(const RunSetup& setup, bool logHasMag) {
 
 RunCollector::RunCollector(const std::array<bool, kEstimatorCount>& filters) : m_filters(filters) {}
 
+RunCollector::RunCollector(const std::array<bool, kEstimatorCount>& filters, const RunSetup& setup)
+    : m_filters(filters) {
+  if (setup.walls && setup.mapStart) {
+    m_map = std::make_unique<map::MapFilter>(setup.walls, setup.mapConfig, *setup.mapStart);
+  }
+}
+
+namespace {
+
+io::TrackRow mapRow(const map::MapPoint& m, const NavEpoch* e) {
+  io::TrackRow r;
+  r.t = m.t;
+  r.p = Vec3(m.p.x(), m.p.y(), m.z);
+  r.rpyDeg = Vec3(0.0, 0.0, m.yaw * kRadToDeg);
+  if (e != nullptr) r.zupt = e->detector.stance;
+  return r;
+}
+
+}  // namespace
+
+void RunCollector::addMap(const NavEpoch& e) {
+  m_mapPoints.clear();
+  m_map->push(e, m_mapPoints);
+  for (const auto& m : m_mapPoints) m_mapRows.push_back(mapRow(m, &e));
+}
+
 void RunCollector::add(const NavEpoch& e) {
   for (std::size_t i = 0; i < kEstimatorCount; ++i) {
     if (!m_filters[i]) continue;
@@ -110,11 +136,21 @@ void RunCollector::add(const NavEpoch& e) {
   }
   m_lastT = e.t;
   ++m_count;
+  if (m_map) addMap(e);
 }
 
-void RunCollector::close() {
+void RunCollector::close(bool smooth) {
   if (m_inStance) m_zupt.emplace_back(m_stanceStart, m_lastT);
   m_inStance = false;
+  if (m_map && smooth) {
+    m_map->finish();
+    const auto points = m_map->smoothedTrack();
+    for (std::size_t i = 0; i < points.size() && i < m_mapRows.size(); ++i) {
+      const bool zupt = m_mapRows[i].zupt;
+      m_mapRows[i] = mapRow(points[i], nullptr);
+      m_mapRows[i].zupt = zupt;
+    }
+  }
 }
 
 double RunCollector::stationaryFraction() const {
@@ -123,7 +159,7 @@ double RunCollector::stationaryFraction() const {
 
 RunCollector runLog(const io::WalkLog& log, const RunSetup& setup, RunStats& stats) {
   const auto t0 = std::chrono::steady_clock::now();
-  RunCollector run(setup.filters);
+  RunCollector run(setup.filters, setup);
   for (EstimatorId id : {EstimatorId::Ins, EstimatorId::Kf, EstimatorId::Oekf}) {
     if (setup.filters[static_cast<std::size_t>(id)])
       io::detail::reserveHuge(run.rows(id), log.samples.size());
@@ -208,8 +244,27 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
                          return filterMetrics(run.rows(id), setup, headingAligned);
                        }));
   }
+  std::future<nlohmann::json> mapTask;
+  if (run.hasMap() && !run.mapRows().empty()) {
+    mapTask = std::async(std::launch::async, [&run, &setup] {
+      nlohmann::json f = filterMetrics(run.mapRows(), setup, false);
+      const map::MapFilter& m = *run.mapFilter();
+      f["source"] = estimatorName(m.config().source);
+      f["particles"] = m.config().particles;
+      f["seed"] = m.config().seed;
+      f["strides"] = m.stats().strides;
+      f["resamplings"] = m.stats().resamplings;
+      f["recoveries"] = m.stats().recoveries;
+      f["reinitialisations"] = m.stats().reinits;
+      f["final_spread_m"] = round6(m.stats().spread);
+      f["plan"] = setup.planName;
+      f["smoothed"] = true;
+      return f;
+    });
+  }
   nlohmann::json filters = nlohmann::json::object();
   for (auto& [id, task] : tasks) filters[estimatorName(id)] = task.get();
+  if (mapTask.valid()) filters["map"] = mapTask.get();
   j["filters"] = filters;
   j["processing"] = {
       {"seconds", round6(stats.seconds)},
@@ -241,6 +296,18 @@ void writeOutputs(const std::string& dir, const RunCollector& run, const RunSetu
       io::writeTrackFile(dir + "/track_" + estimatorName(id) + ".csv", run.rows(id), comments);
     }));
   }
+  if (run.hasMap()) {
+    Metadata comments = {{"footnav track", "v1"},
+                         {"filter", "map"},
+                         {"log", setup.logName},
+                         {"plan", setup.planName},
+                         {"generator", std::string("footnav-cli ") + FOOTNAV_VERSION},
+                         {"config_source", setup.configSource},
+                         {"config", config}};
+    writers.push_back(std::async(std::launch::async, [&run, &dir, comments] {
+      io::writeTrackFile(dir + "/track_map.csv", run.mapRows(), comments);
+    }));
+  }
   std::exception_ptr failed;
   for (auto& w : writers) {
     try {
@@ -270,7 +337,7 @@ void printMetricsTable(const nlohmann::json& m) {
   std::printf("heading: %.2f deg from %s\n\n", m["alignment"]["heading_deg"].get<double>(),
               m["alignment"]["heading_source"].get<std::string>().c_str());
   bool table = false;  // the Table 4 header only above rows that fill it
-  for (const char* name : {"ins", "kf", "oekf"}) {
+  for (const char* name : {"ins", "kf", "oekf", "map"}) {
     table = table || (m["filters"].contains(name) && m["filters"][name].contains("error") &&
                       m["filters"][name]["error"].contains("east"));
   }
@@ -278,7 +345,7 @@ void printMetricsTable(const nlohmann::json& m) {
     std::printf("%-5s %10s %10s %10s %10s %10s %10s %9s %9s %9s\n", "", "E min", "E max", "E RMSE",
                 "N min", "N max", "N RMSE", "2D RMSE", "final", "dist");
   }
-  for (const char* name : {"ins", "kf", "oekf"}) {
+  for (const char* name : {"ins", "kf", "oekf", "map"}) {
     if (!m["filters"].contains(name)) continue;
     const auto& f = m["filters"][name];
     if (f.contains("error") && f["error"].contains("east")) {
@@ -301,7 +368,7 @@ void printMetricsTable(const nlohmann::json& m) {
     }
   }
   bool residual = false;
-  for (const char* name : {"ins", "kf", "oekf"}) {
+  for (const char* name : {"ins", "kf", "oekf", "map"}) {
     if (!m["filters"].contains(name) || !m["filters"][name].contains("error") ||
         !m["filters"][name]["error"].contains("east"))
       continue;
@@ -315,6 +382,12 @@ void printMetricsTable(const nlohmann::json& m) {
         "%-5s %14.4f %14.4f %14.4f %14.4f\n", name, e["east"]["residual_rate_pct"].get<double>(),
         e["east"]["confidence_pct"].get<double>(), e["north"]["residual_rate_pct"].get<double>(),
         e["north"]["confidence_pct"].get<double>());
+  }
+  if (m["filters"].contains("map")) {
+    const auto& f = m["filters"]["map"];
+    std::printf("\nmap: %lld particles, %lld strides, %lld resamplings, %lld re-initialisations\n",
+                f["particles"].get<long long>(), f["strides"].get<long long>(),
+                f["resamplings"].get<long long>(), f["reinitialisations"].get<long long>());
   }
   std::printf("\nprocessed in %.3f s\n", m["processing"]["seconds"].get<double>());
 }

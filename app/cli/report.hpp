@@ -5,11 +5,13 @@
 #include "nav/config.hpp"
 #include "nav/eval/metrics.hpp"
 #include "nav/io/log_io.hpp"
+#include "nav/map/map_filter.hpp"
 #include "nav/pipeline.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -26,6 +28,11 @@ struct RunSetup {
   std::array<bool, kEstimatorCount> filters{true, true, true};
   std::string logName;                    ///< recorded in the track files
   std::string configSource = "defaults";  ///< file the config came from
+  /// --plan: the plan's walls; with mapStart, the map estimator runs too.
+  std::shared_ptr<const map::WallGrid> walls;
+  std::optional<map::MapStart> mapStart;  ///< --start X,Y,YAW_DEG
+  map::MapConfig mapConfig;
+  std::string planName;
 };
 
 /// The start pose cli.md prescribes: first truth row, else first checkpoint,
@@ -37,6 +44,8 @@ struct RunSetup {
 class RunCollector {
  public:
   explicit RunCollector(const std::array<bool, kEstimatorCount>& filters);
+  /// Also runs the map estimator over the epochs (RunSetup::walls, mapStart).
+  RunCollector(const std::array<bool, kEstimatorCount>& filters, const RunSetup& setup);
   void add(const NavEpoch& e);
   void addAll(const std::vector<NavEpoch>& epochs) {
     for (const auto& e : epochs) add(e);
@@ -51,9 +60,18 @@ class RunCollector {
   /// Stationary intervals [t0, t1] of the final detector decision.
   [[nodiscard]] const std::vector<std::pair<double, double>>& zupt() const { return m_zupt; }
   [[nodiscard]] double stationaryFraction() const;
-  void close();  ///< closes an open stance interval at the last sample
+  /// Closes an open stance interval at the last sample; with the map
+  /// estimator, replaces its live track by the smoothed one (`smooth`).
+  void close(bool smooth = true);
+  [[nodiscard]] bool hasMap() const { return m_map != nullptr; }
+  [[nodiscard]] const std::vector<io::TrackRow>& mapRows() const { return m_mapRows; }
+  [[nodiscard]] const map::MapFilter* mapFilter() const { return m_map.get(); }
 
  private:
+  void addMap(const NavEpoch& e);
+  std::unique_ptr<map::MapFilter> m_map;
+  std::vector<map::MapPoint> m_mapPoints;
+  std::vector<io::TrackRow> m_mapRows;
   std::array<bool, kEstimatorCount> m_filters;
   std::array<std::vector<io::TrackRow>, kEstimatorCount> m_rows;
   std::vector<std::pair<double, double>> m_zupt;
@@ -96,7 +114,7 @@ bool alignHeadingsIfNeeded(RunCollector& run, const RunSetup& setup, bool logHas
 /// heading, the Table 4 errors when a reference was given, final positions.
 void printMetricsTable(const nlohmann::json& m);
 
-/// Writes DIR/track_<filter>.csv and DIR/zupt.csv. Throws std::runtime_error.
+/// Writes DIR/track_<filter>.csv (and track_map.csv) and DIR/zupt.csv. Throws std::runtime_error.
 void writeOutputs(const std::string& dir, const RunCollector& run, const RunSetup& setup,
                   bool headingAligned);
 
