@@ -98,6 +98,45 @@ class TestCliProcess : public QObject {
     }
   }
 
+  // Issue 14: a simulated office plan, a consumer gyro, the map estimator.
+  void mapEstimatorOnASimulatedPlan() {
+    const Run sim = cli({"simulate", "--floor", "office", "--floor-length", "150", "--seed", "2",
+                         "--plan-out", path("plan.png"), "--noise", "consumer", "--no-magnetometer",
+                         "--out", path("fwalk.csv"), "--truth", path("ftruth.csv")});
+    QCOMPARE(sim.code, 0);
+    QVERIFY(QFile::exists(path("plan.png.footnav.json")));
+    const QByteArray err = sim.err;
+    const int at = err.indexOf("--start ");
+    QVERIFY(at >= 0);
+    const QString start = QString::fromUtf8(err.mid(at + 8).split('\n').first()).trimmed();
+    const QStringList args = {"process", path("fwalk.csv"), "--truth", path("ftruth.csv"),
+                              "--plan",  path("plan.png"),  "--start", start,
+                              "--json"};
+    const Run a = cli(args + QStringList{"--out", path("m1")});
+    QCOMPARE(a.code, 0);
+    const QJsonObject map =
+        QJsonDocument::fromJson(a.out).object()["filters"].toObject()["map"].toObject();
+    QVERIFY(map.contains("error"));
+    QCOMPARE(map["particles"].toInt(), 1000);
+    QVERIFY(map["strides"].toInt() > 100);
+    QVERIFY(map.contains("resamplings") && map.contains("reinitialisations"));
+    const double rmse = map["error"].toObject()["rmse_2d_m"].toDouble();
+    QVERIFY2(rmse < 0.5, qPrintable(QString::number(rmse)));
+    QVERIFY(QFile::exists(path("m1/track_map.csv")));
+    const Run b = cli(args + QStringList{"--out", path("m2")});
+    QCOMPARE(b.code, 0);
+    QCOMPARE(sha(path("m1/track_map.csv")), sha(path("m2/track_map.csv")));
+    // Usage: --start without --plan, a malformed --start, a plan without calibration.
+    QCOMPARE(cli({"process", path("fwalk.csv"), "--start", "1,2,3"}).code, 2);
+    QCOMPARE(cli({"process", path("fwalk.csv"), "--plan", path("plan.png"), "--start", "1,2"}).code,
+             2);
+    QFile::copy(path("plan.png"), path("bare.png"));
+    const Run bare =
+        cli({"process", path("fwalk.csv"), "--plan", path("bare.png"), "--start", start});
+    QCOMPARE(bare.code, 3);
+    QVERIFY(bare.err.contains("bare.png.footnav.json"));
+  }
+
   void foreignLayoutsWithTruthAndCheckpoints() {
     const Run ucr =
         cli({"process", data("ucr-constrained-zupt-fgo/imuMeasRight.csv"), "--truth",
