@@ -51,26 +51,18 @@ SimFloor makeOffice(std::uint64_t seed, double routeMetres) {
   const double cw = rng.uniform(1.8, 2.2);            // corridor width
   const int nx = 3 + static_cast<int>(rng.below(2));  // vertical corridors
   const int ny = 2 + static_cast<int>(rng.below(2));  // horizontal corridors
-  std::vector<double> xs;                             // corridor centres
-  std::vector<double> ys;
-  double x = cw / 2.0;
-  std::vector<double> bw;
-  for (int i = 0; i < nx; ++i) {
-    xs.push_back(x);
-    if (i + 1 < nx) {
-      bw.push_back(rng.uniform(9.0, 13.0));
-      x += cw + bw.back();
+  // Corridor centres: n corridors with blocks of [lo, hi) m between them.
+  auto centres = [&rng, cw](int n, double lo, double hi) {
+    std::vector<double> c;
+    double at = cw / 2.0;
+    for (int i = 0; i < n; ++i) {
+      c.push_back(at);
+      if (i + 1 < n) at += cw + rng.uniform(lo, hi);
     }
-  }
-  double y = cw / 2.0;
-  std::vector<double> bh;
-  for (int j = 0; j < ny; ++j) {
-    ys.push_back(y);
-    if (j + 1 < ny) {
-      bh.push_back(rng.uniform(8.0, 12.0));
-      y += cw + bh.back();
-    }
-  }
+    return c;
+  };
+  const std::vector<double> xs = centres(nx, 9.0, 13.0);
+  const std::vector<double> ys = centres(ny, 8.0, 12.0);
   f.width = xs.back() + cw / 2.0;
   f.height = ys.back() + cw / 2.0;
   addOutline(f, 0.0, 0.0, f.width, f.height);

@@ -219,14 +219,7 @@ void MapFilter::push(const NavEpoch& e, std::vector<MapPoint>& out) {
     record(0);
   } else if (m_prevStance && !e.detector.stance) {
     // The previous epoch was the stance's last: a stride ended there.
-    const Vec2 o = sourceXY(m_prevEpoch);
-    const double yaw = sourceYaw(m_prevEpoch);
-    stride(o - m_lastSource, std::max(0.0, m_prevEpoch.t - m_lastT), wrapPi(yaw - m_lastYaw));
-    m_lastSource = o;
-    m_lastYaw = yaw;
-    m_lastT = m_prevEpoch.t;
-    updateEstimate();
-    record(m_epochs.size() - 1);
+    endStrideAtPrevious();
   }
   m_prevStance = e.detector.stance;
   m_prevEpoch = e;
@@ -245,6 +238,11 @@ void MapFilter::push(const std::vector<NavEpoch>& epochs, std::vector<MapPoint>&
 
 void MapFilter::finish() {
   if (!m_started || !m_prevStance) return;
+  endStrideAtPrevious();
+  m_prevStance = false;
+}
+
+void MapFilter::endStrideAtPrevious() {
   const Vec2 o = sourceXY(m_prevEpoch);
   const double yaw = sourceYaw(m_prevEpoch);
   stride(o - m_lastSource, std::max(0.0, m_prevEpoch.t - m_lastT), wrapPi(yaw - m_lastYaw));
@@ -253,7 +251,6 @@ void MapFilter::finish() {
   m_lastT = m_prevEpoch.t;
   updateEstimate();
   record(m_epochs.size() - 1);
-  m_prevStance = false;
 }
 
 std::vector<MapPoint> MapFilter::smoothedTrack() const {

@@ -136,6 +136,8 @@ class MapFilter {
 
   void initialise(const Vec2& p, double psi, double posSigma, double psiSigma, bool full);
   void stride(const Vec2& d, double dt, double dyaw);
+  /// A stride ends at the previous epoch (the last of a stance).
+  void endStrideAtPrevious();
   bool propagate(const Vec2& d, double dt, double dyaw, double gain);
   void resample();
   void updateEstimate();

@@ -168,13 +168,17 @@ TEST(MapFilter, LosesTheWalkAtAWallAndCountsTheReinitialisation) {
   EXPECT_EQ(f.smoothedTrack().size(), out.size());
 }
 
+ScenarioResult scenario(const char* floor, std::uint64_t seed, double metres) {
+  ScenarioConfig c;
+  c.floor = floor;
+  c.seed = seed;
+  c.routeMetres = metres;
+  return runScenario(c);
+}
+
 /// The walk of issue 14 in small: an office floor, a consumer gyro, no magnetometer.
 TEST(MapFilter, HoldsAnOfficeWalkOnThePlan) {
-  ScenarioConfig c;
-  c.floor = "office";
-  c.seed = 1;
-  c.routeMetres = 250.0;
-  const ScenarioResult r = runScenario(c);
+  const ScenarioResult r = scenario("office", 1, 250.0);
   const double oekfP95 = errorPercentile(r.oekf, r.truth, 95);
   const double fwdP95 = errorPercentile(r.forward, r.truth, 95);
   const double smoothP95 = errorPercentile(r.smoothed, r.truth, 95);
@@ -190,11 +194,7 @@ TEST(MapFilter, HoldsAnOfficeWalkOnThePlan) {
 }
 
 TEST(MapFilter, InAnOpenHallNoWorseThanTheOekf) {
-  ScenarioConfig c;
-  c.floor = "hall";
-  c.seed = 2;
-  c.routeMetres = 250.0;
-  const ScenarioResult r = runScenario(c);
+  const ScenarioResult r = scenario("hall", 2, 250.0);
   const auto src = eval::errorsAgainstTruth(r.ins, r.truth);
   const auto oekf = eval::errorsAgainstTruth(r.oekf, r.truth);
   const auto sm = eval::errorsAgainstTruth(r.smoothed, r.truth);
