@@ -32,16 +32,6 @@
   <launchable type="desktop-id">io.github.footnav.Footnav.desktop</launchable>
   <url type="homepage">https://github.com/footnav/footnav</url>
   <url type="bugtracker">https://github.com/footnav/footnav/issues</url>
-  <screenshots>
-    <screenshot type="default">
-      <caption>The built-in demo: a simulated foot module walking the reference route</caption>
-      <image>https://raw.githubusercontent.com/footnav/footnav/main/docs/screenshots/demo.png</image>
-    </screenshot>
-    <screenshot>
-      <caption>Replaying a recorded walk with the INS, KF and OEKF tracks</caption>
-      <image>https://raw.githubusercontent.com/footnav/footnav/main/docs/screenshots/replay.png</image>
-    </screenshot>
-  </screenshots>
   <categories>
     <category>Science</category>
     <category>Geography</category>

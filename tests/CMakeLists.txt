@@ -31,6 +31,10 @@ if(FOOTNAV_ACCURACY_SOURCES)
                        PROPERTIES LABELS "nav;slow" TIMEOUT 900)
 endif()
 
+# The CI script's reading of the machine's apt sources (.ci/apt-mirrors.sh).
+add_test(NAME ci.apt_mirrors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/apt_mirrors.sh)
+set_tests_properties(ci.apt_mirrors PROPERTIES LABELS "ci" TIMEOUT 60)
+
 if(FOOTNAV_BUILD_GUI)
   # Qt Test programs: every tst_*.cpp under app/ and ui/ is its own executable.
   function(footnav_add_qt_tests dir lib label)
