@@ -52,6 +52,10 @@ if(FOOTNAV_BUILD_GUI)
   endfunction()
   footnav_add_qt_tests(app footnav_app app)
   footnav_add_qt_tests(ui footnav_ui ui)
+  # footnav --help / --version / a bad option without a display (no platform plugin).
+  add_test(NAME ui.cli_no_display COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_no_display.sh
+                                          $<TARGET_FILE:footnav> ${PROJECT_VERSION})
+  set_tests_properties(ui.cli_no_display PROPERTIES LABELS "ui" TIMEOUT 60)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
     add_subdirectory(e2e)
   endif()

@@ -1,5 +1,7 @@
 #include "ui/attitude_indicator.hpp"
 
+#include "ui/theme.hpp"
+
 #include <QPainter>
 #include <QPainterPath>
 
@@ -32,12 +34,13 @@ void AttitudeIndicator::paintEvent(QPaintEvent*) {
   QFont f = font();
   f.setPointSizeF(f.pointSizeF() - 1);
   p.setFont(f);
-  const QString att = m_valid
-                          ? tr("roll %1°  pitch %2°").arg(m_roll, 0, 'f', 1).arg(m_pitch, 0, 'f', 1)
-                          : tr("no attitude yet");
+  const QString att =
+      m_valid ? tr("roll %1°  pitch %2°").arg(theme::fixed(m_roll, 1), theme::fixed(m_pitch, 1))
+              : tr("no attitude yet");
   double heading = std::fmod(90.0 - m_yaw + 720.0, 360.0);
   const QString hdg =
-      m_valid ? tr("hdg %1°  yaw %2°").arg(heading, 0, 'f', 1).arg(m_yaw, 0, 'f', 1) : QString();
+      m_valid ? tr("hdg %1°  yaw %2°").arg(theme::fixed(heading, 1), theme::fixed(m_yaw, 1))
+              : QString();
   const double half = width() / 2.0;
   p.drawText(QRectF(0, top + side + 2, half, 16), Qt::AlignCenter, att);
   p.drawText(QRectF(half, top + side + 2, half, 16), Qt::AlignCenter, hdg);

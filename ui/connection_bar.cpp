@@ -1,6 +1,10 @@
 #include "ui/connection_bar.hpp"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QIcon>
+#include <QLineEdit>
+#include <QSettings>
 
 namespace footnav::ui {
 
@@ -11,6 +15,9 @@ void ConnectionBar::setBaud(qint32 baud) {
 namespace {
 constexpr int kHotplugMs = 1500;
 const QString kDemo = QStringLiteral("demo:");
+const QString kTypedKey = QStringLiteral("connection/typedPorts");
+
+QSettings store() { return QSettings(QStringLiteral("footnav"), QStringLiteral("footnav")); }
 
 QString humanBytes(qint64 b) {
   if (b < 1024) return QObject::tr("%1 B").arg(b);
@@ -25,10 +32,16 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   setMovable(false);
   addWidget(new QLabel(tr(" Source ")));
   m_source = new QComboBox;
-  m_source->setMinimumContentsLength(26);
+  m_source->setMinimumContentsLength(22);
   m_source->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  // Editable: a pseudo-terminal or a udev symlink (/dev/footmodule) is typed in.
+  m_source->setEditable(true);
+  m_source->setInsertPolicy(QComboBox::NoInsert);
+  m_source->lineEdit()->setPlaceholderText(tr("a port or a path, e.g. /dev/footmodule"));
   m_source->setToolTip(
-      tr("The built-in virtual foot module, or a serial port (list follows hot-plug)"));
+      tr("The built-in virtual foot module, a serial port (the list follows hot-plug, with "
+         "the /dev/serial/by-id names), or any path typed in: a pseudo-terminal or a udev "
+         "symlink"));
   addWidget(m_source);
   addWidget(new QLabel(tr("  Baud ")));
   m_baud = new QComboBox;
@@ -51,9 +64,15 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   connect(m_connect, &QToolButton::clicked, this, [this] {
     if (m_live) {
       emit disconnectRequested();
-    } else {
-      emit connectRequested(spec());
+      return;
     }
+    const app::SourceSpec s = spec();
+    if (s.kind == app::SourceSpec::Kind::Serial &&
+        m_source->findText(m_source->currentText()) < 0) {
+      rememberPort(s.port);  // typed in: offered again next time
+      selectPort(s.port);
+    }
+    emit connectRequested(s);
   });
   addSeparator();
   m_record = new QToolButton;
@@ -74,25 +93,64 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   m_hotplug.start();
 }
 
+QList<QPair<QString, QString>> ConnectionBar::serialLinks(const QString& dir) {
+  QList<QPair<QString, QString>> out;
+  const QFileInfoList links =
+      QDir(dir).entryInfoList(QDir::System | QDir::Files | QDir::NoDotAndDotDot, QDir::Name);
+  for (const QFileInfo& fi : links) {
+    if (fi.isSymLink()) out.append({fi.absoluteFilePath(), fi.canonicalFilePath()});
+  }
+  return out;
+}
+
+QStringList ConnectionBar::rememberedPorts() { return store().value(kTypedKey).toStringList(); }
+
+void ConnectionBar::rememberPort(const QString& port) {
+  if (port.isEmpty() || port == kDemo) return;
+  QStringList typed = rememberedPorts();
+  typed.removeAll(port);
+  typed.prepend(port);
+  while (typed.size() > kMaxRemembered) typed.removeLast();
+  store().setValue(kTypedKey, typed);
+  refreshPorts();
+}
+
 void ConnectionBar::refreshPorts() {
-  const QString current = m_source->currentData().toString();
+  // Live the source cannot change, and enumerating the ports (udev) was a
+  // twentieth of the live window's CPU: looked at again after a disconnect.
+  if (m_live && sender() == &m_hotplug) return;
+  // What the box shows now: an item, or a path being typed (kept as typed).
+  const int shown = m_source->currentIndex();
+  const QString text = m_source->currentText();
+  const bool typing = shown >= 0 ? text != m_source->itemText(shown) : !text.isEmpty();
+  const QString current = typing ? QString() : m_source->currentData().toString();
   QList<link::PortInfo> ports = m_ports ? m_ports() : QList<link::PortInfo>{};
-  QStringList wanted{kDemo};
-  for (const auto& p : ports) wanted << p.path;
+  const QList<QPair<QString, QString>> byId = serialLinks(m_byIdDir);
+  QList<QPair<QString, QString>> items{{tr("Demo: virtual foot module (paper route)"), kDemo}};
+  for (const auto& p : ports) items.append({p.displayName(), p.path});
+  for (const auto& l : byId) {
+    items.append({tr("%1 (→ %2)").arg(l.first, QFileInfo(l.second).fileName()), l.first});
+  }
+  QStringList wanted;
+  for (const auto& it : items) wanted << it.second;
+  // Typed paths (a pty) stay even when the enumerator does not list them.
+  QStringList extra = rememberedPorts();
+  if (!current.isEmpty()) extra.prepend(current);
+  for (const QString& e : extra) {
+    if (!wanted.contains(e)) {
+      items.append({e, e});
+      wanted << e;
+    }
+  }
   QStringList have;
   for (int i = 0; i < m_source->count(); ++i) have << m_source->itemData(i).toString();
-  // A port the user typed (a pty) stays even when the enumerator does not list it.
-  if (!current.isEmpty() && !wanted.contains(current)) wanted << current;
   if (wanted == have) return;
   m_source->blockSignals(true);
   m_source->clear();
-  m_source->addItem(tr("Demo: virtual foot module (paper route)"), kDemo);
-  for (const auto& p : ports) m_source->addItem(p.displayName(), p.path);
-  if (!current.isEmpty() && current != kDemo && m_source->findData(current) < 0) {
-    m_source->addItem(current, current);
-  }
-  const int idx = m_source->findData(current);
+  for (const auto& it : items) m_source->addItem(it.first, it.second);
+  const int idx = m_source->findData(current.isEmpty() && !typing ? kDemo : current);
   m_source->setCurrentIndex(idx >= 0 ? idx : 0);
+  if (typing) m_source->setEditText(text);
   m_source->blockSignals(false);
 }
 
@@ -109,9 +167,13 @@ void ConnectionBar::selectDemo() { m_source->setCurrentIndex(m_source->findData(
 
 app::SourceSpec ConnectionBar::spec() const {
   app::SourceSpec s;
-  const QString data = m_source->currentData().toString();
-  s.kind = data == kDemo ? app::SourceSpec::Kind::Demo : app::SourceSpec::Kind::Serial;
-  s.port = data;
+  // A typed path, or the item whose text the box shows.
+  const QString text = m_source->currentText().trimmed();
+  const int shown = m_source->findText(text);
+  const QString data = shown >= 0 ? m_source->itemData(shown).toString() : text;
+  s.kind =
+      data == kDemo || data.isEmpty() ? app::SourceSpec::Kind::Demo : app::SourceSpec::Kind::Serial;
+  s.port = s.kind == app::SourceSpec::Kind::Demo ? kDemo : data;
   bool ok = false;
   const int baud = m_baud->currentText().toInt(&ok);
   s.baud = ok && baud > 0 ? baud : 921600;
@@ -120,7 +182,9 @@ app::SourceSpec ConnectionBar::spec() const {
 }
 
 void ConnectionBar::setStatus(const app::WorkerStatus& st) {
+  const bool wasLive = m_live;
   m_live = st.mode == app::WorkerStatus::Mode::Live;
+  if (wasLive && !m_live) refreshPorts();
   // Only on a change: a status comes 30 times a second, and a new SVG icon
   // is rendered again each time.
   if (m_shownLive != int(m_live)) {

@@ -1,5 +1,6 @@
 // The connection toolbar: source (the demo's virtual module or a serial
-// port, refreshed on hot-plug), baud, encoding, connect/disconnect, and the
+// port, refreshed on hot-plug, its /dev/serial/by-id names, or any path typed
+// in: a pty, a udev symlink), baud, encoding, connect/disconnect, and the
 // recording button with elapsed time and size.
 #pragma once
 
@@ -23,6 +24,19 @@ class ConnectionBar : public QToolBar {
   [[nodiscard]] app::SourceSpec spec() const;
   /// Selects a port by path or name (adds it when the enumerator does not list it, e.g. a pty).
   void selectPort(const QString& port);
+  /// Keeps a typed path (a pty, /dev/footmodule) in the list across starts
+  /// (QSettings "connection/typedPorts", newest first, at most kMaxRemembered).
+  void rememberPort(const QString& port);
+  [[nodiscard]] static QStringList rememberedPorts();
+  static constexpr int kMaxRemembered = 8;
+  /// The symlinks in `dir` (/dev/serial/by-id: stable names across re-plugs)
+  /// as (link path, the device it points at), sorted by name.
+  [[nodiscard]] static QList<QPair<QString, QString>> serialLinks(const QString& dir);
+  /// Where serialLinks() looks (tests point it at a folder of their own).
+  void setByIdDir(const QString& dir) {
+    m_byIdDir = dir;
+    refreshPorts();
+  }
   void selectDemo();
   /// Shows `baud` in the baud box (the last one used, restored at start).
   void setBaud(qint32 baud);
@@ -40,6 +54,7 @@ class ConnectionBar : public QToolBar {
 
  private:
   app::PortEnumerator m_ports;
+  QString m_byIdDir = QStringLiteral("/dev/serial/by-id");
   QComboBox* m_source;
   QComboBox* m_baud;
   QComboBox* m_encoding;

@@ -140,6 +140,27 @@ struct YRange {
   [[nodiscard]] bool valid() const { return lo <= hi; }
 };
 
+/// The smallest step of 1, 2, 2.5 or 5 times a power of ten that cuts
+/// [lo, hi] into at most `maxTicks` intervals (axis ticks on round values).
+[[nodiscard]] inline double niceTickStep(double lo, double hi, int maxTicks) {
+  const double span = hi - lo;
+  if (!(span > 0) || !std::isfinite(span) || maxTicks < 1) return 1.0;
+  const double raw = span / maxTicks;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * mag >= raw * (1 - 1e-9)) return m * mag;
+  }
+  return 10.0 * mag;
+}
+
+/// Decimals that print every multiple of `step` exactly ("%.*f").
+[[nodiscard]] inline int stepDecimals(double step) {
+  int d = 0;
+  for (double s = step; d < 9 && std::abs(s - std::round(s)) > 1e-6 * std::max(1.0, s); s *= 10)
+    ++d;
+  return d;
+}
+
 /// Rounds [lo, hi] outward to a "nice" step, with a little headroom.
 [[nodiscard]] inline YRange niceRange(YRange r, double minSpan) {
   if (!r.valid()) return {0.0, 1.0};

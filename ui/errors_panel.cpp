@@ -95,7 +95,12 @@ ErrorsPanel::ErrorsPanel(QWidget* parent) : Panel(parent) {
        tr("N RMSE (m)"), tr("N resid. / conf. (%)"), tr("2-D RMSE (m)"), tr("CEP50 (m)"),
        tr("CEP95 (m)"), tr("Final (m, % dist.)"), tr("Distance (m)")});
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // Cells on one line ("[-0.016, 0.009]" wrapped at the comma): columns as
+  // wide as their text, the table scrolls sideways when the dock is narrower.
+  m_table->setWordWrap(false);
+  m_table->setTextElideMode(Qt::ElideNone);
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_table->horizontalHeader()->setStretchLastSection(true);
   m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_table->setAlternatingRowColors(true);
   m_table->setToolTip(tr("Table 4 of the seed paper, recomputed (docs/algorithms.md 11.1, 11.2)"));
@@ -159,14 +164,14 @@ void ErrorsPanel::updateTable() {
       item->setTextAlignment(Qt::AlignCenter);
       m_table->setItem(row, static_cast<int>(col), item);
     }
-    item->setText(text);
+    if (item->text() != text) item->setText(text);  // each refresh: repaint only what changed
   };
   const QString dash = QStringLiteral("–");
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
     const app::EstimatorMetrics& m = s.est[e];
     const bool truth = m.valid && s.reference == QLatin1String("truth");
     auto range = [](const app::AxisMetrics& a) {
-      return QStringLiteral("[%1, %2]").arg(a.minM, 0, 'f', 3).arg(a.maxM, 0, 'f', 3);
+      return QStringLiteral("[%1, %2]").arg(theme::fixed(a.minM, 3), theme::fixed(a.maxM, 3));
     };
     auto resid = [](const app::AxisMetrics& a) {
       return QStringLiteral("%1 / %2")
@@ -174,18 +179,17 @@ void ErrorsPanel::updateTable() {
           .arg(a.confidencePct, 0, 'f', 1);
     };
     cell(kEastRange, e, truth ? range(m.east) : dash);
-    cell(kEastRmse, e, truth ? QString::number(m.east.rmseM, 'f', 3) : dash);
+    cell(kEastRmse, e, truth ? theme::fixed(m.east.rmseM, 3) : dash);
     cell(kEastResidual, e, truth ? resid(m.east) : dash);
     cell(kNorthRange, e, truth ? range(m.north) : dash);
-    cell(kNorthRmse, e, truth ? QString::number(m.north.rmseM, 'f', 3) : dash);
+    cell(kNorthRmse, e, truth ? theme::fixed(m.north.rmseM, 3) : dash);
     cell(kNorthResidual, e, truth ? resid(m.north) : dash);
-    cell(kRmse2d, e, truth ? QString::number(m.rmse2dM, 'f', 3) : dash);
-    cell(kCep50, e, truth ? QString::number(m.cep50M, 'f', 3) : dash);
-    cell(kCep95, e, truth ? QString::number(m.cep95M, 'f', 3) : dash);
+    cell(kRmse2d, e, truth ? theme::fixed(m.rmse2dM, 3) : dash);
+    cell(kCep50, e, truth ? theme::fixed(m.cep50M, 3) : dash);
+    cell(kCep95, e, truth ? theme::fixed(m.cep95M, 3) : dash);
     cell(kFinal, e,
          m.valid ? QStringLiteral("%1 (%2 %)")
-                       .arg(m.finalM, 0, 'f', 3)
-                       .arg(m.finalPctDistance, 0, 'f', 1)
+                       .arg(theme::fixed(m.finalM, 3), theme::fixed(m.finalPctDistance, 1))
                  : dash);
     cell(kDistance, e, QString::number(m.distanceM, 'f', 2));
   }

@@ -10,47 +10,94 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <cstdlib>
+
+namespace {
+
+struct Options {
+  QCommandLineOption demo{QStringLiteral("demo"),
+                          QCoreApplication::translate("main", "Open on the built-in demo.")};
+  QCommandLineOption connect{QStringLiteral("connect"),
+                             QCoreApplication::translate("main", "Connect to a serial port."),
+                             QStringLiteral("PORT")};
+  QCommandLineOption baud{QStringLiteral("baud"),
+                          QCoreApplication::translate("main", "Baud rate for --connect."),
+                          QStringLiteral("N"), QStringLiteral("921600")};
+  QCommandLineOption shot{QStringLiteral("screenshot"),
+                          QCoreApplication::translate("main", "Save a screenshot of the window."),
+                          QStringLiteral("FILE.png")};
+  QCommandLineOption shotAfter{
+      QStringLiteral("screenshot-after"),
+      QCoreApplication::translate("main", "Seconds before the screenshot (default 5)."),
+      QStringLiteral("SECONDS"), QStringLiteral("5")};
+  QCommandLineOption quitAfter{QStringLiteral("quit-after"),
+                               QCoreApplication::translate("main", "Quit after this many seconds."),
+                               QStringLiteral("SECONDS")};
+
+  void addTo(QCommandLineParser& parser) const {
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "main", "Ground station for foot-mounted inertial navigation."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(
+        QStringLiteral("file"),
+        QCoreApplication::translate("main", "Walk log or raw capture to open."),
+        QStringLiteral("[FILE]"));
+    parser.addOptions({demo, connect, baud, shot, shotAfter, quitAfter});
+  }
+};
+
+void setApplicationNames() {
+  QCoreApplication::setApplicationName(QStringLiteral("footnav"));
+  QCoreApplication::setOrganizationName(QStringLiteral("footnav"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(FOOTNAV_VERSION));
+}
+
+/// --help, --version and a bad command line need no window: they are answered
+/// by a QCoreApplication before QApplication would look for a display (which
+/// aborts without one). Returns only when the window is to start.
+void answerWithoutDisplay(int argc, char** argv) {
+  QStringList args;
+  for (int i = 0; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
+  QCommandLineParser probe;
+  const Options untranslated;
+  untranslated.addTo(probe);
+  const bool windowed = probe.parse(args) && !probe.isSet(QStringLiteral("help")) &&
+                        !probe.isSet(QStringLiteral("help-all")) &&
+                        !probe.isSet(QStringLiteral("version"));
+  if (windowed) return;
+  QCoreApplication core(argc, argv);
+  setApplicationNames();
+  footnav::ui::installTranslations(core, footnav::ui::savedLanguage());
+  QCommandLineParser parser;
+  const Options options;
+  options.addTo(parser);
+  parser.process(core);  // prints the help, the version or the error, and exits
+  std::exit(0);          // not reached: process() exits for each of the three
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  answerWithoutDisplay(argc, argv);
   // Software rendering everywhere (style.md: OpenGL is the first source of rendering bugs).
   QCoreApplication::setAttribute(Qt::AA_UseSoftwareOpenGL);
   QApplication app(argc, argv);
-  QApplication::setApplicationName(QStringLiteral("footnav"));
-  QApplication::setOrganizationName(QStringLiteral("footnav"));
-  QApplication::setApplicationVersion(QStringLiteral(FOOTNAV_VERSION));
+  setApplicationNames();
   QApplication::setDesktopFileName(QStringLiteral("io.github.footnav.Footnav"));
 
   // Before any widget exists, so every tr() of the window sees the language (issue 6).
   footnav::ui::installTranslations(app, footnav::ui::savedLanguage());
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(
-      QApplication::translate("main", "Ground station for foot-mounted inertial navigation."));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("file"),
-                               QApplication::translate("main", "Walk log or raw capture to open."),
-                               QStringLiteral("[FILE]"));
-  const QCommandLineOption demo(QStringLiteral("demo"),
-                                QApplication::translate("main", "Open on the built-in demo."));
-  const QCommandLineOption connectOpt(QStringLiteral("connect"),
-                                      QApplication::translate("main", "Connect to a serial port."),
-                                      QStringLiteral("PORT"));
-  const QCommandLineOption baud(QStringLiteral("baud"),
-                                QApplication::translate("main", "Baud rate for --connect."),
-                                QStringLiteral("N"), QStringLiteral("921600"));
-  const QCommandLineOption shot(QStringLiteral("screenshot"),
-                                QApplication::translate("main", "Save a screenshot of the window."),
-                                QStringLiteral("FILE.png"));
-  const QCommandLineOption shotAfter(
-      QStringLiteral("screenshot-after"),
-      QApplication::translate("main", "Seconds before the screenshot (default 5)."),
-      QStringLiteral("SECONDS"), QStringLiteral("5"));
-  const QCommandLineOption quitAfter(
-      QStringLiteral("quit-after"),
-      QApplication::translate("main", "Quit after this many seconds."), QStringLiteral("SECONDS"));
-  parser.addOptions({demo, connectOpt, baud, shot, shotAfter, quitAfter});
+  const Options opts;
+  opts.addTo(parser);
   parser.process(app);
+  const QCommandLineOption& connectOpt = opts.connect;
+  const QCommandLineOption& baud = opts.baud;
+  const QCommandLineOption& shot = opts.shot;
+  const QCommandLineOption& shotAfter = opts.shotAfter;
+  const QCommandLineOption& quitAfter = opts.quitAfter;
 
   footnav::ui::MainWindow window;
   const bool scripted = parser.isSet(shot) || parser.isSet(quitAfter);

@@ -28,6 +28,8 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPainter>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSvgRenderer>
@@ -40,12 +42,14 @@
 namespace footnav::ui {
 
 namespace {
-constexpr int kRefreshMs = 33;  // ~30 Hz (architecture.md "Panels")
+constexpr int kRefreshMs = 33;      // ~30 Hz (architecture.md "Panels")
+constexpr int kLiveRefreshMs = 66;  // live: 15 Hz, the CPU a laptop can spare
 
 // QSettings keys beside app::AppSettings' (same "footnav"/"footnav" store).
 const QString kPlanKey = QStringLiteral("plan/path");
 const QString kCalibrationKey = QStringLiteral("plan/calibration");
 const QString kConfigKey = QStringLiteral("pipeline/config");
+const QString kClientRectKey = QStringLiteral("window/clientRect");
 
 /// The store app::AppSettings and ui/i18n use (organization and application "footnav").
 QSettings store() { return QSettings(QStringLiteral("footnav"), QStringLiteral("footnav")); }
@@ -169,7 +173,7 @@ MainWindow::MainWindow(app::SourceFactory factory, app::PortEnumerator ports, QW
   m_refreshTimer.setTimerType(Qt::PreciseTimer);
   connect(&m_refreshTimer, &QTimer::timeout, this, &MainWindow::refreshNow);
   m_refreshTimer.start();
-  resize(1600, 1000);
+  fitToScreen();
   updateTitle();
 }
 
@@ -193,7 +197,14 @@ void MainWindow::buildDocks() {
   for (std::size_t i = 0; i < 5; ++i) {
     auto* dock = new QDockWidget(titles[i], this);
     dock->setObjectName(names[i]);
-    dock->setWidget(m_panels[i]);
+    // In a scroll area: a dock smaller than its panel's minimum scrolls
+    // instead of pushing the window past the screen (1024x600 screens).
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName(names[i] + QStringLiteral("Scroll"));
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(m_panels[i]);
+    dock->setWidget(scroll);
     dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
                       QDockWidget::DockWidgetFloatable);
     m_docks[i] = dock;
@@ -220,6 +231,20 @@ void MainWindow::defaultLayout() {
 void MainWindow::resetLayout() {
   if (!restoreState(m_defaultState)) defaultLayout();
   for (QDockWidget* d : m_docks) d->show();
+  m_bannerBar->setVisible(m_banner->isActive());  // the saved state had it shown, empty
+}
+
+void MainWindow::fitToScreen() {
+  // 1600x1000 where it fits, else the screen's available area, centred in it.
+  const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
+  if (!s) {
+    resize(1600, 1000);
+    return;
+  }
+  const QRect avail = s->availableGeometry();
+  const QSize fit = QSize(1600, 1000).boundedTo(avail.size());
+  resize(fit);
+  move(avail.center() - QPoint(fit.width() / 2, fit.height() / 2));
 }
 
 void MainWindow::restoreLayout() {
@@ -227,6 +252,19 @@ void MainWindow::restoreLayout() {
   const QByteArray state = m_settings.windowState();
   if (!geo.isEmpty()) restoreGeometry(geo);
   if (!state.isEmpty()) restoreState(state);
+  // The client rectangle as it was (restoreGeometry alone placed the window
+  // by a guess of the frame: 20 px lower at each start), kept inside the
+  // screen's available area (saved on a larger screen, or before a fix).
+  const QRect saved = store().value(kClientRectKey).toRect();
+  const QScreen* s = screen();
+  if (s && !isMaximized() && !isFullScreen()) {
+    const QRect avail = s->availableGeometry();
+    QRect r = saved.isValid() ? saved : geometry();
+    r.setSize(r.size().boundedTo(avail.size()));
+    r.moveTo(std::clamp(r.x(), avail.left(), avail.right() - r.width() + 1),
+             std::clamp(r.y(), avail.top(), avail.bottom() - r.height() + 1));
+    setGeometry(r);
+  }
   m_connection->setBaud(m_settings.lastBaud());
   const QString plan = store().value(kPlanKey).toString();
   if (!plan.isEmpty() && QFileInfo::exists(plan)) openPlan(plan);
@@ -308,7 +346,25 @@ void MainWindow::buildStatusBar() {
   sb->addPermanentWidget(m_cancel);
   for (QLabel* l : {m_sbRate, m_sbSamples, m_sbLost, m_sbCrc, m_sbStance})
     sb->addPermanentWidget(l);
+  fixStatusLabelSizes();
   updateStatusBar();
+}
+
+void MainWindow::fixStatusLabelSizes() {
+  // Fixed sizes, wide enough for the longest value: a label whose text changes
+  // at every frame otherwise has the status bar laid out again each time.
+  const std::array<std::pair<QLabel*, QString>, 5> widest = {{
+      {m_sbRate, tr("%1 Hz").arg(8888)},
+      {m_sbSamples, tr("%1 samples").arg(88888888)},
+      {m_sbLost, tr("lost %1").arg(8888888)},
+      {m_sbCrc, tr("CRC errors %1").arg(888888)},
+      {m_sbStance, tr("stance %1 %").arg(100)},
+  }};
+  for (const auto& [label, text] : widest) {
+    const QMargins m = label->contentsMargins();
+    label->setFixedSize(label->fontMetrics().horizontalAdvance(text) + m.left() + m.right() + 2,
+                        label->sizeHint().height());
+  }
 }
 
 void MainWindow::updateRecentMenu() {
@@ -345,6 +401,7 @@ void MainWindow::openFile(const QString& path) {
 void MainWindow::openRequest(const app::LoadRequest& request) {
   m_currentFile = request.path;
   m_demo = false;
+  m_banner->dismiss();  // what it said was about the walk before this one
   applyPlan();
   m_progress->setValue(0);
   m_progress->setFormat(tr("Reading %p%"));
@@ -444,6 +501,8 @@ void MainWindow::onStatus(const app::WorkerStatus& st) {
   if (st.mode == app::WorkerStatus::Mode::Replay && st.seekGeneration >= m_pendingSeek) {
     m_cursor = st.playhead;
   }
+  const int interval = st.mode == app::WorkerStatus::Mode::Live ? kLiveRefreshMs : kRefreshMs;
+  if (m_refreshTimer.interval() != interval) m_refreshTimer.setInterval(interval);
   m_connection->setStatus(st);
   m_timeline->setStatus(st);
   m_zupt->setStance(st.stanceFraction, st.stanceWarning);
@@ -500,8 +559,12 @@ void MainWindow::refreshNow() {
   const double first = v.samples > 0 ? m_walk->samples[0].t : 0.0;
   const double newest = v.samples > 0 ? m_walk->samples[v.samples - 1].t : 0.0;
   if (v.live) {
+    // The live range moves in steps of a tenth of the window, not with every
+    // sample: the axes (their labels are text documents) are laid out again
+    // once a step, and in between a frame draws only the lines.
     const double window = m_raw->windowSeconds();
-    v.t1 = std::max(newest, first + window);
+    const double step = window / 10.0;
+    v.t1 = std::max(std::ceil(newest / step) * step, first + window);
     v.t0 = v.t1 - window;
     v.head = newest;
     if (!m_cursorPinned) m_cursor = newest;
@@ -512,15 +575,16 @@ void MainWindow::refreshNow() {
   }
   v.cursor = m_cursor;
   m_lastArrivalUs = m_walk ? m_walk->lastArrivalUs.load() : 0;
-  // Live, the raw plots and the floor plan redraw every frame; the attitude,
-  // ZUPT and error plots take turns (15 Hz each), which halves a frame's cost
-  // at 1 kHz. Their cursors still move every frame.
+  // Live, the frame clock runs at 15 Hz (kLiveRefreshMs): the raw plots and
+  // the floor plan redraw every frame, the attitude, ZUPT and error plots take
+  // turns (5 Hz each), so a frame draws three panels whatever the rate; the
+  // cursors of the others still move (a sliver each). docs/window.md "Speed".
   ++m_frame;
   for (std::size_t i = 0; i < m_panels.size(); ++i) {
     if (m_docks[i]->isHidden() || m_panels[i]->visibleRegion().isEmpty()) continue;
-    const bool everyFrame = !v.live || i == 0 || i == 3;
-    const bool turn = (i == 2) == (m_frame % 2 == 0);
-    if (everyFrame || turn) {
+    const std::size_t turnOf = i == 1 ? 0 : (i == 2 ? 1 : 2);
+    const bool turn = i == 0 || i == 3 || m_frame % 3 == turnOf;
+    if (!v.live || turn) {
       m_panels[i]->refresh(v);
     } else {
       m_panels[i]->setCursorTime(v.cursor);
@@ -559,6 +623,7 @@ void MainWindow::updateStatusBar() {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   m_settings.setWindowLayout(saveGeometry(), saveState());
+  store().setValue(kClientRectKey, normalGeometry());
   QMainWindow::closeEvent(event);
 }
 

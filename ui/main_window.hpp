@@ -57,6 +57,8 @@ class MainWindow : public QMainWindow {
   void disconnectSource();
   /// Restores the last session's geometry and dock layout (main.cpp calls it).
   void restoreLayout();
+  /// 1600x1000, or the screen's available area when smaller, centred in it.
+  void fitToScreen();
   void resetLayout();
   /// Moves the shared cursor as a click on a plot does.
   void setCursorTime(double t);
@@ -126,6 +128,7 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   void buildMenus();
   void buildStatusBar();
+  void fixStatusLabelSizes();
   void defaultLayout();
   void updateRecentMenu();
   void onStatus(const app::WorkerStatus& status);

@@ -22,7 +22,13 @@ RawPanel::RawPanel(QWidget* parent) : Panel(parent) {
   m_readout = new QLabel;
   m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
   m_readout->setStyleSheet(QStringLiteral("color:#555; font-family:monospace;"));
-  header->addWidget(m_readout);
+  // A fixed height and no width of its own: the text changes every frame,
+  // and the panel's width must not follow it (narrow docks cut it instead).
+  m_readout->ensurePolished();
+  m_readout->setFixedHeight(m_readout->sizeHint().height());
+  m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  m_readout->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  header->addWidget(m_readout, 1);
   layout->addLayout(header);
   connect(m_window, &QComboBox::currentIndexChanged, this,
           [this] { emit windowChanged(windowSeconds()); });
@@ -73,14 +79,16 @@ void RawPanel::setCursorTime(double t) {
   std::size_t i = store.lowerBound(m_state.samples, t, sampleTime);
   if (i >= m_state.samples) i = m_state.samples - 1;
   const app::SampleRec& s = store[i];
-  m_readout->setText(tr("t %1 s  a %2 %3 %4  ω %5 %6 %7")
-                         .arg(s.t, 0, 'f', 2)
-                         .arg(s.acc[0], 6, 'f', 2)
-                         .arg(s.acc[1], 6, 'f', 2)
-                         .arg(s.acc[2], 6, 'f', 2)
-                         .arg(s.gyr[0], 6, 'f', 2)
-                         .arg(s.gyr[1], 6, 'f', 2)
-                         .arg(s.gyr[2], 6, 'f', 2));
+  m_readout->setText(
+      readoutText(s.t, {s.acc[0], s.acc[1], s.acc[2]}, {s.gyr[0], s.gyr[1], s.gyr[2]}));
+}
+
+QString RawPanel::readoutText(double t, const std::array<double, 3>& acc,
+                              const std::array<double, 3>& gyr) const {
+  return tr("t %1 s  a %2 %3 %4  ω %5 %6 %7")
+      .arg(theme::fixed(t, 2), theme::fixed(acc[0], 2, 6), theme::fixed(acc[1], 2, 6),
+           theme::fixed(acc[2], 2, 6), theme::fixed(gyr[0], 2, 6), theme::fixed(gyr[1], 2, 6),
+           theme::fixed(gyr[2], 2, 6));
 }
 
 }  // namespace footnav::ui

@@ -25,6 +25,8 @@ class RawPanel : public Panel {
   void windowChanged(double seconds);
 
  private:
+  [[nodiscard]] QString readoutText(double t, const std::array<double, 3>& acc,
+                                    const std::array<double, 3>& gyr) const;
   ViewState m_state;
   RefreshKey m_key;
   std::array<TimeChart*, 3> m_charts{};

@@ -7,6 +7,8 @@
 #include <QColor>
 #include <QString>
 
+#include <cmath>
+
 namespace footnav::ui::theme {
 
 [[nodiscard]] inline QColor estimatorColor(std::size_t i) {
@@ -45,6 +47,14 @@ namespace footnav::ui::theme {
     default:
       return QStringLiteral("OEKF");
   }
+}
+
+/// `v` with `decimals` decimals, without the sign of a value that rounds to
+/// zero ("0.000", never "-0.000"); `width` as QString::arg's field width.
+[[nodiscard]] inline QString fixed(double v, int decimals, int width = 0) {
+  const double scale = std::pow(10.0, decimals);
+  if (std::round(std::abs(v) * scale) == 0.0) v = 0.0;
+  return QStringLiteral("%1").arg(v, width, 'f', decimals);
 }
 
 }  // namespace footnav::ui::theme

@@ -11,7 +11,9 @@
 #include <QPainter>
 #include <QPen>
 #include <QStringList>
+#include <QStyleOptionGraphicsItem>
 
+#include <algorithm>
 #include <vector>
 
 namespace footnav::ui {
@@ -58,7 +60,7 @@ class SeriesLines : public QGraphicsItem {
 
   [[nodiscard]] QRectF boundingRect() const override { return {QPointF(0, 0), m_size}; }
 
-  void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) override {
     // LineChartItem::paint's clip: half a pixel more where the plot area
     // edges fall, never past it.
     QRectF clipRect(QPointF(0, 0), m_size);
@@ -67,16 +69,26 @@ class SeriesLines : public QGraphicsItem {
     const qreal x2 = (clipRect.width() + 0.5) - int(clipRect.width() + 0.5);
     const qreal y2 = (clipRect.height() + 0.5) - int(clipRect.height() + 0.5);
     clipRect.adjust(-x1, -y1, qMax(x1, x2), qMax(y1, y2));
+    // Only the segments across the exposed columns: moving the cursor exposes
+    // a sliver, and the points are in time order (ItemUsesExtendedStyleOption).
+    const QRectF exposed = option->exposedRect.adjusted(-2, 0, 2, 0);
+    const auto byX = [](const QPointF& p, double x) { return p.x() < x; };
     for (const Line& l : lines) {
       if (!l.visible || l.geom.size() < 2) continue;
+      auto first = std::lower_bound(l.geom.cbegin(), l.geom.cend(), exposed.left(), byX);
+      auto last = std::lower_bound(first, l.geom.cend(), exposed.right(), byX);
+      if (first != l.geom.cbegin()) --first;
+      if (last != l.geom.cend()) ++last;
+      const qsizetype i0 = first - l.geom.cbegin(), i1 = last - l.geom.cbegin();
+      if (i1 - i0 < 2) continue;
       painter->save();
       painter->setPen(l.pen);
       painter->setClipRect(clipRect);
       // One call for all segments: each is still rasterised on its own, as
       // drawLine does, without a call's overhead per segment.
-      m_segments.resize(l.geom.size() - 1);
-      for (qsizetype i = 1; i < l.geom.size(); ++i)
-        m_segments[i - 1] = QLineF(l.geom[i - 1], l.geom[i]);
+      m_segments.resize(i1 - i0 - 1);
+      for (qsizetype i = i0 + 1; i < i1; ++i)
+        m_segments[i - i0 - 1] = QLineF(l.geom[i - 1], l.geom[i]);
       painter->drawLines(m_segments.constData(), static_cast<int>(m_segments.size()));
       painter->restore();
     }
@@ -122,14 +134,20 @@ TimeChart::TimeChart(const QString& title, const QString& yLabel, QWidget* paren
   for (QValueAxis* a : {m_axisX, m_axisY}) {
     a->setLabelsFont(smallFont(-1));
     a->setTitleFont(smallFont(-1));
-    a->setGridLineColor(QColor(0xE2, 0xE4, 0xE8));
-    a->setMinorGridLineColor(QColor(0xF0, 0xF1, 0xF3));
-    a->setLinePenColor(QColor(0xB0, 0xB4, 0xBA));
+    // Zero-width pens for the same reason as the cursor's (grid lines are
+    // QGraphicsLineItems too, measured every repaint of the plot).
+    a->setGridLinePen(QPen(QColor(0xE2, 0xE4, 0xE8), 0.0));
+    a->setMinorGridLinePen(QPen(QColor(0xF0, 0xF1, 0xF3), 0.0));
+    a->setLinePen(QPen(QColor(0xB0, 0xB4, 0xBA), 0.0));
+  }
+  // Ticks on round values (multiples of 1, 2, 2.5 or 5 x 10^k from 0), set
+  // with each range (setRoundTicks).
+  for (QValueAxis* a : {m_axisX, m_axisY}) {
+    a->setTickType(QValueAxis::TicksDynamic);
+    a->setTickAnchor(0.0);
   }
   m_axisX->setLabelFormat(QStringLiteral("%.1f"));
   m_axisY->setLabelFormat(QStringLiteral("%.3g"));
-  m_axisX->setTickCount(7);
-  m_axisY->setTickCount(5);
   m_axisY->setTitleText(yLabel);
   c->addAxis(m_axisX, Qt::AlignBottom);
   c->addAxis(m_axisY, Qt::AlignLeft);
@@ -139,17 +157,20 @@ TimeChart::TimeChart(const QString& title, const QString& yLabel, QWidget* paren
   setRubberBand(QChartView::NoRubberBand);
   setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
   setFrameShape(QFrame::NoFrame);
-  setMinimumHeight(110);
+  setMinimumHeight(72);  // small screens: the dock scrolls below this (MainWindow::buildDocks)
   setCursor(Qt::CrossCursor);
 
   m_seriesLines = new SeriesLines;
+  m_seriesLines->setFlag(QGraphicsItem::ItemUsesExtendedStyleOption);
   m_seriesLines->setZValue(500);
   scene()->addItem(m_seriesLines);
   // The plot area moves when the axes' labels change width: map again.
   connect(c, &QChart::plotAreaChanged, this, [this] { placeLines(); });
   m_cursorItem = new QGraphicsLineItem;
+  // Width 0 (one pixel, cosmetic): QGraphicsLineItem outlines any wider pen
+  // with a path stroker for its bounding box, at every move.
   QPen pen(theme::cursorColor());
-  pen.setWidthF(1.2);
+  pen.setWidthF(0.0);
   m_cursorItem->setPen(pen);
   m_cursorItem->setZValue(1000);
   scene()->addItem(m_cursorItem);
@@ -170,7 +191,12 @@ int TimeChart::addLine(const QString& name, const QColor& color, bool secondary,
   s->attachAxis(m_axisX);
   s->attachAxis(secondary && m_axisY2 ? m_axisY2 : m_axisY);
   m_lines.push_back(Line{s, {}, secondary, true});
-  m_seriesLines->lines.push_back(SeriesLines::Line{pen, true, secondary && m_axisY2, {}, {}});
+  // Drawn aliased: a width under 1.5 px is one pixel, and a zero-width
+  // cosmetic pen takes the raster engine's line fast path (a 1.3 px pen was
+  // stroked as a polygon, hypot per segment: a quarter of the live window's CPU).
+  QPen drawn = pen;
+  drawn.setWidthF(width < 1.5 ? 0.0 : std::round(width));
+  m_seriesLines->lines.push_back(SeriesLines::Line{drawn, true, secondary && m_axisY2, {}, {}});
   return static_cast<int>(m_lines.size()) - 1;
 }
 
@@ -199,7 +225,8 @@ void TimeChart::setSecondaryAxis(const QString& label) {
   m_axisY2->setTitleText(label);
   m_axisY2->setGridLineVisible(false);
   m_axisY2->setLabelFormat(QStringLiteral("%.3g"));
-  m_axisY2->setTickCount(5);
+  m_axisY2->setTickType(QValueAxis::TicksDynamic);
+  m_axisY2->setTickAnchor(0.0);
   chart()->addAxis(m_axisY2, Qt::AlignRight);
 }
 
@@ -208,7 +235,18 @@ void TimeChart::setFixedRange(double lo, double hi, bool secondary) {
   m_fixed[k] = true;
   m_fixedLo[k] = lo;
   m_fixedHi[k] = hi;
-  (secondary ? m_axisY2 : m_axisY)->setRange(lo, hi);
+  setRoundRange(secondary ? m_axisY2 : m_axisY, lo, hi, 4);
+}
+
+void TimeChart::setRoundRange(QValueAxis* axis, double lo, double hi, int maxTicks) {
+  if (axis->min() == lo && axis->max() == hi) return;
+  const double step = niceTickStep(lo, hi, maxTicks);
+  // The anchor is 0, so 0 is a tick exactly; labels print as many decimals
+  // as the step has (no "-0.000", no 0.438).
+  const QString format = QStringLiteral("%.%1f").arg(stepDecimals(step));
+  if (axis->labelFormat() != format) axis->setLabelFormat(format);
+  if (axis->tickInterval() != step) axis->setTickInterval(step);
+  axis->setRange(lo, hi);
 }
 
 void TimeChart::setMinSpan(double span, bool secondary) { m_minSpan[secondary ? 1 : 0] = span; }
@@ -240,7 +278,10 @@ void TimeChart::applyRange(QValueAxis* axis, bool secondary, const QList<QList<Q
     if (h.secondary == secondary) r.add(h.value);
   }
   const YRange n = niceRange(r, m_minSpan[k]);
-  if (axis->min() != n.lo || axis->max() != n.hi) axis->setRange(n.lo, n.hi);
+  // As many ticks as the height holds labels (a short plot got "..." labels).
+  const int fit = static_cast<int>(chart()->plotArea().height() /
+                                   (1.6 * QFontMetricsF(axis->labelsFont()).height()));
+  setRoundRange(axis, n.lo, n.hi, std::clamp(fit, 1, 5));
 }
 
 void TimeChart::refresh(double t0, double t1) {
@@ -268,7 +309,8 @@ void TimeChart::refresh(double t0, double t1) {
   }
   bool any = false;
   for (const QList<QPointF>& pts : all) any = any || !pts.isEmpty();
-  m_axisX->setRange(t0, t1);
+  setRoundRange(m_axisX, t0, t1,
+                std::clamp(static_cast<int>(chart()->plotArea().width() / 70), 2, 8));
   applyRange(m_axisY, false, all);
   if (m_axisY2) applyRange(m_axisY2, true, all);
   // The series stay empty (legend entries, axes); SeriesLines draws the points.
@@ -278,7 +320,9 @@ void TimeChart::refresh(double t0, double t1) {
   m_bandCache.clear();
   if (m_bands) m_bands(t0, t1, m_bandCache);
   placeCursor();
-  viewport()->update();
+  // The plot area only (bands, lines): the labels, title and legend around it
+  // are text documents, repainted by QtCharts itself when they change.
+  viewport()->update(mapFromScene(chart()->plotArea().adjusted(-2, -2, 2, 2)).boundingRect());
 }
 
 void TimeChart::placeLines() {

@@ -85,6 +85,8 @@ class TimeChart : public QChartView {
   };
   void placeCursor();
   void applyRange(QValueAxis* axis, bool secondary, const QList<QList<QPointF>>& pts);
+  /// Sets [lo, hi] with ticks every niceTickStep(lo, hi, maxTicks) from 0.
+  static void setRoundRange(QValueAxis* axis, double lo, double hi, int maxTicks);
   [[nodiscard]] double timeAt(double sceneX) const;
   [[nodiscard]] double xAt(double t) const;
 

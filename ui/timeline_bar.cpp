@@ -49,6 +49,14 @@ TimelineBar::TimelineBar(QWidget* parent) : QToolBar(tr("Timeline"), parent) {
   m_time->setMinimumWidth(150);
   m_time->setAlignment(Qt::AlignCenter);
   m_time->setStyleSheet(QStringLiteral("font-family:monospace;"));
+  // A fixed size: its text changes every frame, and a label whose size may
+  // change has the toolbar and with it the whole main window laid out again.
+  m_time->ensurePolished();
+  m_time->setFixedSize(
+      std::max(150, m_time->fontMetrics().horizontalAdvance(
+                        tr("%1 / %2 s").arg(88888.88, 0, 'f', 2).arg(88888.88, 0, 'f', 2)) +
+                        12),
+      m_time->sizeHint().height());
   addWidget(m_time);
   m_live = new QToolButton;
   m_live->setText(tr("● Live"));
