@@ -86,7 +86,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+16"/>
+        <location filename="../ui/connection_bar.cpp" line="+23"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -593,7 +593,7 @@
 <context>
     <name>footnav::ui::AttitudeIndicator</name>
     <message>
-        <location filename="../ui/attitude_indicator.cpp" line="+36"/>
+        <location filename="../ui/attitude_indicator.cpp" line="+38"/>
         <source>roll %1°  pitch %2°</source>
         <translation>roll %1°  pitch %2°</translation>
     </message>
@@ -682,12 +682,17 @@
         <translation> Source </translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>The built-in virtual foot module, or a serial port (list follows hot-plug)</source>
-        <translation>The built-in virtual foot module, or a serial port (list follows hot-plug)</translation>
+        <location line="+7"/>
+        <source>a port or a path, e.g. /dev/footmodule</source>
+        <translation>a port or a path, e.g. /dev/footmodule</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>The built-in virtual foot module, a serial port (the list follows hot-plug, with the /dev/serial/by-id names), or any path typed in: a pseudo-terminal or a udev symlink</source>
+        <translation>The built-in virtual foot module, a serial port (the list follows hot-plug, with the /dev/serial/by-id names), or any path typed in: a pseudo-terminal or a udev symlink</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>  Baud </source>
         <translation>  Baud </translation>
     </message>
@@ -713,12 +718,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+80"/>
+        <location line="+131"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-112"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
@@ -728,12 +733,17 @@
         <translation>Record the live link: samples as a footnav CSV log and the raw bytes</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+46"/>
         <source>Demo: virtual foot module (paper route)</source>
         <translation>Demo: virtual foot module (paper route)</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+3"/>
+        <source>%1 (→ %2)</source>
+        <translation>%1 (→ %2)</translation>
+    </message>
+    <message>
+        <location line="+60"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
@@ -867,7 +877,7 @@
         <translation>Distance (m)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+10"/>
         <source>Table 4 of the seed paper, recomputed (docs/algorithms.md 11.1, 11.2)</source>
         <translation>Table 4 of the seed paper, recomputed (docs/algorithms.md 11.1, 11.2)</translation>
     </message>
@@ -958,12 +968,12 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+42"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+38"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</translation>
     </message>
     <message>
-        <location line="+438"/>
+        <location line="+440"/>
         <source>%1 (%2 m)</source>
         <translation>%1 (%2 m)</translation>
     </message>
@@ -1044,7 +1054,7 @@
         <translation>Errors and OEKF internals</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+82"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
@@ -1164,7 +1174,7 @@
         <translation>Cancel</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+40"/>
         <source>no walk</source>
         <translation>no walk</translation>
     </message>
@@ -1184,7 +1194,7 @@
         <translation>Walk logs (*.csv *.txt *.fnraw *.raw *.bin);;All files (*)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Reading %p%</source>
         <translation>Reading %p%</translation>
     </message>
@@ -1199,12 +1209,12 @@
         <translation>footnav walk log (*.csv)</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+44"/>
         <source>%1 %p%</source>
         <translation>%1 %p%</translation>
     </message>
     <message>
-        <location line="+96"/>
+        <location line="+101"/>
         <source>No source</source>
         <translation>No source</translation>
     </message>
@@ -1224,32 +1234,37 @@
         <translation>Replay: %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-247"/>
+        <location line="+250"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-249"/>
+        <location line="+250"/>
         <source>%1 samples</source>
         <translation>%1 samples</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-249"/>
+        <location line="+250"/>
         <source>lost %1</source>
         <translation>lost %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-249"/>
+        <location line="+250"/>
         <source>CRC errors %1</source>
         <translation>CRC errors %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-249"/>
+        <location line="+251"/>
         <source>stance %1 %</source>
         <translation>stance %1 %</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>&amp;Export</source>
         <translation>&amp;Export</translation>
     </message>
@@ -1645,7 +1660,7 @@
         <translation>How much of the live stream the time plots show</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+17"/>
         <source>Accelerometer</source>
         <translation>Accelerometer</translation>
     </message>
@@ -1680,7 +1695,7 @@
         <translation>no magnetometer in this walk</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+37"/>
         <source>t %1 s  a %2 %3 %4  ω %5 %6 %7</source>
         <translation>t %1 s  a %2 %3 %4  ω %5 %6 %7</translation>
     </message>
@@ -2928,7 +2943,7 @@ Profile key: %4</translation>
         <translation>Scrub through the walk</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+22"/>
         <source>● Live</source>
         <translation>● Live</translation>
     </message>
@@ -2938,7 +2953,8 @@ Profile key: %4</translation>
         <translation>Follow the newest sample</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="-7"/>
+        <location line="+51"/>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
     </message>
@@ -2946,7 +2962,7 @@ Profile key: %4</translation>
 <context>
     <name>footnav::ui::ZuptPanel</name>
     <message>
-        <location filename="../ui/zupt_panel.cpp" line="+83"/>
+        <location filename="../ui/zupt_panel.cpp" line="+85"/>
         <source>Stance: –</source>
         <translation>Stance: –</translation>
     </message>
@@ -3024,17 +3040,17 @@ Profile key: %4</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/main.cpp" line="+28"/>
+        <location filename="../ui/main.cpp" line="+38"/>
         <source>Ground station for foot-mounted inertial navigation.</source>
         <translation>Ground station for foot-mounted inertial navigation.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Walk log or raw capture to open.</source>
         <translation>Walk log or raw capture to open.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-25"/>
         <source>Open on the built-in demo.</source>
         <translation>Open on the built-in demo.</translation>
     </message>
@@ -3059,7 +3075,7 @@ Profile key: %4</translation>
         <translation>Seconds before the screenshot (default 5).</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Quit after this many seconds.</source>
         <translation>Quit after this many seconds.</translation>
     </message>

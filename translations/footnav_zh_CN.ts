@@ -84,7 +84,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+16"/>
+        <location filename="../ui/connection_bar.cpp" line="+23"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -590,7 +590,7 @@
 <context>
     <name>footnav::ui::AttitudeIndicator</name>
     <message>
-        <location filename="../ui/attitude_indicator.cpp" line="+36"/>
+        <location filename="../ui/attitude_indicator.cpp" line="+38"/>
         <source>roll %1°  pitch %2°</source>
         <translation>横滚 %1°  俯仰 %2°</translation>
     </message>
@@ -679,12 +679,17 @@
         <translation> 数据源 </translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>The built-in virtual foot module, or a serial port (list follows hot-plug)</source>
-        <translation>内置的虚拟足部模块或串口（列表随热插拔更新）</translation>
+        <location line="+7"/>
+        <source>a port or a path, e.g. /dev/footmodule</source>
+        <translation>端口或路径，例如 /dev/footmodule</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>The built-in virtual foot module, a serial port (the list follows hot-plug, with the /dev/serial/by-id names), or any path typed in: a pseudo-terminal or a udev symlink</source>
+        <translation>内置虚拟足部模块、串口（列表随热插拔更新，含 /dev/serial/by-id 名称），或输入的任意路径：伪终端或 udev 符号链接</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>  Baud </source>
         <translation>  波特率 </translation>
     </message>
@@ -710,12 +715,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+80"/>
+        <location line="+131"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-112"/>
         <source>Record</source>
         <translation>录制</translation>
     </message>
@@ -725,12 +730,17 @@
         <translation>录制实时链路：样本存为 footnav CSV 日志，并保存原始字节</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+46"/>
         <source>Demo: virtual foot module (paper route)</source>
         <translation>演示：虚拟足部模块（论文路线）</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+3"/>
+        <source>%1 (→ %2)</source>
+        <translation>%1（→ %2）</translation>
+    </message>
+    <message>
+        <location line="+60"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
@@ -864,7 +874,7 @@
         <translation>距离 (m)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+10"/>
         <source>Table 4 of the seed paper, recomputed (docs/algorithms.md 11.1, 11.2)</source>
         <translation>重新计算的原论文表 4（docs/algorithms.md 11.1、11.2）</translation>
     </message>
@@ -955,12 +965,12 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+42"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+38"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
     <message>
-        <location line="+438"/>
+        <location line="+440"/>
         <source>%1 (%2 m)</source>
         <translation>%1（%2 m）</translation>
     </message>
@@ -1041,7 +1051,7 @@
         <translation>误差与 OEKF 内部量</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+82"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1161,7 +1171,7 @@
         <translation>取消</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+40"/>
         <source>no walk</source>
         <translation>无行走记录</translation>
     </message>
@@ -1181,7 +1191,7 @@
         <translation>行走日志 (*.csv *.txt *.fnraw *.raw *.bin);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Reading %p%</source>
         <translation>读取中 %p%</translation>
     </message>
@@ -1196,12 +1206,12 @@
         <translation>footnav 行走日志 (*.csv)</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+44"/>
         <source>%1 %p%</source>
         <translation>%1 %p%</translation>
     </message>
     <message>
-        <location line="+96"/>
+        <location line="+101"/>
         <source>No source</source>
         <translation>无数据源</translation>
     </message>
@@ -1221,32 +1231,37 @@
         <translation>回放：%1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-247"/>
+        <location line="+250"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-249"/>
+        <location line="+250"/>
         <source>%1 samples</source>
         <translation>%1 个样本</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-249"/>
+        <location line="+250"/>
         <source>lost %1</source>
         <translation>丢失 %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-249"/>
+        <location line="+250"/>
         <source>CRC errors %1</source>
         <translation>CRC 错误 %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-249"/>
+        <location line="+251"/>
         <source>stance %1 %</source>
         <translation>支撑相 %1 %</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>&amp;Export</source>
         <translation>导出(&amp;E)</translation>
     </message>
@@ -1641,7 +1656,7 @@
         <translation>时间曲线显示的实时数据时长</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+17"/>
         <source>Accelerometer</source>
         <translation>加速度计</translation>
     </message>
@@ -1676,7 +1691,7 @@
         <translation>此行走记录没有磁力计数据</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+37"/>
         <source>t %1 s  a %2 %3 %4  ω %5 %6 %7</source>
         <translation>t %1 s  a %2 %3 %4  ω %5 %6 %7</translation>
     </message>
@@ -2924,7 +2939,7 @@ Profile key: %4</source>
         <translation>拖动浏览整段行走</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+22"/>
         <source>● Live</source>
         <translation>● 实时</translation>
     </message>
@@ -2934,7 +2949,8 @@ Profile key: %4</source>
         <translation>跟随最新样本</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="-7"/>
+        <location line="+51"/>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
     </message>
@@ -2942,7 +2958,7 @@ Profile key: %4</source>
 <context>
     <name>footnav::ui::ZuptPanel</name>
     <message>
-        <location filename="../ui/zupt_panel.cpp" line="+83"/>
+        <location filename="../ui/zupt_panel.cpp" line="+85"/>
         <source>Stance: –</source>
         <translation>支撑相：–</translation>
     </message>
@@ -3020,17 +3036,17 @@ Profile key: %4</source>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/main.cpp" line="+28"/>
+        <location filename="../ui/main.cpp" line="+38"/>
         <source>Ground station for foot-mounted inertial navigation.</source>
         <translation>足部惯性导航地面站。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Walk log or raw capture to open.</source>
         <translation>要打开的行走日志或原始采集文件。</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-25"/>
         <source>Open on the built-in demo.</source>
         <translation>以内置演示启动。</translation>
     </message>
@@ -3055,7 +3071,7 @@ Profile key: %4</source>
         <translation>截图前等待的秒数（默认 5）。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Quit after this many seconds.</source>
         <translation>经过这么多秒后退出。</translation>
     </message>

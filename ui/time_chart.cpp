@@ -281,7 +281,7 @@ void TimeChart::applyRange(QValueAxis* axis, bool secondary, const QList<QList<Q
   // As many ticks as the height holds labels (a short plot got "..." labels).
   const int fit = static_cast<int>(chart()->plotArea().height() /
                                    (1.6 * QFontMetricsF(axis->labelsFont()).height()));
-  setRoundRange(axis, n.lo, n.hi, std::clamp(fit, 1, 5));
+  setRoundRange(axis, n.lo, n.hi, std::clamp(fit, 2, 5));
 }
 
 void TimeChart::refresh(double t0, double t1) {
