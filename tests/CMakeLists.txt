@@ -51,6 +51,10 @@ add_executable(footnav_realwalks ${CMAKE_CURRENT_SOURCE_DIR}/tools/realwalks.cpp
 target_link_libraries(footnav_realwalks PRIVATE footnav_nav footnav_warnings)
 target_compile_definitions(footnav_realwalks PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}")
 
+# The CI script's reading of the machine's apt sources (.ci/apt-mirrors.sh).
+add_test(NAME ci.apt_mirrors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/apt_mirrors.sh)
+set_tests_properties(ci.apt_mirrors PROPERTIES LABELS "ci" TIMEOUT 60)
+
 if(FOOTNAV_BUILD_GUI)
   # Qt Test programs: every tst_*.cpp under app/ and ui/ is its own executable.
   function(footnav_add_qt_tests dir lib label)
@@ -68,6 +72,10 @@ if(FOOTNAV_BUILD_GUI)
   endfunction()
   footnav_add_qt_tests(app footnav_app app)
   footnav_add_qt_tests(ui footnav_ui ui)
+  # footnav --help / --version / a bad option without a display (no platform plugin).
+  add_test(NAME ui.cli_no_display COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_no_display.sh
+                                          $<TARGET_FILE:footnav> ${PROJECT_VERSION})
+  set_tests_properties(ui.cli_no_display PROPERTIES LABELS "ui" TIMEOUT 60)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
     add_subdirectory(e2e)
   endif()
