@@ -154,9 +154,10 @@ struct OekfConfig {
   double slideOnsetSeconds = 0.03;  ///< s, window n of the updates tested
   /// Sum of the window's innovations, in its sigmas, that makes a slide. The
   /// test runs at every stance sample, so it must be far above the gate.
-  double slideSigma = 4.0;
+  double slideSigma = 6.0;
   double slideMaxSeconds = 0.4;  ///< s, the longest coast; then updates resume
   double slideAcc = 0.5;         ///< m/s^2, horizontal acceleration that shows the foot moving
+  double slideRefractorySeconds = 2.0;  ///< s, no second slide called within this of one
 };
 
 /// Magnetometer heading aiding in stance for KF and OEKF (2.3), gated so that

@@ -35,7 +35,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(OekfConfig, sageHusa, b, rMin, r
                                                 divergenceTest, lambda, rho, beta, muMax,
                                                 fadeVelocityOnly, trustOnDivergence, slideTest,
                                                 slideOnsetSeconds, slideSigma, slideMaxSeconds,
-                                                slideAcc)
+                                                slideAcc, slideRefractorySeconds)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MagAidingConfig, enabled, sigmaDeg, fieldTolerance,
                                                 dipToleranceDeg, innovationGateDeg,
                                                 minStanceSeconds)

@@ -593,6 +593,10 @@ void SettingsDialog::buildTabs() {
         "oekf.slideAcc", tr("Acceleration of a moving foot"), tr("m/s²"),
         tr("Horizontal acceleration above this shows the foot moving."),
         [](PipelineConfig& c) -> double& { return c.oekf.slideAcc; }, 0.0, 1000.0);
+    t.real(
+        "oekf.slideRefractorySeconds", tr("Slide refractory time"), tr("s"),
+        tr("No second slide is called within this time of one (a slide is rare)."),
+        [](PipelineConfig& c) -> double& { return c.oekf.slideRefractorySeconds; }, 0.0, 3600.0);
   }
   {
     SettingsTab t(m_tabs, tr("Magnetometer"), &m_fields, this);

@@ -259,6 +259,7 @@ void OekfEstimator::reset(const EstimatorInit& init) {
   m_haveV = false;
   m_kR = 0;
   m_slide = Slide{};
+  m_lastSlideT = -1e300;
   m_window.clear();
   m_slideSamples.clear();
   m_slideOnset = std::max<std::size_t>(
@@ -387,6 +388,11 @@ bool OekfEstimator::slideTest(const ImuSample& s, double dt, const StepContext& 
     jumped = jumped || e.jump;
   }
   if (!moved || jumped) return false;
+  // A slide is a rare event: one that follows another within the refractory
+  // time is a gait the test misreads (a fast foot-flat that never settles),
+  // and coasting through stance after stance would leave the OEKF unaided.
+  if (s.t - m_lastSlideT < m_oekf.slideRefractorySeconds) return false;
+  m_lastSlideT = s.t;
   // A slide: back to the older point, then the INS alone through the samples
   // since (this one included).
   m_core = m_slidePoint[1 - m_slideNewer];

@@ -177,6 +177,7 @@ class OekfEstimator final : public KfEstimator {
   int m_slideNewer = 0;                        ///< index of the newer
   std::vector<std::pair<ImuSample, double>> m_slideSamples;  ///< since the older point
   std::size_t m_slideOnset = 3;                              ///< n
+  double m_lastSlideT = -1e300;                              ///< s, when the last slide was called
   std::size_t m_slideMax = 40;
   Mat3 m_r = Mat3::Identity();  ///< R_{k-1}, adapted by Sage-Husa
   Mat3 m_v = Mat3::Zero();      ///< V_k, recursive innovation covariance (7.2)

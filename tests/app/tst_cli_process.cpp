@@ -193,7 +193,8 @@ class TestCliProcess : public QObject {
   }
 
   // Issue 12's simulator: grades, gaits and the new faults from the command
-  // line; gaps leave NaN rows that process reads only with --skip-bad-rows.
+  // line; gaps leave NaN rows, which process reads as missing samples (a
+  // gap it holds over, counted), with or without --skip-bad-rows.
   void simulateRealisticWalksAndGaps() {
     const Run r = cli({"simulate", "--route", "square", "--gait", "fast", "--noise", "consumer",
                        "--rate", "200", "--outliers", "gaps=1,gap_kind=nan,spikes=3,spike_len=2",
@@ -204,7 +205,12 @@ class TestCliProcess : public QObject {
     const QByteArray head = log.read(4096);
     QVERIFY2(head.contains("noise=consumer") || head.contains("consumer"), head.constData());
     QVERIFY2(head.contains("gaps=1"), head.constData());
-    QCOMPARE(cli({"process", path("real.csv"), "--truth", path("real_truth.csv")}).code, 3);
+    const Run plain =
+        cli({"process", path("real.csv"), "--truth", path("real_truth.csv"), "--json"});
+    QCOMPARE(plain.code, 0);
+    const QJsonObject plog = QJsonDocument::fromJson(plain.out).object()["log"].toObject();
+    QVERIFY2(plog["missing_rows"].toInt() > 0, plain.out.constData());
+    QVERIFY2(plog["gaps"].toInt() >= 1, plain.out.constData());
     const Run skip = cli({"process", path("real.csv"), "--truth", path("real_truth.csv"),
                           "--skip-bad-rows", "--json"});
     QCOMPARE(skip.code, 0);

@@ -90,7 +90,7 @@ class TestExportReport : public QObject {
     QVERIFY(ok);
     for (const char* s :
          {"walk.csv", "INS", "KF", "OEKF", "(Table 4)", "East RMSE", "North residual rate", "CEP95",
-          "East error", "North error", "lost samples", "frames ok", "detector.accVarMax = 0.5",
+          "East error", "North error", "lost samples", "frames ok", "detector.accVarMax = 0.15",
           "oekf.lambda = 7.0", "oekf.rho = 0.95", "kf.sigmaZupt = 0.01"}) {
       QVERIFY2(text.contains(QString::fromUtf8(s)), s);
     }

@@ -24,9 +24,10 @@ class TstWalk : public QObject {
 };
 
 void TstWalk::recordsAreCompact() {
-  // The one-hour budget (docs/window.md): 48 B per sample, 168 B per epoch.
+  // The one-hour budget (docs/window.md): 48 B per sample, 176 B per epoch
+  // (168 before the detector's adapted threshold).
   QCOMPARE(sizeof(SampleRec), std::size_t(48));
-  QCOMPARE(sizeof(EpochRec), std::size_t(168));
+  QCOMPARE(sizeof(EpochRec), std::size_t(176));
   QVERIFY(sizeof(EpochRec) * 4 < sizeof(NavEpoch));
 }
 

@@ -64,7 +64,7 @@ class TestSettingsDialog : public QObject {
   void defaultsAreShown() {
     SettingsDialog dlg;
     QCOMPARE(dlg.findChild<QLabel*>("detector.accVarMax.default")->text(),
-             QStringLiteral("default: 0.5"));
+             QStringLiteral("default: 0.15"));
     QCOMPARE(dlg.findChild<QLabel*>("oekf.lambda.default")->text(), QStringLiteral("default: 7"));
     QCOMPARE(dlg.findChild<QLabel*>("kf.noise.accBiasWalk.default")->text(),
              QStringLiteral("default: 0.0001"));

@@ -233,8 +233,12 @@ void TstWindow::livePtyShowsDataAndADisconnectShowsTheBanner() {
   QVERIFY(module.plugIn());  // and comes back behind the same path
   QTRY_VERIFY_WITH_TIMEOUT(w->status().connected, 5000);
   QTRY_VERIFY_WITH_TIMEOUT(w->status().samples > kept + 50, 5000);
-  QTRY_VERIFY_WITH_TIMEOUT(!w->banner()->isVisible(), 6000);
+  // The disconnect banner goes; the outage is a gap in the data, which the
+  // navigation holds over (issue 12) and says so in a banner of its own.
+  QTRY_VERIFY_WITH_TIMEOUT(
+      !w->banner()->isVisible() || w->banner()->kind() != app::Notice::Kind::Disconnected, 6000);
   QVERIFY(w->status().counters.lostSamples > 0);  // the gap is counted, not invented
+  QTRY_VERIFY_WITH_TIMEOUT(w->status().nav.gaps >= 1, 3000);
 }
 
 QTEST_MAIN(TstWindow)
