@@ -19,8 +19,9 @@ set(corpus_stream_decoder ${data}/vectors)
 set(corpus_openshoe ${seeds}/openshoe)
 set(corpus_log_reader ${seeds}/log ${data}/vectors/text.csv ${data}/vectors/basic.csv)
 set(corpus_truth_reader ${seeds}/truth)
+set(corpus_ximu3 ${data}/vectors/ximu3)
 
-foreach(name stream_decoder openshoe log_reader truth_reader)
+foreach(name stream_decoder openshoe log_reader truth_reader ximu3)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE footnav_nav_io footnav_warnings)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,${FOOTNAV_FUZZ_SANITIZERS}
