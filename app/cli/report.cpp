@@ -231,7 +231,9 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
               {"rate_hz", round6(stats.rateHz)},
               {"lost_samples", stats.log.lostSamples},
               {"skipped_rows", stats.log.skippedRows},
-              // Beside cli.md's keys: what the pipeline changed or clamped.
+              // Beside cli.md's keys: accelerometer samples at the sensor's range
+              // (x-IMU3), and what the pipeline changed or clamped.
+              {"accel_clipped_samples", stats.log.clippedSamples},
               {"impulses_replaced", stats.impulsesReplaced},
               {"irregular_steps", stats.irregularSteps},
               {"missing_rows", stats.log.missingRows},
@@ -342,6 +344,12 @@ void printMetricsTable(const nlohmann::json& m) {
               log["samples"].get<long long>(), log["duration_s"].get<double>(),
               log["rate_hz"].get<double>(), log["lost_samples"].get<long long>(),
               log["skipped_rows"].get<long long>());
+  if (log.value("accel_clipped_samples", 0LL) > 0) {
+    std::printf(
+        "log: %lld samples with the accelerometer at its range (clipped impacts: expect "
+        "drift)\n",
+        log["accel_clipped_samples"].get<long long>());
+  }
   std::printf(
       "zupt: %lld stationary intervals, %.1f %% of samples stationary, longest without "
       "stance %.2f s, watchdog acted %lld times\n",

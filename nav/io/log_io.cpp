@@ -51,6 +51,8 @@ std::string toString(LogFormat f) {
       return "openshoe";
     case LogFormat::Raw6:
       return "raw6";
+    case LogFormat::XImu3:
+      return "x-imu3";
   }
   return "auto";
 }
@@ -63,8 +65,10 @@ LogFormat logFormatFromString(std::string_view s) {
   if (s == "gaitmap") return LogFormat::Gaitmap;
   if (s == "openshoe") return LogFormat::OpenShoe;
   if (s == "raw6") return LogFormat::Raw6;
-  throw std::invalid_argument("unknown log format '" + std::string(s) +
-                              "' (expected auto, footnav, xio, ucr, gaitmap, openshoe or raw6)");
+  if (s == "x-imu3" || s == "ximu3") return LogFormat::XImu3;
+  throw std::invalid_argument(
+      "unknown log format '" + std::string(s) +
+      "' (expected auto, footnav, xio, ucr, gaitmap, openshoe, raw6 or x-imu3)");
 }
 
 namespace detail {

@@ -36,13 +36,14 @@ enum class LogFormat {
   Gaitmap,    ///< gaitmap two-row header (`sensor`/`axis`, both feet; m/s^2, deg/s)
   OpenShoe,   ///< OpenShoe MicroStrain `data_inert.txt` (g, rad/s, Gauss, host time stamps)
   Raw6,       ///< no header, no time: `ax,ay,az,gx,gy,gz` in m/s^2 and rad/s at a given rate
+  XImu3,      ///< an x-IMU3 byte stream as received or logged (nav/io/ximu3.hpp), by content
 };
 
 enum class Foot { Left, Right };
 
 [[nodiscard]] std::string toString(LogFormat f);
-/// Parses "auto", "footnav", "xio", "ucr", "gaitmap", "openshoe", "raw6";
-/// throws std::invalid_argument otherwise.
+/// Parses "auto", "footnav", "xio", "ucr", "gaitmap", "openshoe", "raw6",
+/// "x-imu3"; throws std::invalid_argument otherwise.
 [[nodiscard]] LogFormat logFormatFromString(std::string_view s);
 
 /// What a reader met on the way, for the user and for the `log` JSON block.
@@ -55,6 +56,7 @@ struct LogStats {
   std::size_t missingRows = 0;        ///< of which rows whose inertial cells are all nan (dropouts)
   std::size_t gaps = 0;               ///< gaps in t larger than 1.5 sample periods
   std::size_t lostSamples = 0;        ///< samples missing in those gaps (estimated from the rate)
+  std::size_t clippedSamples = 0;     ///< accelerometer at the sensor's range (x-IMU3 streams)
   std::vector<std::string> warnings;  ///< first few messages "FILE:LINE: ...", capped
 };
 

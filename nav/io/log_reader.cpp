@@ -5,6 +5,7 @@
 #include "nav/io/foreign_log_reader.hpp"
 #include "nav/io/log_io.hpp"
 #include "nav/io/text_util.hpp"
+#include "nav/io/ximu3.hpp"
 
 #include <algorithm>
 #include <array>
@@ -409,6 +410,12 @@ void decideRate(WalkLog& log, const std::string& name) {
 }  // namespace
 
 WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptions& opts) {
+  const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(text.data()),
+                                            text.size());
+  if (opts.format == LogFormat::XImu3 ||
+      (opts.format == LogFormat::Auto && ximu3::looksLikeStream(bytes))) {
+    return ximu3::readStream(bytes, name);  // by content, whatever the file is called
+  }
   WalkLog log;
   const LogFormat foreign =
       opts.format == LogFormat::Auto ? detail::sniffForeignLayout(text) : opts.format;

@@ -480,6 +480,41 @@ class TextDecoder : public SubDecoder {
   double m_minDt = std::numeric_limits<double>::infinity();
 };
 
+/// The x-IMU3 receiver beside the FNB1 ones while hunting: the same decision
+/// rule (two consecutive good units, by stream position).
+struct XImu3Sub {
+  explicit XImu3Sub(const ximu3::DecoderOptions& o) : opts(o), dec(o) {}
+  void reset() {
+    dec = ximu3::Decoder(opts);
+    pending.clear();
+  }
+  [[nodiscard]] std::uint64_t decidedAt() const { return dec.receiver().decidedAt(); }
+  [[nodiscard]] std::uint64_t frontier() const { return dec.receiver().frontier(); }
+  [[nodiscard]] DecoderCounters shared() const {
+    const ximu3::Counters& x = dec.counters();
+    DecoderCounters c;
+    c.bytes = x.bytes;
+    c.framesOk = x.inertial + x.magnetometer + x.otherKnown + x.commands;
+    c.crcErrors = x.badEscape + x.overrun;
+    c.bytesSkipped = x.badFrameBytes;
+    c.bytesOutsideGoodFrames = x.badFrameBytes + x.unterminatedTailBytes;
+    c.unknownFrames = x.unknownId;
+    c.samples = x.samples;
+    c.rejectedSamples = x.rejectedSamples;
+    c.lostSamples = x.lostSamples;
+    c.textLines = x.asciiMessages;
+    c.badTextLines = x.asciiParseError + x.badJson;
+    c.badLengthFrames = x.badLength;
+    c.duplicateSamples = x.duplicateSamples;
+    c.seqResets = x.timeDiscontinuities;
+    c.clippedSamples = x.clippedSamples;
+    return c;
+  }
+  ximu3::DecoderOptions opts;
+  ximu3::Decoder dec;
+  std::vector<ImuSample> pending;
+};
+
 void mergeHunting(DecoderCounters& out, const DecoderCounters& bin, const DecoderCounters& txt) {
   const std::uint64_t bytes = out.bytes;
   out = bin;
@@ -497,8 +532,11 @@ struct StreamDecoder::Impl {
   Encoding mode = Encoding::Auto;
   BinaryDecoder bin;
   TextDecoder txt;
+  XImu3Sub xi;
   DecoderCounters counters;
   Metadata emptyInfo;
+
+  explicit Impl(const ximu3::DecoderOptions& o) : xi(o) {}
 
   [[nodiscard]] SubDecoder* active() {
     if (mode == Encoding::Binary) return &bin;
@@ -507,6 +545,12 @@ struct StreamDecoder::Impl {
   }
 
   void deliver(std::vector<ImuSample>& out) {
+    if (mode == Encoding::XImu3) {
+      out.insert(out.end(), xi.pending.begin(), xi.pending.end());
+      xi.pending.clear();
+      counters = xi.shared();
+      return;
+    }
     SubDecoder* d = active();
     if (d == nullptr) {
       mergeHunting(counters, bin.counters, txt.counters);
@@ -520,45 +564,68 @@ struct StreamDecoder::Impl {
   }
 
   /// serial-protocol.md section 3: whichever encoding first shows two
-  /// consecutive good units (by stream position) wins.
+  /// consecutive good units (by stream position) wins; the x-IMU3 stream
+  /// (x-imu3-protocol.md) is a third candidate under the same rule.
   void decide(bool final) {
-    const std::uint64_t b = bin.decidedAt;
-    const std::uint64_t t = txt.decidedAt;
-    if (b != kNever && (t != kNever ? b < t : b <= txt.frontier())) {
-      choose(Encoding::Binary);
-    } else if (t != kNever && (b != kNever ? t < b : t <= bin.frontier())) {
-      choose(Encoding::Text);
-    } else if (final) {
+    struct Candidate {
+      Encoding e;
+      std::uint64_t decidedAt;
+      std::uint64_t frontier;
+    };
+    const std::array<Candidate, 3> c = {{{Encoding::Binary, bin.decidedAt, bin.frontier()},
+                                         {Encoding::Text, txt.decidedAt, txt.frontier()},
+                                         {Encoding::XImu3, xi.decidedAt(), xi.frontier()}}};
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (c[i].decidedAt == kNever) continue;
+      bool first = true;  // no other can still have decided before it
+      for (std::size_t k = 0; k < c.size() && first; ++k) {
+        if (k == i) continue;
+        first = c[k].decidedAt != kNever ? (c[i].decidedAt < c[k].decidedAt ||
+                                            (c[i].decidedAt == c[k].decidedAt && i < k))
+                                         : c[i].decidedAt <= c[k].frontier;
+      }
+      if (first) {
+        choose(c[i].e);
+        return;
+      }
+    }
+    if (final) {
       if (bin.counters.framesOk > 0) {
         choose(Encoding::Binary);
       } else if (txt.counters.textLines > 0) {
         choose(Encoding::Text);
+      } else if (xi.dec.counters().inertial > 0) {
+        choose(Encoding::XImu3);
       }
     }
   }
   void choose(Encoding e) {
     mode = e;
-    // The loser's partial state is dropped; its view of the bytes is not needed.
-    if (e == Encoding::Binary) txt = TextDecoder();
-    if (e == Encoding::Text) bin = BinaryDecoder();
+    // The losers' partial state is dropped; their view of the bytes is not needed.
+    if (e != Encoding::Text) txt = TextDecoder();
+    if (e != Encoding::Binary) bin = BinaryDecoder();
+    if (e != Encoding::XImu3) xi.reset();
   }
 
   void feed(std::span<const std::uint8_t> bytes, std::vector<ImuSample>& out) {
     counters.bytes += bytes.size();
-    if (mode != Encoding::Text) bin.feed(bytes);
-    if (mode != Encoding::Binary) txt.feed(bytes);
+    if (mode == Encoding::Auto || mode == Encoding::Binary) bin.feed(bytes);
+    if (mode == Encoding::Auto || mode == Encoding::Text) txt.feed(bytes);
+    if (mode == Encoding::Auto || mode == Encoding::XImu3) xi.dec.feed(bytes, xi.pending);
     if (mode == Encoding::Auto) decide(false);
     deliver(out);
   }
   void finish(std::vector<ImuSample>& out) {
-    if (mode != Encoding::Text) bin.finish();
-    if (mode != Encoding::Binary) txt.finish();
+    if (mode == Encoding::Auto || mode == Encoding::Binary) bin.finish();
+    if (mode == Encoding::Auto || mode == Encoding::Text) txt.finish();
+    if (mode == Encoding::Auto || mode == Encoding::XImu3) xi.dec.finish(xi.pending);
     if (mode == Encoding::Auto) decide(true);
     deliver(out);
   }
 };
 
-StreamDecoder::StreamDecoder(Encoding forced) : m_impl(std::make_shared<Impl>()) {
+StreamDecoder::StreamDecoder(Encoding forced, ximu3::DecoderOptions xImu3)
+    : m_impl(std::make_shared<Impl>(xImu3)) {
   m_impl->forced = forced;
   m_impl->mode = forced;
 }
@@ -573,7 +640,16 @@ Encoding StreamDecoder::encoding() const { return m_impl->mode; }
 
 const DecoderCounters& StreamDecoder::counters() const { return m_impl->counters; }
 
+const ximu3::Decoder* StreamDecoder::xImu3() const {
+  return m_impl->mode == Encoding::XImu3 ? &m_impl->xi.dec : nullptr;
+}
+
+ximu3::Decoder* StreamDecoder::xImu3() {
+  return m_impl->mode == Encoding::XImu3 ? &m_impl->xi.dec : nullptr;
+}
+
 const Metadata& StreamDecoder::deviceInfo() const {
+  if (m_impl->mode == Encoding::XImu3) return m_impl->xi.dec.deviceInfo();
   if (m_impl->mode == Encoding::Text) return m_impl->txt.info;
   return m_impl->bin.info;
 }
@@ -581,6 +657,7 @@ const Metadata& StreamDecoder::deviceInfo() const {
 std::optional<ModuleStatus> StreamDecoder::status() const { return m_impl->bin.status; }
 
 double StreamDecoder::announcedRateHz() const {
+  if (m_impl->mode == Encoding::XImu3) return m_impl->xi.dec.rateHz();
   if (m_impl->mode == Encoding::Text) return m_impl->txt.rateHz();
   return rateFrom(m_impl->bin.info);
 }
@@ -595,6 +672,8 @@ std::string toString(Encoding e) {
       return "binary";
     case Encoding::Text:
       return "text";
+    case Encoding::XImu3:
+      return "x-imu3";
   }
   return "auto";
 }
@@ -603,7 +682,9 @@ Encoding encodingFromString(const std::string& s) {
   if (s == "auto") return Encoding::Auto;
   if (s == "binary") return Encoding::Binary;
   if (s == "text") return Encoding::Text;
-  throw std::invalid_argument("unknown encoding '" + s + "' (expected auto, binary or text)");
+  if (s == "x-imu3" || s == "ximu3") return Encoding::XImu3;
+  throw std::invalid_argument("unknown encoding '" + s +
+                              "' (expected auto, binary, text or x-imu3)");
 }
 
 std::uint16_t crc16CcittFalse(std::span<const std::uint8_t> bytes) {

@@ -1,8 +1,10 @@
 // Foot-module wire formats (spec: serial-protocol.md): FNB1 binary frames and
-// text lines, with the automatic choice between them. Pure functions of bytes
+// text lines, and the x-IMU3 stream (nav/io/ximu3.hpp, x-imu3-protocol.md),
+// with the automatic choice between them. Pure functions of bytes
 // to samples plus counters; no Qt, no I/O, so they fuzz and test in isolation.
 #pragma once
 
+#include "nav/io/ximu3.hpp"
 #include "nav/types.hpp"
 
 #include <cstddef>
@@ -15,9 +17,11 @@
 
 namespace footnav::io {
 
-enum class Encoding { Auto, Binary, Text };
-[[nodiscard]] std::string toString(Encoding e);
-[[nodiscard]] Encoding encodingFromString(const std::string& s);  // "auto"|"binary"|"text"
+/// Binary and Text are FNB1's two forms; XImu3 is the x-io x-IMU3's stream
+/// (its ASCII and binary messages, mixed frame by frame).
+enum class Encoding { Auto, Binary, Text, XImu3 };
+[[nodiscard]] std::string toString(Encoding e);  // "auto"|"binary"|"text"|"x-imu3"
+[[nodiscard]] Encoding encodingFromString(const std::string& s);
 
 /// CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF). crc16("123456789") == 0x29B1.
 [[nodiscard]] std::uint16_t crc16CcittFalse(std::span<const std::uint8_t> bytes);
@@ -46,6 +50,7 @@ struct DecoderCounters {
   std::uint64_t duplicateSamples = 0;  ///< sample frames repeating the previous seq (dropped)
   std::uint64_t seqResets = 0;         ///< seq jumped backwards (module restart): clock re-anchored
   std::uint64_t nonIncreasingTime = 0;  ///< samples whose clock did not advance (dropped)
+  std::uint64_t clippedSamples = 0;     ///< x-IMU3: accelerometer at its range (ximu3::Counters)
 };
 
 /// Latest 0x11 status.
@@ -59,7 +64,7 @@ struct ModuleStatus {
 /// sample kept (so the first sample has t = 0), as in the conformance vectors.
 class StreamDecoder {
  public:
-  explicit StreamDecoder(Encoding forced = Encoding::Auto);
+  explicit StreamDecoder(Encoding forced = Encoding::Auto, ximu3::DecoderOptions xImu3 = {});
 
   /// Decodes `bytes`, appending complete samples to `out`.
   void feed(std::span<const std::uint8_t> bytes, std::vector<ImuSample>& out);
@@ -67,11 +72,20 @@ class StreamDecoder {
   void finish(std::vector<ImuSample>& out);
 
   [[nodiscard]] Encoding encoding() const;  ///< Auto while still hunting
+  /// The shared counters. x-IMU3 in FNB1 terms: frames_ok = good frames,
+  /// unknown_frames = unknown_id, bad_length_frames = bad_length, bad_text_lines
+  /// = ascii_parse_error + bad_json, crc_errors = bad_escape + overrun,
+  /// bytes_skipped = the damaged frames' bytes; all of them in xImu3()->counters().
   [[nodiscard]] const DecoderCounters& counters() const;
+  /// The x-IMU3 decoder once the stream is x-IMU3 (its counters, responses,
+  /// device info); nullptr otherwise.
+  [[nodiscard]] const ximu3::Decoder* xImu3() const;
+  [[nodiscard]] ximu3::Decoder* xImu3();
   /// Device info key=value pairs (0x10 frames; `#` metadata lines in text).
   [[nodiscard]] const Metadata& deviceInfo() const;
   [[nodiscard]] std::optional<ModuleStatus> status() const;
-  /// Text mode: rate from `# rate_hz:`; binary: from device info `rate_hz`; 0 if unknown.
+  /// Text mode: rate from `# rate_hz:`; binary: from device info `rate_hz`;
+  /// x-IMU3: 400 Hz / divisor read off the timestamps; 0 if unknown.
   [[nodiscard]] double announcedRateHz() const;
 
  private:

@@ -11,6 +11,7 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -64,8 +65,10 @@ constexpr std::size_t kBinaryHeader = 9;  // ID + u64 timestamp
 constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
 constexpr int kRunToDecide = 2;
 constexpr std::uint64_t kGoodToDecide = 8;
-constexpr double kMaxGyrDps = 10000.0;  // beyond any x-IMU3 range: damage
-constexpr double kMaxAccG = 1000.0;
+// The rejection rule of serial-protocol.md section 1 (2000 m/s^2, 100 rad/s),
+// far beyond the x-IMU3's ranges (+-24 g, +-2000 deg/s): such values are damage.
+constexpr double kMaxAcc = 2000.0;
+constexpr double kMaxGyr = 100.0;
 constexpr double kMaxJumpUs = 5e6;        // a forward step beyond this is a discontinuity
 constexpr std::size_t kStepsForRate = 8;  // timestamp steps before a rate is given
 constexpr std::size_t kMaxNotes = 16;
@@ -475,8 +478,10 @@ void Decoder::noteStep(std::uint64_t dtUs) {
 void Decoder::inertial(const Message& m, std::vector<ImuSample>& out) {
   const Vec3 gyrDps(m.v[0], m.v[1], m.v[2]);
   const Vec3 accG(m.v[3], m.v[4], m.v[5]);
-  if (!gyrDps.allFinite() || !accG.allFinite() || gyrDps.cwiseAbs().maxCoeff() > kMaxGyrDps ||
-      accG.cwiseAbs().maxCoeff() > kMaxAccG) {
+  const Vec3 gyr = m_opts.bodyFromDevice * (gyrDps * kDegToRad);
+  const Vec3 acc = m_opts.bodyFromDevice * (accG * kStandardGravity);
+  if (!gyr.allFinite() || !acc.allFinite() || gyr.cwiseAbs().maxCoeff() > kMaxGyr ||
+      acc.cwiseAbs().maxCoeff() > kMaxAcc) {
     ++m_c.rejectedSamples;
     return;
   }
@@ -514,8 +519,8 @@ void Decoder::inertial(const Message& m, std::vector<ImuSample>& out) {
 
   ImuSample s;
   s.t = t;
-  s.gyr = m_opts.bodyFromDevice * (gyrDps * kDegToRad);
-  s.acc = m_opts.bodyFromDevice * (accG * kStandardGravity);
+  s.gyr = gyr;
+  s.acc = acc;
   if (!m_magStarted) {
     m_waiting.emplace_back(m.tUs, s);
     if (m_waiting.back().second.t - m_waiting.front().second.t > m_opts.magWaitS) {
@@ -613,6 +618,70 @@ bool looksLikeStream(std::span<const std::uint8_t> bytes) {
   const std::uint64_t good = c.inertial + c.magnetometer + c.otherKnown;
   const std::uint64_t damaged = c.damagedFrames();
   return (good >= 2 && good > damaged) || (good == 1 && damaged == 0);
+}
+
+WalkLog readStream(std::span<const std::uint8_t> bytes, const std::string& name,
+                   const DecoderOptions& opts) {
+  Decoder dec(opts);
+  WalkLog log;
+  log.format = LogFormat::XImu3;
+  dec.feed(bytes, log.samples);
+  dec.finish(log.samples);
+  const Counters& c = dec.counters();
+  if (log.samples.empty()) {
+    throw InputError(name, 0,
+                     "an x-IMU3 stream without inertial samples (" + std::to_string(c.frames) +
+                         " frames, " + std::to_string(c.damagedFrames()) + " damaged)");
+  }
+  log.meta = dec.deviceInfo();
+  log.meta.emplace_back("format", toString(LogFormat::XImu3));
+  log.meta.emplace_back("source", name);
+  log.hasMag = std::any_of(log.samples.begin(), log.samples.end(),
+                           [](const ImuSample& s) { return s.hasMag(); });
+  log.rateHz = dec.rateHz();
+  if (!(log.rateHz > 0) && log.samples.size() > 1) {
+    log.rateHz = double(log.samples.size() - 1) / (log.samples.back().t - log.samples.front().t);
+  }
+  LogStats& st = log.stats;
+  st.rows = c.inertial;
+  st.duplicateRows = c.duplicateSamples;
+  st.skippedRows = c.duplicateSamples + c.rejectedSamples;
+  st.lostSamples = c.lostSamples;
+  st.clippedSamples = c.clippedSamples;
+  const auto say = [&](std::string text) {
+    if (st.warnings.size() < 20) st.warnings.push_back(name + ": " + std::move(text));
+  };
+  if (c.damagedFrames() > 0) {
+    say("x-IMU3 stream: " + std::to_string(c.damagedFrames()) + " of " + std::to_string(c.frames) +
+        " frames damaged and skipped (unknown_id " + std::to_string(c.unknownId) + ", bad_length " +
+        std::to_string(c.badLength) + ", bad_escape " + std::to_string(c.badEscape) +
+        ", ascii_parse_error " + std::to_string(c.asciiParseError) + ", bad_json " +
+        std::to_string(c.badJson) + ", overrun " + std::to_string(c.overrun) + ")");
+  }
+  if (c.unterminatedTailBytes > 0) {
+    say("ends inside a message (" + std::to_string(c.unterminatedTailBytes) +
+        " bytes after the last LF, left out)");
+  }
+  if (c.lostSamples > 0) {
+    st.gaps = 1;  // at least one; the decoder counts samples, not gaps
+    say("about " + std::to_string(c.lostSamples) +
+        " inertial samples missing in gaps of the device's timestamps");
+  }
+  if (c.rejectedSamples > 0) {
+    say(std::to_string(c.rejectedSamples) + " inertial messages with impossible values skipped");
+  }
+  if (c.timeDiscontinuities > 0) {
+    say(std::to_string(c.timeDiscontinuities) +
+        " steps back or far forward in the device's clock (continued one sample later)");
+  }
+  if (c.clippedSamples > 0) {
+    char peak[32];
+    std::snprintf(peak, sizeof peak, "%.2f", c.peakAccG);
+    say(std::to_string(c.clippedSamples) +
+        " inertial samples with the accelerometer at its range (peak " + peak +
+        " g): clipped impacts make the track drift");
+  }
+  return log;
 }
 
 // --------------------------------------------------------------- encoders

@@ -19,6 +19,7 @@
 //    responses (ping, serial number, firmware, settings) become device info.
 #pragma once
 
+#include "nav/io/log_io.hpp"
 #include "nav/types.hpp"
 
 #include <array>
@@ -227,6 +228,13 @@ class Decoder {
 /// first complete frames, at least two are good data messages and they
 /// outnumber the damaged ones.
 [[nodiscard]] bool looksLikeStream(std::span<const std::uint8_t> bytes);
+
+/// A whole recorded stream (what the port gave, or the device's microSD log)
+/// as a walk log: meta = device info plus format/source, stats = the decoder's
+/// counters (damaged frames as skipped rows, with a warning naming them).
+/// Throws InputError when it holds no inertial message.
+[[nodiscard]] WalkLog readStream(std::span<const std::uint8_t> bytes, const std::string& name,
+                                 const DecoderOptions& opts = {});
 
 // ------------------------------------------- encoders (virtual module, tests)
 

@@ -67,7 +67,7 @@ void checkSame(const Run& a, const Run& b) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  for (Encoding e : {Encoding::Auto, Encoding::Binary, Encoding::Text}) {
+  for (Encoding e : {Encoding::Auto, Encoding::Binary, Encoding::Text, Encoding::XImu3}) {
     const Run whole = decode(data, size, e, false);
     checkSamples(whole);
     FUZZ_CHECK(whole.c.bytes == size);

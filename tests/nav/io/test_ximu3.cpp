@@ -5,7 +5,7 @@
 // byte against the vectors.
 #include "nav/io/ximu3.hpp"
 
-#include "nav/io/file_util.hpp"
+#include "nav/io/stream_decoder.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -460,6 +460,64 @@ TEST(XImu3Detection, VectorsLookLikeAStreamAndLogsDoNot) {
         "(g),Accelerometer Y (g),Accelerometer Z (g)\n0,0,0,0,0,0,1\n0.0025,0,0,0,0,0,1\n"}) {
     EXPECT_FALSE(looksLikeStream(Bytes(log.begin(), log.end())));
   }
+}
+
+TEST(XImu3Detection, TheLinkDecoderChoosesXImu3UnderAnyChunking) {
+  for (const char* file : {"ascii.txt", "binary.bin", "hostile.bin"}) {
+    const Bytes bytes = readBytes(file);
+    Decoder ref;
+    const std::vector<ImuSample> want = decode(bytes, ref);
+    for (Encoding forced : {Encoding::Auto, Encoding::XImu3}) {
+      for (int chunk : {1, 7, 35, 0}) {
+        SCOPED_TRACE(std::string(file) + " " + toString(forced) + " " + std::to_string(chunk));
+        StreamDecoder dec(forced);
+        std::vector<ImuSample> got;
+        std::size_t pos = 0;
+        while (pos < bytes.size()) {
+          const std::size_t n =
+              chunk > 0 ? std::min<std::size_t>(bytes.size() - pos, chunk) : bytes.size() - pos;
+          dec.feed({bytes.data() + pos, n}, got);
+          pos += n;
+        }
+        dec.finish(got);
+        EXPECT_EQ(dec.encoding(), Encoding::XImu3);
+        ASSERT_NE(dec.xImu3(), nullptr);
+        ASSERT_EQ(got.size(), want.size());
+        for (std::size_t i = 0; i < got.size(); ++i) {
+          ASSERT_EQ(got[i].t, want[i].t);
+          ASSERT_EQ(got[i].acc, want[i].acc);
+        }
+        EXPECT_EQ(dec.counters().samples, want.size());
+        EXPECT_EQ(dec.counters().lostSamples, ref.counters().lostSamples);
+        EXPECT_EQ(dec.counters().unknownFrames, ref.counters().unknownId);
+        EXPECT_EQ(metaValue(dec.deviceInfo(), "protocol"), "x-imu3");
+        EXPECT_DOUBLE_EQ(dec.announcedRateHz(), 400.0);
+      }
+    }
+  }
+  EXPECT_EQ(encodingFromString("x-imu3"), Encoding::XImu3);
+}
+
+TEST(XImu3Files, RecordedStreamsReadAsWalkLogsByContent) {
+  for (const char* file : {"ascii.txt", "binary.bin"}) {
+    const WalkLog log = readLog(kDir + file);
+    EXPECT_EQ(log.format, LogFormat::XImu3);
+    EXPECT_EQ(log.samples.size(), 800u);
+    EXPECT_DOUBLE_EQ(log.rateHz, 400.0);
+    EXPECT_TRUE(log.hasMag);
+    EXPECT_TRUE(log.stats.warnings.empty());
+    EXPECT_EQ(metaValue(log.meta, "format"), "x-imu3");
+  }
+  const WalkLog hostile = readLog(kDir + "hostile.bin");
+  EXPECT_EQ(hostile.samples.size(), 789u);
+  EXPECT_EQ(hostile.stats.lostSamples, 10u);
+  EXPECT_EQ(metaValue(hostile.meta, "serial_number"), "0123ABCD");
+  ASSERT_GE(hostile.stats.warnings.size(), 2u);
+  EXPECT_NE(hostile.stats.warnings[0].find("12 of 845 frames damaged"), std::string::npos)
+      << hostile.stats.warnings[0];
+  EXPECT_EQ(logFormatFromString("x-imu3"), LogFormat::XImu3);
+  // Forced on a stream without inertial messages: a sentence, not a crash.
+  EXPECT_THROW((void)parseLog("{\"ping\":null}\n", "x.bin", {LogFormat::XImu3, false}), InputError);
 }
 
 }  // namespace
