@@ -157,6 +157,7 @@ int run(const QStringList& args) {
   stats.durationS = live.lastT() - live.firstT();
   stats.log.rows = live.samples();
   stats.log.lostSamples = r.counters.lostSamples;
+  stats.log.clippedSamples = r.counters.clippedSamples;
   stats.takeFrom(*live.pipeline());
   stats.seconds = live.busySeconds();
   const bool aligned = alignHeadingsIfNeeded(live.collector(), setup, live.hasMag());
@@ -168,7 +169,32 @@ int run(const QStringList& args) {
                      {"unknown_frames", r.counters.unknownFrames},
                      {"rejected_samples", r.counters.rejectedSamples},
                      {"lost_samples", r.counters.lostSamples},
-                     {"bad_text_lines", r.counters.badTextLines}};
+                     {"bad_text_lines", r.counters.badTextLines},
+                     {"accel_clipped_samples", r.counters.clippedSamples}};
+  if (r.xImu3) {  // x-imu3-protocol.md section 6's counters, and what the device said
+    const io::ximu3::Counters& x = *r.xImu3;
+    nlohmann::json device = nlohmann::json::object();
+    for (const auto& [k, v] : r.deviceInfo) device[k] = v;
+    nlohmann::json problems = nlohmann::json::array();
+    for (const QString& s : r.xImu3Problems) problems.push_back(s.toStdString());
+    metrics["link"]["x_imu3"] = {{"frames", x.frames},
+                                 {"inertial", x.inertial},
+                                 {"magnetometer", x.magnetometer},
+                                 {"other_known", x.otherKnown},
+                                 {"commands", x.commands},
+                                 {"bad_json", x.badJson},
+                                 {"unknown_id", x.unknownId},
+                                 {"bad_length", x.badLength},
+                                 {"bad_escape", x.badEscape},
+                                 {"ascii_parse_error", x.asciiParseError},
+                                 {"overrun", x.overrun},
+                                 {"lost_magnetometer", x.lostMagnetometer},
+                                 {"time_discontinuities", x.timeDiscontinuities},
+                                 {"clipped_samples", x.clippedSamples},
+                                 {"peak_accel_g", x.peakAccG},
+                                 {"device", device},
+                                 {"problems", problems}};
+  }
   if (p.isSet(out)) {
     try {
       writeOutputs(p.value(out).toStdString(), live.collector(), setup, aligned);

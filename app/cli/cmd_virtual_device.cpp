@@ -67,7 +67,7 @@ void printCounters(const link::VirtualModule& m) {
       stderr,
       "counters: samples_sent=%llu bytes_sent=%llu bad_crc_frames=%llu garbage_bytes=%llu "
       "dropped_frames=%llu unplugged_samples=%llu unplugs=%llu loops=%llu info_frames=%llu "
-      "host_commands=%llu\n",
+      "host_commands=%llu magnetometer_sent=%llu answers=%llu\n",
       static_cast<unsigned long long>(c.samplesSent), static_cast<unsigned long long>(c.bytesSent),
       static_cast<unsigned long long>(c.badCrcFrames),
       static_cast<unsigned long long>(c.garbageBytes),
@@ -75,7 +75,9 @@ void printCounters(const link::VirtualModule& m) {
       static_cast<unsigned long long>(c.unpluggedSamples),
       static_cast<unsigned long long>(c.unplugs), static_cast<unsigned long long>(c.loops),
       static_cast<unsigned long long>(c.infoFrames),
-      static_cast<unsigned long long>(c.hostCommands));
+      static_cast<unsigned long long>(c.hostCommands),
+      static_cast<unsigned long long>(c.magnetometerSent),
+      static_cast<unsigned long long>(c.answers));
 }
 
 /// An unplugged cable: the pty closes (the receiver sees a hang-up) and a new
@@ -165,14 +167,19 @@ int run(const QStringList& args) {
                                  "NAME");
   const QCommandLineOption logOpt("log", "Stream a recorded walk log instead.", "LOG");
   const QCommandLineOption linkOpt("link", "Make PATH a symlink to the pseudo-terminal.", "PATH");
-  const QCommandLineOption encoding("encoding", "binary (FNB1) or text.", "ENC", "binary");
+  const QCommandLineOption protocol(
+      "protocol", "fnb1 (footnav's own) or x-imu3 (an x-io x-IMU3: answers its JSON commands).",
+      "P", "fnb1");
+  const QCommandLineOption encoding(
+      "encoding", "binary or text (FNB1); binary or ascii (x-IMU3, the form it starts in).", "ENC",
+      "binary");
   const QCommandLineOption rate("rate", "Sample rate of the simulated walk, Hz.", "HZ", "100");
   const QCommandLineOption speed("speed", "Stream X times faster than real time.", "X", "1");
   const QCommandLineOption loop("loop", "Start over at the end (seq and time keep counting).");
   const QCommandLineOption faults(
       "faults", "Injected faults: garbage=P,badcrc=P,drop=P,unplug=AT:S (docs/link.md).", "SPEC");
   const QCommandLineOption seed("seed", "Seed of the simulation and of the faults.", "N", "1");
-  p.addOptions({route, logOpt, linkOpt, encoding, rate, speed, loop, faults, seed});
+  p.addOptions({route, logOpt, linkOpt, protocol, encoding, rate, speed, loop, faults, seed});
   if (auto rc =
           parseArgs(p, args, "A virtual foot module on a pseudo-terminal (no hardware needed)."))
     return *rc;
@@ -187,11 +194,18 @@ int run(const QStringList& args) {
     return usageError(cmd, "--speed takes a factor > 0");
   const qulonglong seedN = p.value(seed).toULongLong(&ok);
   if (!ok) return usageError(cmd, "--seed takes a non-negative integer");
+  const QString proto = p.value(protocol).toLower();
+  const bool xImu3 = proto == "x-imu3" || proto == "ximu3";
+  if (!xImu3 && proto != "fnb1") return usageError(cmd, "--protocol takes fnb1 or x-imu3");
   const QString enc = p.value(encoding).toLower();
-  if (enc != "binary" && enc != "text") return usageError(cmd, "--encoding takes binary or text");
+  if (enc != "binary" && enc != "text" && enc != "ascii")
+    return usageError(cmd, "--encoding takes binary, text or ascii");
 
   link::VirtualModuleConfig cfg;
-  cfg.encoding = enc == "text" ? io::Encoding::Text : io::Encoding::Binary;
+  cfg.encoding = xImu3                             ? io::Encoding::XImu3
+                 : enc == "text" || enc == "ascii" ? io::Encoding::Text
+                                                   : io::Encoding::Binary;
+  cfg.xImu3Ascii = xImu3 && enc != "binary";
   cfg.loop = p.isSet(loop);
   cfg.seed = seedN;
   try {

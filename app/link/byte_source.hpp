@@ -19,10 +19,13 @@ namespace footnav::link {
       .count();
 }
 
-/// Which wire protocol the module speaks: FNB1/text (serial-protocol.md, with
-/// the automatic choice between them) or the OpenShoe / oblu family (nav/io/openshoe.hpp).
-enum class LinkProtocol { Fnb1, OpenShoe };
-/// "fnb1" | "openshoe" (or "oblu"); throws std::invalid_argument otherwise.
+/// Which wire protocol the module speaks: Fnb1 is the automatic choice (by the
+/// stream) between FNB1 binary, FNB1 text (serial-protocol.md) and the x-IMU3
+/// (x-imu3-protocol.md); XImu3 forces the x-IMU3; OpenShoe is the OpenShoe /
+/// oblu family (nav/io/openshoe.hpp), which streams only when asked to.
+enum class LinkProtocol { Fnb1, OpenShoe, XImu3 };
+/// "auto" or "fnb1" | "x-imu3" (or "ximu3") | "openshoe" (or "oblu"); throws
+/// std::invalid_argument otherwise.
 [[nodiscard]] LinkProtocol linkProtocolFromString(const QString& s);
 
 class ByteSource : public QObject {

@@ -52,7 +52,26 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
   std::unique_ptr<ByteSource> source = makeSource(opts);
   Recorder recorder;
   LinkSession session(source.get(), opts.encoding, &recorder);
+  session.setProtocol(opts.protocol);
   if (opts.protocol == LinkProtocol::OpenShoe) session.useOpenShoe({});
+  // A capture being replayed cannot be talked to.
+  const bool replay = qobject_cast<RawReplaySource*>(source.get()) != nullptr;
+  if (opts.protocol != LinkProtocol::OpenShoe) session.useXImu3(opts.xImu3, !replay);
+  QObject::connect(&session, &LinkSession::problem, [&](const QString& s) {
+    result.xImu3Problems << s;
+    say(opts, s);
+  });
+  QObject::connect(&session, &LinkSession::deviceInfoChanged, [&] {
+    const Metadata& info = session.decoder().deviceInfo();
+    if (session.decoder().xImu3() == nullptr || metaValue(info, "serial_number").empty()) return;
+    if (session.xImu3Host() != nullptr && !session.xImu3Host()->done()) return;
+    say(opts,
+        QStringLiteral("the x-IMU3 answered: name %1, serial number %2, firmware %3, hardware %4.")
+            .arg(QString::fromStdString(metaValue(info, "device_name", "?")),
+                 QString::fromStdString(metaValue(info, "serial_number", "?")),
+                 QString::fromStdString(metaValue(info, "firmware_version", "?")),
+                 QString::fromStdString(metaValue(info, "hardware_version", "?"))));
+  });
   if (sink) {
     session.setSampleSink([&session, sink = std::move(sink)](std::span<const ImuSample> b) {
       sink(b, session.decoder());
@@ -131,6 +150,7 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
   result.deviceInfo = session.decoder().deviceInfo();
   result.rateHz = session.decoder().announcedRateHz();
   result.counters = session.decoder().counters();
+  if (const io::ximu3::Decoder* x = session.decoder().xImu3()) result.xImu3 = x->counters();
   if (opts.protocol == LinkProtocol::OpenShoe) {  // the shared counters, in FNB1 terms
     const io::openshoe::DecoderCounters& c = session.openShoeDecoder().counters();
     result.counters = {};
@@ -147,8 +167,8 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
 }
 
 void CaptureCliOptions::addTo(QCommandLineParser& p) const {
-  p.addOptions(
-      {port, baud, duration, raw, encoding, reconnect, startRate, info, speed, protocol, lossless});
+  p.addOptions({port, baud, duration, raw, encoding, reconnect, startRate, info, speed, protocol,
+                lossless, xRate, xMagRate, xForm, xKeep, accelRange});
 }
 
 QString CaptureCliOptions::read(const QCommandLineParser& p, CaptureOptions& o) const {
@@ -167,8 +187,8 @@ QString CaptureCliOptions::read(const QCommandLineParser& p, CaptureOptions& o) 
     return QStringLiteral("--reconnect-timeout takes seconds >= 0");
   }
   const QString enc = p.value(encoding).toLower();
-  if (enc != "auto" && enc != "binary" && enc != "text")
-    return QStringLiteral("--encoding takes auto, binary or text");
+  if (enc != "auto" && enc != "binary" && enc != "text" && enc != "x-imu3")
+    return QStringLiteral("--encoding takes auto, binary, text or x-imu3");
   o.encoding = io::encodingFromString(enc.toStdString());
   if (p.isSet(startRate)) {
     const int r = p.value(startRate).toInt(&ok);
@@ -185,6 +205,18 @@ QString CaptureCliOptions::read(const QCommandLineParser& p, CaptureOptions& o) 
     return QString::fromStdString(e.what());
   }
   o.openShoeLossless = p.isSet(lossless);
+  o.xImu3.inertialHz = p.value(xRate).toInt(&ok);
+  if (!ok) return QStringLiteral("--ximu3-rate takes a rate in Hz");
+  o.xImu3.magnetometerHz = p.value(xMagRate).toInt(&ok);
+  if (!ok) return QStringLiteral("--ximu3-mag-rate takes a rate in Hz");
+  const QString form = p.value(xForm).toLower();
+  if (form != "binary" && form != "ascii")
+    return QStringLiteral("--ximu3-form takes binary or ascii");
+  o.xImu3.binary = form == "binary";
+  o.xImu3.configure = !p.isSet(xKeep);
+  o.xImu3.accelRangeG = p.value(accelRange).toDouble(&ok);
+  if (!ok) return QStringLiteral("--accel-range takes 24 or 16");
+  if (const QString e = o.xImu3.validate(); !e.isEmpty()) return e;
   return {};
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "app/link/link_session.hpp"
+#include "app/link/ximu3_host.hpp"
 #include "nav/io/stream_decoder.hpp"
 
 #include <QCommandLineOption>
@@ -32,6 +33,7 @@ struct CaptureOptions {
   double replaySpeed = 0.0;                  ///< for a capture file: 0 = as fast as possible
   LinkProtocol protocol = LinkProtocol::Fnb1;
   bool openShoeLossless = false;  ///< OpenShoe: the host ACKs every package
+  XImu3Settings xImu3;            ///< what to set on an x-IMU3 (found by the stream or forced)
 };
 
 enum class CaptureEnd { Duration, Signal, EndOfStream, OpenFailed, HangupTimeout };
@@ -45,6 +47,8 @@ struct CaptureResult {
   Metadata deviceInfo;
   double rateHz = 0.0;  ///< announced by the module, 0 if not
   io::DecoderCounters counters;
+  std::optional<io::ximu3::Counters> xImu3;  ///< the stream was x-IMU3: all its counters
+  QStringList xImu3Problems;                 ///< commands it refused or left unanswered
   RecorderCounters recorder;
   bool recordingFailed = false;  ///< a file could not be written (the sentence was printed)
 };
@@ -72,8 +76,21 @@ struct CaptureCliOptions {
   QCommandLineOption info{"request-info", "Send the FNB1 device-info request on connect."};
   QCommandLineOption speed{
       "replay-speed", "Replaying a capture: speed factor (0 = as fast as possible).", "X", "0"};
-  QCommandLineOption protocol{
-      "protocol", "fnb1 (binary or text) or openshoe (OpenShoe / oblu modules).", "P", "fnb1"};
+  QCommandLineOption protocol{"protocol",
+                              "auto (FNB1 binary or text, or x-IMU3, told by the stream), x-imu3, "
+                              "or openshoe (OpenShoe / oblu modules; fnb1 = auto).",
+                              "P", "auto"};
+  QCommandLineOption xRate{"ximu3-rate", "x-IMU3: inertial rate to set on connect, Hz.", "HZ",
+                           "400"};
+  QCommandLineOption xMagRate{"ximu3-mag-rate", "x-IMU3: magnetometer rate to set, Hz.", "HZ",
+                              "20"};
+  QCommandLineOption xForm{"ximu3-form", "x-IMU3: data messages to ask for: binary or ascii.",
+                           "FORM", "binary"};
+  QCommandLineOption xKeep{"ximu3-keep-settings",
+                           "x-IMU3: only identify the device; change none of its settings."};
+  QCommandLineOption accelRange{
+      "accel-range", "x-IMU3 accelerometer range for the clipping count: 24 or 16 (before 2020).",
+      "G", "24"};
   QCommandLineOption lossless{"lossless",
                               "OpenShoe: lossless mode (the host acknowledges every package)."};
 

@@ -6,9 +6,32 @@ namespace footnav::link {
 
 LinkProtocol linkProtocolFromString(const QString& s) {
   const QString v = s.trimmed().toLower();
-  if (v == QLatin1String("fnb1")) return LinkProtocol::Fnb1;
+  if (v == QLatin1String("fnb1") || v == QLatin1String("auto")) return LinkProtocol::Fnb1;
   if (v == QLatin1String("openshoe") || v == QLatin1String("oblu")) return LinkProtocol::OpenShoe;
-  throw std::invalid_argument("unknown protocol '" + s.toStdString() + "' (use fnb1 or openshoe)");
+  if (v == QLatin1String("x-imu3") || v == QLatin1String("ximu3")) return LinkProtocol::XImu3;
+  throw std::invalid_argument("unknown protocol '" + s.toStdString() +
+                              "' (use auto, fnb1, x-imu3 or openshoe)");
+}
+
+void LinkSession::useXImu3(const XImu3Settings& settings, bool talk) {
+  if (m_protocol == LinkProtocol::XImu3) m_encoding = io::Encoding::XImu3;
+  m_decoder = io::StreamDecoder(m_encoding, settings.decoderOptions());
+  m_xHost.reset();
+  if (!talk) return;
+  m_xHost = std::make_unique<XImu3Host>(m_source, settings);
+  connect(m_xHost.get(), &XImu3Host::finished, this, [this] {
+    deliver();  // what waited for the answers goes to the recording now
+    emit deviceInfoChanged();
+  });
+  connect(m_xHost.get(), &XImu3Host::problem, this, &LinkSession::problem);
+}
+
+void LinkSession::setProtocol(LinkProtocol p) {
+  m_protocol = p;
+  if (p == LinkProtocol::XImu3) {
+    m_encoding = io::Encoding::XImu3;
+    m_decoder = io::StreamDecoder(m_encoding);
+  }
 }
 
 void LinkSession::useOpenShoe(const io::openshoe::DecoderOptions& opts) {
@@ -18,7 +41,11 @@ void LinkSession::useOpenShoe(const io::openshoe::DecoderOptions& opts) {
 
 LinkSession::LinkSession(ByteSource* source, io::Encoding encoding, Recorder* recorder,
                          QObject* parent)
-    : QObject(parent), m_source(source), m_recorder(recorder), m_decoder(encoding) {
+    : QObject(parent),
+      m_source(source),
+      m_recorder(recorder),
+      m_encoding(encoding),
+      m_decoder(encoding) {
   connect(m_source, &ByteSource::bytesArrived, this, &LinkSession::onBytes);
   connect(m_source, &ByteSource::connectionChanged, this, &LinkSession::onConnection);
 }
@@ -38,12 +65,17 @@ void LinkSession::onBytes(const QByteArray& data, qint64 hostTimeUs) {
     }
   } else {
     m_decoder.feed(bytes, m_batch);
+    if (m_xHost) m_xHost->afterFeed(m_decoder);
   }
   deliver();
 }
 
 void LinkSession::onConnection(bool connected, const QString& message) {
   if (!connected) ++m_disconnects;
+  if (connected && m_xHost) {
+    m_xHost->reset();  // a new connection: ask again (at once when the stream is forced x-IMU3)
+    m_xHost->afterFeed(m_decoder);
+  }
   if (m_recorder != nullptr) {
     m_recorder->appendEvent(
         (connected ? QStringLiteral("connected: ") : QStringLiteral("disconnected: ")) + message,
@@ -58,6 +90,7 @@ void LinkSession::finish() {
   } else {
     m_decoder.finish(m_batch);
   }
+  m_holdForAnswers = false;
   deliver();
   if (m_recorder != nullptr) m_recorder->flush(true);
 }
@@ -67,11 +100,20 @@ void LinkSession::deliver() {
     m_infoSize = m_decoder.deviceInfo().size();
     emit deviceInfoChanged();
   }
+  // The recording's header carries the x-IMU3's answers (serial number,
+  // firmware): its samples wait for the start-up conversation (a few hundred ms).
+  const bool hold = m_holdForAnswers && m_xHost && m_xHost->started() && !m_xHost->done();
+  if (m_recorder != nullptr && !hold && !m_held.empty()) {
+    m_recorder->appendSamples(m_held, m_decoder.deviceInfo(), m_decoder.announcedRateHz());
+    m_held.clear();
+  }
   if (m_batch.empty()) return;
   m_samples += m_batch.size();
   if (m_recorder != nullptr) {
     if (m_protocol == LinkProtocol::OpenShoe) {
       m_recorder->appendSamples(m_batch, Metadata{{"protocol", "openshoe"}}, 0.0);
+    } else if (hold) {
+      m_held.insert(m_held.end(), m_batch.begin(), m_batch.end());
     } else {
       m_recorder->appendSamples(m_batch, m_decoder.deviceInfo(), m_decoder.announcedRateHz());
     }
@@ -98,6 +140,36 @@ QString LinkSession::countersLine() const {
         .arg(c.rejectedSamples)
         .arg(c.lostPackages)
         .arg(m_acksSent)
+        .arg(m_disconnects);
+  }
+  if (const io::ximu3::Decoder* x = m_decoder.xImu3()) {
+    const io::ximu3::Counters& c = x->counters();
+    return QStringLiteral(
+               "protocol=x-imu3 form=%1 bytes=%2 frames=%3 inertial=%4 magnetometer=%5 "
+               "other_known=%6 commands=%7 bad_json=%8 unknown_id=%9 bad_length=%10 "
+               "bad_escape=%11 ascii_parse_error=%12 overrun=%13 samples=%14 lost_samples=%15 "
+               "lost_magnetometer=%16 rejected_samples=%17 time_discontinuities=%18 "
+               "clipped_samples=%19 answers=%20 disconnects=%21")
+        .arg(QString::fromStdString(metaValue(x->deviceInfo(), "form", "none")))
+        .arg(c.bytes)
+        .arg(c.frames)
+        .arg(c.inertial)
+        .arg(c.magnetometer)
+        .arg(c.otherKnown)
+        .arg(c.commands)
+        .arg(c.badJson)
+        .arg(c.unknownId)
+        .arg(c.badLength)
+        .arg(c.badEscape)
+        .arg(c.asciiParseError)
+        .arg(c.overrun)
+        .arg(c.samples)
+        .arg(c.lostSamples)
+        .arg(c.lostMagnetometer)
+        .arg(c.rejectedSamples)
+        .arg(c.timeDiscontinuities)
+        .arg(c.clippedSamples)
+        .arg(m_xHost ? m_xHost->answered() : 0)
         .arg(m_disconnects);
   }
   const io::DecoderCounters& c = m_decoder.counters();

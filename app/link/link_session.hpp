@@ -7,12 +7,14 @@
 
 #include "app/link/byte_source.hpp"
 #include "app/link/recorder.hpp"
+#include "app/link/ximu3_host.hpp"
 #include "nav/io/openshoe.hpp"
 #include "nav/io/stream_decoder.hpp"
 
 #include <QObject>
 
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -31,6 +33,14 @@ class LinkSession : public QObject {
   /// Switches to the OpenShoe decoder (before the first byte). In lossless mode
   /// every good package is acknowledged to the module through the source.
   void useOpenShoe(const io::openshoe::DecoderOptions& opts);
+  /// x-IMU3 settings (before the first byte): the accelerometer range for the
+  /// decoder and, with `talk`, the host's start-up commands (ximu3_host.hpp),
+  /// sent once the stream is recognised as x-IMU3 (or at connect when forced).
+  void useXImu3(const XImu3Settings& settings, bool talk);
+  /// Fnb1 (automatic), XImu3 (forced) or OpenShoe (then call useOpenShoe).
+  void setProtocol(LinkProtocol p);
+  /// The x-IMU3 start-up conversation, when useXImu3(..., true) was called.
+  [[nodiscard]] const XImu3Host* xImu3Host() const { return m_xHost.get(); }
   [[nodiscard]] LinkProtocol protocol() const { return m_protocol; }
   [[nodiscard]] const io::openshoe::Decoder& openShoeDecoder() const { return m_openShoe; }
   /// Step-wise dead-reckoning packages (OpenShoe 0x34 output) received so far.
@@ -48,8 +58,10 @@ class LinkSession : public QObject {
   [[nodiscard]] QString countersLine() const;
 
  signals:
-  /// The decoder learned the device info (0x10 frame or `#` lines).
+  /// The decoder learned the device info (0x10 frame, `#` lines, x-IMU3 answers).
   void deviceInfoChanged();
+  /// A sentence for the user (an x-IMU3 command refused or unanswered).
+  void problem(const QString& sentence);
 
  private:
   void onBytes(const QByteArray& data, qint64 hostTimeUs);
@@ -58,7 +70,11 @@ class LinkSession : public QObject {
 
   ByteSource* m_source;
   Recorder* m_recorder;
+  io::Encoding m_encoding;
   io::StreamDecoder m_decoder;
+  std::unique_ptr<XImu3Host> m_xHost;
+  bool m_holdForAnswers = true;   ///< cleared by finish()
+  std::vector<ImuSample> m_held;  ///< samples waiting for the x-IMU3's answers (recording)
   LinkProtocol m_protocol = LinkProtocol::Fnb1;
   io::openshoe::Decoder m_openShoe;
   std::vector<io::openshoe::StepDisplacement> m_steps;

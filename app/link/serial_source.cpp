@@ -197,6 +197,7 @@ QByteArray bytes(const std::vector<std::uint8_t>& v) {
 }  // namespace
 
 void SerialSource::sendStart(std::uint16_t rateHz) {
+  if (m_settings.protocol == LinkProtocol::XImu3) return;  // streams once enabled (no start)
   if (m_settings.protocol == LinkProtocol::OpenShoe) {
     write(bytes(io::openshoe::startRawImuCommand(1, m_settings.openShoeLossless)));
   } else {
@@ -205,6 +206,7 @@ void SerialSource::sendStart(std::uint16_t rateHz) {
 }
 
 void SerialSource::sendStop() {
+  if (m_settings.protocol == LinkProtocol::XImu3) return;
   write(m_settings.protocol == LinkProtocol::OpenShoe ? bytes(io::openshoe::stopOutputCommand())
                                                       : fnb1StopCommand());
 }

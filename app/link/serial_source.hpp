@@ -57,6 +57,7 @@ struct SerialSettings {
   bool requestInfo = false;                  ///< send FNB1 0x22 (device info) on connect
   /// Host commands in this protocol. OpenShoe: startRateHz set = 0x40 raw IMU output
   /// at every IMU tick on connect (the module's own rate), 0x22 to stop; no info request.
+  /// XImu3: none here (the x-IMU3 has no start or stop; LinkSession's XImu3Host talks to it).
   LinkProtocol protocol = LinkProtocol::Fnb1;
   bool openShoeLossless = false;  ///< OpenShoe: lossless mode (the host ACKs each package)
 };

@@ -1,6 +1,9 @@
 #include "app/link/virtual_module.hpp"
 
+#include "nav/io/ximu3.hpp"
 #include "nav/sim/simulator.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -8,6 +11,7 @@
 #include <termios.h>
 #include <unistd.h>
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -35,6 +39,17 @@ double parseProbability(const std::string& key, const std::string& text) {
 
 void appendBytes(std::string& out, const std::vector<std::uint8_t>& bytes) {
   out.append(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+/// The virtual x-IMU3's clocks: microseconds since it was "switched on", about
+/// 71.6 minutes before the walk, so the timestamps cross 2^32 a second in;
+/// the magnetometer on its own clock, offset from the inertial one.
+constexpr std::uint64_t kXImu3StartUs = 4'294'000'000ULL;
+constexpr std::uint64_t kXImu3MagClockOffsetUs = 3210;
+constexpr double kXImu3MagFirstS = 0.0123;
+
+bool validDivisor(int d, std::initializer_list<int> allowed) {
+  return d == 0 || std::find(allowed.begin(), allowed.end(), d) != allowed.end();
 }
 
 std::string joinInfo(const Metadata& info) {
@@ -93,6 +108,8 @@ io::WalkLog VirtualModule::simulatedWalk(const std::string& route, double rateHz
 VirtualModule::VirtualModule(io::WalkLog walk, VirtualModuleConfig cfg)
     : m_walk(std::move(walk)), m_cfg(std::move(cfg)), m_rng(m_cfg.seed) {
   if (m_cfg.encoding == io::Encoding::Auto) m_cfg.encoding = io::Encoding::Binary;
+  m_x.binary = !m_cfg.xImu3Ascii;
+  m_nextMagT = kXImu3MagFirstS;
   m_rateHz = m_walk.rateHz > 0 ? m_walk.rateHz : 100.0;
   if (!m_walk.samples.empty()) {
     m_duration = m_walk.samples.back().t - m_walk.samples.front().t + 1.0 / m_rateHz;
@@ -121,6 +138,7 @@ std::optional<double> VirtualModule::unplugEnd(double t) const {
 }
 
 void VirtualModule::connectionStarted(std::string& out) {
+  if (isXImu3()) return;  // no greeting: the data messages just flow
   if (m_cfg.encoding == io::Encoding::Text) {
     out += "# rate_hz: " + metaValue(m_info, "rate_hz") + "\n";
     out += "# device: " + joinInfo(m_info) + "\n";
@@ -138,40 +156,62 @@ void VirtualModule::produce(double untilS, std::string& out) {
     const double t = nextSampleTime();
     if (t >= untilS) break;
     const std::size_t i = m_next % n;
+    if (isXImu3() && m_x.pending && t >= m_x.lastWriteS + 2.0) xImu3ApplyPending();
     if (inUnplug(t)) {
       ++m_counters.unpluggedSamples;
     } else {
+      if (isXImu3()) {
+        m_lastIndex = i;
+        xImu3Magnetometer(t, out);
+      }
       emitSample(i, t, out);
     }
+    m_lastProduced = t;
     ++m_next;
     if (m_next % n == 0) ++m_counters.loops;
   }
 }
 
 void VirtualModule::emitSample(std::size_t index, double moduleT, std::string& out) {
+  if (isXImu3()) {  // a divisor > 1: one message of the mean of that many samples
+    if (m_x.inertialDivisor == 0) return;  // inertial messages off
+    m_sumGyr += m_walk.samples[index].gyr;
+    m_sumAcc += m_walk.samples[index].acc;
+    ++m_summed;
+    int k = 1;
+    if (m_x.inertialDivisor > 0) {
+      k = std::max(1, static_cast<int>(std::lround(m_rateHz * m_x.inertialDivisor / 400.0)));
+    }
+    if (m_summed < k) return;
+  }
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const VirtualFaults& f = m_cfg.faults;
   if (f.garbage > 0 && u(m_rng) < f.garbage) {
     const int count = std::uniform_int_distribution<int>(1, 32)(m_rng);
     for (int k = 0; k < count; ++k) {
       // Text: printable junk ending in a newline, so it is one bad line.
+      const bool text = m_cfg.encoding == io::Encoding::Text || (isXImu3() && !m_x.binary);
       const int c =
-          m_cfg.encoding == io::Encoding::Text
-              ? (k + 1 == count ? '\n' : std::uniform_int_distribution<int>('a', 'z')(m_rng))
-              : std::uniform_int_distribution<int>(0, 255)(m_rng);
+          text ? (k + 1 == count ? '\n' : std::uniform_int_distribution<int>('a', 'z')(m_rng))
+               : std::uniform_int_distribution<int>(0, 255)(m_rng);
       out.push_back(static_cast<char>(c));
     }
     m_counters.garbageBytes += static_cast<std::uint64_t>(count);
   }
   if (f.drop > 0 && u(m_rng) < f.drop) {
     ++m_counters.droppedFrames;
+    m_summed = 0;
+    m_sumGyr.setZero();
+    m_sumAcc.setZero();
     return;
   }
   const bool corrupt = f.badCrc > 0 && u(m_rng) < f.badCrc;
   ImuSample s = m_walk.samples[index];
   s.t = moduleT;
   std::string bytes;
-  if (m_cfg.encoding == io::Encoding::Text) {
+  if (isXImu3()) {
+    xImu3Sample(index, moduleT, corrupt, bytes);
+  } else if (m_cfg.encoding == io::Encoding::Text) {
     bytes = io::encodeTextLine(s);
     if (corrupt) bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(bytes.find(',')), 'x');
   } else {
@@ -188,7 +228,159 @@ void VirtualModule::emitSample(std::size_t index, double moduleT, std::string& o
   out += bytes;
 }
 
+void VirtualModule::xImu3Sample(std::size_t index, double moduleT, bool corrupt,
+                                std::string& bytes) {
+  (void)index;
+  const double n = std::max(1, m_summed);
+  const Vec3 gyrDps = m_sumGyr / n * kRadToDeg;
+  const Vec3 accG = m_sumAcc / n / kStandardGravity;
+  m_sumGyr.setZero();
+  m_sumAcc.setZero();
+  m_summed = 0;
+  const std::array<float, 6> v = {static_cast<float>(gyrDps.x()), static_cast<float>(gyrDps.y()),
+                                  static_cast<float>(gyrDps.z()), static_cast<float>(accG.x()),
+                                  static_cast<float>(accG.y()),   static_cast<float>(accG.z())};
+  const std::uint64_t tUs = kXImu3StartUs + static_cast<std::uint64_t>(std::llround(moduleT * 1e6));
+  if (m_x.binary) {
+    const auto b = io::ximu3::encodeBinary('I', tUs, v);
+    bytes.assign(reinterpret_cast<const char*>(b.data()), b.size());
+  } else {
+    bytes = io::ximu3::encodeAscii('I', tUs, v);
+  }
+  // No CRC on an x-IMU3: "bad CRC" is a message cut short, which swallows the next.
+  if (corrupt) bytes.resize(bytes.size() / 2);
+}
+
+void VirtualModule::xImu3Magnetometer(double untilS, std::string& out) {
+  if (!m_walk.hasMag || m_x.magnetometerDivisor == 0) {
+    m_nextMagT = std::max(m_nextMagT, untilS);
+    return;
+  }
+  const double period = 0.05 * m_x.magnetometerDivisor;
+  while (m_nextMagT <= untilS) {
+    const Vec3 au = m_walk.samples[m_lastIndex].mag / 50.0;  // 1 a.u. ~ 50 uT (section 7)
+    const std::uint64_t tUs = kXImu3StartUs + kXImu3MagClockOffsetUs +
+                              static_cast<std::uint64_t>(std::llround(m_nextMagT * 1e6));
+    if (au.allFinite()) {
+      const std::array<float, 3> v = {static_cast<float>(au.x()), static_cast<float>(au.y()),
+                                      static_cast<float>(au.z())};
+      if (m_x.binary) {
+        const auto b = io::ximu3::encodeBinary('M', tUs, v);
+        out.append(reinterpret_cast<const char*>(b.data()), b.size());
+      } else {
+        out += io::ximu3::encodeAscii('M', tUs, v);
+      }
+      ++m_counters.magnetometerSent;
+    }
+    m_nextMagT += period;
+  }
+}
+
+void VirtualModule::xImu3ApplyPending() {
+  if (!m_x.pending) return;
+  m_x.inertialDivisor = m_x.pendingInertial;
+  m_x.magnetometerDivisor = m_x.pendingMagnetometer;
+  m_x.binary = m_x.pendingBinary;
+  m_x.pending = false;
+  m_summed = 0;
+  m_sumGyr.setZero();
+  m_sumAcc.setZero();
+}
+
+void VirtualModule::xImu3Command(std::string_view json, double moduleT, std::string& out) {
+  const nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.size() != 1) return;  // not a command: ignored
+  ++m_counters.hostCommands;
+  const std::string key = j.begin().key();
+  const nlohmann::json& v = j.begin().value();
+  const std::string k = io::ximu3::normaliseKey(key);
+  nlohmann::json answer;
+  const auto error = [&](const char* text) { answer = {{"error", text}}; };
+  const auto write = [&] {
+    if (!m_x.pending) {
+      m_x.pendingInertial = m_x.inertialDivisor;
+      m_x.pendingMagnetometer = m_x.magnetometerDivisor;
+      m_x.pendingBinary = m_x.binary;
+    }
+    m_x.pending = true;
+    m_x.lastWriteS = moduleT;
+  };
+  const std::vector<std::pair<std::string, std::string>> readOnly = {
+      {"devicename", "x-IMU3"},
+      {"serialnumber", kXImu3Serial},
+      {"firmwareversion", "v1.0.0 (footnav virtual x-IMU3)"},
+      {"hardwareversion", "footnav virtual"},
+      {"bootloaderversion", "none"}};
+  const auto ro =
+      std::find_if(readOnly.begin(), readOnly.end(), [&](const auto& p) { return p.first == k; });
+  if (k == "ping") {
+    answer = {{"interface", "USB"}, {"name", "x-IMU3"}, {"sn", kXImu3Serial}};
+  } else if (ro != readOnly.end()) {
+    if (v.is_null()) {
+      answer = ro->second;
+    } else {
+      error("Unable to write read-only setting");
+    }
+  } else if (k == "inertialmessageratedivisor" || k == "magnetometermessageratedivisor") {
+    const bool inertial = k[0] == 'i';
+    if (v.is_null()) {
+      answer = inertial ? std::max(0, m_x.inertialDivisor) : m_x.magnetometerDivisor;
+    } else if (v.is_number_integer() &&
+               (inertial ? validDivisor(v.get<int>(),
+                                        {1, 2, 4, 5, 8, 10, 16, 20, 25, 40, 50, 80, 100, 200, 400})
+                         : validDivisor(v.get<int>(), {1, 2, 4, 5, 10, 20}))) {
+      write();
+      (inertial ? m_x.pendingInertial : m_x.pendingMagnetometer) = v.get<int>();
+      answer = v;
+    } else {
+      error("Invalid value");
+    }
+  } else if (k == "binarymodeenabled") {
+    if (v.is_null()) {
+      answer = m_x.binary;
+    } else if (v.is_boolean()) {
+      write();
+      m_x.pendingBinary = v.get<bool>();
+      answer = v;
+    } else {
+      error("Invalid value");
+    }
+  } else if (k == "apply") {
+    xImu3ApplyPending();
+    answer = nullptr;
+  } else if (k == "save" || k == "default") {
+    answer = nullptr;
+  } else if (k == "note" && v.is_string()) {
+    answer = v;
+    const std::uint64_t tUs =
+        kXImu3StartUs + static_cast<std::uint64_t>(std::llround(moduleT * 1e6));
+    const auto n = io::ximu3::encodeText('N', tUs, v.get<std::string>(), m_x.binary);
+    out.append(reinterpret_cast<const char*>(n.data()), n.size());
+  } else if (k.size() > 20 && k.compare(k.size() - 18, 18, "messageratedivisor") == 0 &&
+             v.is_number_integer()) {
+    answer = v;  // the outputs footnav does not use: accepted, not simulated
+  } else {
+    error("Unknown key");
+  }
+  out += nlohmann::json({{key, answer}}).dump() + "\n";
+  ++m_counters.answers;
+}
+
 void VirtualModule::handleHostBytes(std::span<const std::uint8_t> bytes, std::string& out) {
+  if (isXImu3()) {
+    for (std::uint8_t b : bytes) {
+      if (b != '\n') {
+        if (m_hostLine.size() < 4096) m_hostLine.push_back(static_cast<char>(b));
+        continue;
+      }
+      if (!m_hostLine.empty() && m_hostLine.back() == '\r') m_hostLine.pop_back();
+      if (!m_hostLine.empty() && m_hostLine.front() == '{') {
+        xImu3Command(m_hostLine, m_lastProduced, out);
+      }
+      m_hostLine.clear();
+    }
+    return;
+  }
   std::vector<HostCommand> cmds;
   m_commands.feed(bytes, cmds);
   for (const HostCommand& c : cmds) {

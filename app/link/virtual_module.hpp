@@ -1,4 +1,6 @@
-// The virtual foot module (issue 4): FNB1 (or text) bytes of a simulated walk
+// The virtual foot module (issue 4): FNB1 (or text) bytes of a simulated walk,
+// or an x-IMU3's stream (x-imu3-protocol.md: binary or ASCII messages, JSON
+// answers to the host's commands, rates set by its divisors),
 // (footnav::sim::simulate along a route) or of a recorded log, paced by a
 // monotonic clock at real time or `speed` times faster, looping, with optional
 // injected faults. Three faces: VirtualModule (the byte generator, no I/O),
@@ -39,7 +41,10 @@ struct VirtualFaults {
 };
 
 struct VirtualModuleConfig {
-  io::Encoding encoding = io::Encoding::Binary;  ///< Binary or Text
+  /// Binary or Text: FNB1's two forms; XImu3: an x-IMU3 (binary messages, or
+  /// ASCII with xImu3Ascii; the host may switch with binary_mode_enabled).
+  io::Encoding encoding = io::Encoding::Binary;
+  bool xImu3Ascii = false;
   bool loop = false;  ///< start over at the end (seq and t keep counting)
   VirtualFaults faults;
   std::uint64_t seed = 1;                  ///< of the fault generator
@@ -57,6 +62,20 @@ struct VirtualModuleCounters {
   std::uint64_t loops = 0;  ///< completed passes
   std::uint64_t infoFrames = 0;
   std::uint64_t hostCommands = 0;
+  std::uint64_t magnetometerSent = 0;  ///< x-IMU3: magnetometer messages
+  std::uint64_t answers = 0;           ///< x-IMU3: JSON answers sent
+};
+
+/// The x-IMU3's settings as the virtual one keeps them (section 5 names).
+struct VirtualXImu3State {
+  int inertialDivisor = -1;  ///< -1 until set: the walk's own rate (as if saved that way); 0 off
+  int magnetometerDivisor = 1;
+  bool binary = true;
+  bool pending = false;     ///< written, not yet in force
+  double lastWriteS = 0.0;  ///< module time of the last write (in force 2 s later)
+  int pendingInertial = -1;
+  int pendingMagnetometer = 1;
+  bool pendingBinary = true;
 };
 
 /// The byte generator. Module time is seconds since the module started; sample
@@ -73,7 +92,8 @@ class VirtualModule {
   void connectionStarted(std::string& out);
   /// Appends the bytes of every sample due before module time `untilS`.
   void produce(double untilS, std::string& out);
-  /// Host-to-module bytes: 0x22 answers with the device info, 0x21 stops, 0x20 starts.
+  /// Host-to-module bytes: 0x22 answers with the device info, 0x21 stops, 0x20 starts
+  /// (x-IMU3: JSON commands, answered as the device does).
   void handleHostBytes(std::span<const std::uint8_t> bytes, std::string& out);
 
   [[nodiscard]] bool finished() const;  ///< not looping and every sample produced
@@ -87,10 +107,18 @@ class VirtualModule {
   /// The face that carries the bytes tells the module it was unplugged (for the counters).
   void countUnplug() { ++m_counters.unplugs; }
   [[nodiscard]] const Metadata& deviceInfo() const { return m_info; }
+  [[nodiscard]] const VirtualXImu3State& xImu3State() const { return m_x; }
+  /// x-IMU3: the serial number it answers with.
+  static constexpr const char* kXImu3Serial = "0F00DF00";
   [[nodiscard]] const io::WalkLog& walk() const { return m_walk; }
 
  private:
   void emitSample(std::size_t index, double moduleT, std::string& out);
+  [[nodiscard]] bool isXImu3() const { return m_cfg.encoding == io::Encoding::XImu3; }
+  void xImu3Sample(std::size_t index, double moduleT, bool corrupt, std::string& bytes);
+  void xImu3Magnetometer(double untilS, std::string& out);
+  void xImu3Command(std::string_view json, double moduleT, std::string& out);
+  void xImu3ApplyPending();
   [[nodiscard]] bool inUnplug(double t) const { return unplugEnd(t).has_value(); }
 
   io::WalkLog m_walk;
@@ -103,6 +131,15 @@ class VirtualModule {
   std::mt19937_64 m_rng;
   HostCommandParser m_commands;
   VirtualModuleCounters m_counters;
+  // x-IMU3.
+  VirtualXImu3State m_x;
+  std::string m_hostLine;        ///< host bytes up to the next LF
+  double m_lastProduced = 0.0;   ///< module time produce() reached
+  double m_nextMagT = 0.0;       ///< module time of the next magnetometer message
+  std::size_t m_lastIndex = 0;   ///< walk index of the last sample produced (for its field)
+  Vec3 m_sumGyr = Vec3::Zero();  ///< divisor > 1: the mean of the samples since the last message
+  Vec3 m_sumAcc = Vec3::Zero();
+  int m_summed = 0;
 };
 
 /// In-process virtual module (the window's demo): bytes in ~5 ms batches from a

@@ -1,7 +1,9 @@
 // footnav_e2e_compare: is a recorded walk log, sample for sample, what was sent?
 //   footnav_e2e_compare (--sim ROUTE RATE SEED | --log EXPECTED) ACTUAL [--prefix] [--by-seq]
-//   [--min N]
+//   [--min N] [--ximu3]
 // --sim: the virtual module's walk (VirtualModule::simulatedWalk), at the wire's f32 precision.
+// --ximu3: the walk went through the virtual x-IMU3 (f32 deg/s and g on the wire; its
+// magnetometer, at 20 Hz and held onto the samples, is not compared).
 // --prefix: ACTUAL may stop early (a hang-up); --by-seq: ACTUAL may have gaps, matched by its seq.
 // Exit 0 when equal (within the 9 printed digits: 1e-6 relative), 1 otherwise, 2 on bad usage.
 #include "app/link/virtual_module.hpp"
@@ -60,6 +62,8 @@ int main(int argc, char** argv) {
   std::string actualPath;
   bool prefix = false;
   bool bySeq = false;
+  bool fromSim = false;
+  bool xImu3 = false;
   std::size_t minSamples = 1;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -68,14 +72,10 @@ int main(int argc, char** argv) {
         expected = link::VirtualModule::simulatedWalk(argv[i + 1], std::atof(argv[i + 2]),
                                                       std::strtoull(argv[i + 3], nullptr, 10))
                        .samples;
-        for (ImuSample& s : expected) {
-          for (int k = 0; k < 3; ++k) {
-            s.acc[k] = wire(s.acc[k]);
-            s.gyr[k] = wire(s.gyr[k]);
-            s.mag[k] = wire(s.mag[k]);
-          }
-        }
+        fromSim = true;
         i += 3;
+      } else if (a == "--ximu3") {
+        xImu3 = true;
       } else if (a == "--log" && i + 1 < argc) {
         expected = io::readLog(argv[++i]).samples;
       } else if (a == "--prefix") {
@@ -91,6 +91,21 @@ int main(int argc, char** argv) {
       }
     }
     if (expected.empty() || actualPath.empty()) return usage();
+    if (fromSim) {
+      for (ImuSample& s : expected) {
+        for (int k = 0; k < 3; ++k) {
+          if (xImu3) {
+            s.acc[k] = wire(s.acc[k] / kStandardGravity) * kStandardGravity;
+            s.gyr[k] = wire(s.gyr[k] * kRadToDeg) * kDegToRad;
+            s.mag[k] = kNaN;
+          } else {
+            s.acc[k] = wire(s.acc[k]);
+            s.gyr[k] = wire(s.gyr[k]);
+            s.mag[k] = wire(s.mag[k]);
+          }
+        }
+      }
+    }
     const io::WalkLog actual = io::readLog(actualPath);
     const auto& got = actual.samples;
     if (got.size() < minSamples) {
