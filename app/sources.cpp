@@ -33,7 +33,9 @@ SourceFactory defaultSourceFactory() {
     }
     link::VirtualModuleConfig cfg;
     cfg.loop = spec.demoLoop;
-    cfg.encoding = spec.encoding == io::Encoding::Text ? io::Encoding::Text : io::Encoding::Binary;
+    cfg.encoding = spec.encoding == io::Encoding::Text || spec.encoding == io::Encoding::XImu3
+                       ? spec.encoding
+                       : io::Encoding::Binary;
     const sim::SimConfig sim = demoSimConfig(spec.demoRateHz);
     return std::make_unique<link::VirtualModuleSource>(
         link::VirtualModule::simulatedWalk(sim.route, sim.rateHz, sim.seed, sim.laps), cfg,

@@ -6,6 +6,7 @@
 
 #include "app/link/byte_source.hpp"
 #include "app/link/serial_source.hpp"
+#include "app/link/ximu3_host.hpp"
 #include "nav/io/stream_decoder.hpp"
 #include "nav/sim/simulator.hpp"
 
@@ -22,10 +23,11 @@ struct SourceSpec {
   Kind kind = Kind::Demo;
   QString port;  ///< device path or port name (Serial)
   qint32 baud = 921600;
-  io::Encoding encoding = io::Encoding::Auto;
-  double demoRateHz = 100.0;  ///< virtual module's rate (Demo)
-  bool demoLoop = true;       ///< walk the route again and again (Demo)
-  double demoSpeed = 1.0;     ///< real time = 1 (Demo)
+  io::Encoding encoding = io::Encoding::Auto;  ///< Demo: XImu3 makes it an x-IMU3
+  link::XImu3Settings xImu3;                   ///< set on an x-IMU3 (found by the stream or forced)
+  double demoRateHz = 100.0;                   ///< virtual module's rate (Demo)
+  bool demoLoop = true;                        ///< walk the route again and again (Demo)
+  double demoSpeed = 1.0;                      ///< real time = 1 (Demo)
 };
 
 /// The simulator configuration of the demo: the paper's route at `rateHz`.

@@ -193,6 +193,7 @@ void Worker::shutdown() {
 void Worker::setConfig(const PipelineConfig& cfg) { m_config = cfg; }
 
 void Worker::closeSource() {
+  m_xImu3Host.reset();
   if (!m_source) return;
   m_source->disconnect(this);
   m_source->close();
@@ -238,6 +239,7 @@ void Worker::loadSamples(const LoadRequest& req, io::WalkLog& log, QString& name
     log.hasMag = std::any_of(log.samples.begin(), log.samples.end(),
                              [](const ImuSample& s) { return s.hasMag(); });
     log.stats.lostSamples = decoder.counters().lostSamples;
+    log.stats.clippedSamples = decoder.counters().clippedSamples;
     if (cap.truncated) {
       emit notice(
           {Notice::Level::Warning, Notice::Kind::Load,
@@ -353,6 +355,8 @@ void Worker::openFile(const LoadRequest& req) {
   walk->hasMag = log.hasMag;
   loadReference(req, *walk);
   setStartPose(*walk);
+  m_status.clippedSamples = log.stats.clippedSamples;
+  m_status.device = link::xImu3Summary(log.meta, log.rateHz);
   ReceiverCounters counters;
   counters.lostSamples = log.stats.lostSamples;
   counters.badTextLines = log.stats.badRows;
@@ -434,7 +438,7 @@ void Worker::startLive(const SourceSpec& spec) {
   m_lastBad = 0;
   m_lastBadCheckMs = 0;
   m_lastBadNoticeMs = -1;
-  m_decoder = std::make_unique<io::StreamDecoder>(spec.encoding);
+  m_decoder = std::make_unique<io::StreamDecoder>(spec.encoding, spec.xImu3.decoderOptions());
   m_decoded.clear();
   m_run.reset();
   m_processor.reset();
@@ -465,6 +469,10 @@ void Worker::startLive(const SourceSpec& spec) {
     setStartPose(*walk);
   }
   m_walk = walk;
+  m_xImu3Host = std::make_unique<link::XImu3Host>(m_source.get(), spec.xImu3);
+  connect(m_xImu3Host.get(), &link::XImu3Host::problem, this, [this](const QString& s) {
+    emit notice({Notice::Level::Warning, Notice::Kind::General, s});
+  });
   m_status.mode = WorkerStatus::Mode::Live;
   m_status.sourceName = m_source->description();
   connect(m_source.get(), &link::ByteSource::bytesArrived, this, &Worker::onBytes);
@@ -524,6 +532,7 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
   m_decoder->feed({reinterpret_cast<const std::uint8_t*>(data.constData()),
                    static_cast<std::size_t>(data.size())},
                   m_decoded);
+  if (m_xImu3Host) m_xImu3Host->afterFeed(*m_decoder);
   if (m_decoded.empty()) return;
   if (m_recorder) {
     m_recorder->appendSamples(m_decoded, m_decoder->deviceInfo(), m_decoder->announcedRateHz());
@@ -551,6 +560,10 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
 
 void Worker::onConnection(bool connected, const QString& message) {
   m_status.connected = connected;
+  if (connected && m_xImu3Host && m_decoder) {
+    m_xImu3Host->reset();  // a new connection: ask again
+    m_xImu3Host->afterFeed(*m_decoder);
+  }
   writeRecording(message.toUtf8(), steadyUs(), true);
   if (connected) {
     emit notice({Notice::Level::Info, Notice::Kind::Reconnected, message});
@@ -638,6 +651,10 @@ void Worker::updateLiveStats() {
   if (m_decoder) {
     const auto& c = m_decoder->counters();
     m_walk->setCounters(toCounters(c));
+    m_status.clippedSamples = c.clippedSamples;
+    if (m_decoder->xImu3() != nullptr) {
+      m_status.device = link::xImu3Summary(m_decoder->deviceInfo(), m_decoder->announcedRateHz());
+    }
     // Bad data: one banner when errors keep coming, at most every 10 s.
     const quint64 bad = c.crcErrors + c.badTextLines + c.rejectedSamples;
     if (bad > m_lastBad + 10 && (m_lastBadNoticeMs < 0 || now - m_lastBadNoticeMs > 10000)) {

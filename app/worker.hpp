@@ -6,6 +6,7 @@
 #pragma once
 
 #include "app/link/recorder.hpp"
+#include "app/link/ximu3_host.hpp"
 #include "app/replay_source.hpp"
 #include "app/sources.hpp"
 #include "app/walk.hpp"
@@ -73,6 +74,9 @@ struct WorkerStatus {
   double walkStart = 0.0;
   double walkEnd = 0.0;
   quint64 seekGeneration = 0;  ///< the last seek the worker applied
+  /// Who the device said it is (x-IMU3: "x-IMU3 0F00DF00, firmware v1.0, 400 Hz binary").
+  QString device;
+  quint64 clippedSamples = 0;  ///< accelerometer at its range (x-IMU3 live or file)
 };
 
 class Worker : public QObject {
@@ -134,6 +138,7 @@ class Worker : public QObject {
   SourceFactory m_factory;
   PipelineConfig m_config;
   std::unique_ptr<link::ByteSource> m_source;
+  std::unique_ptr<link::XImu3Host> m_xImu3Host;  ///< talks to an x-IMU3 once the stream is one
   SourceSpec m_spec;
   std::unique_ptr<io::StreamDecoder> m_decoder;
   std::shared_ptr<Walk> m_walk;

@@ -6,6 +6,9 @@
 #include <QLineEdit>
 #include <QSettings>
 
+#include <algorithm>
+#include <cstdint>
+
 namespace footnav::ui {
 
 void ConnectionBar::setBaud(qint32 baud) {
@@ -54,6 +57,8 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   m_encoding->addItem(tr("Auto"), QStringLiteral("auto"));
   m_encoding->addItem(tr("Binary FNB1"), QStringLiteral("binary"));
   m_encoding->addItem(tr("Text lines"), QStringLiteral("text"));
+  // A real x-IMU3 is found by Auto too; this forces it (and makes the demo one).
+  m_encoding->addItem(tr("x-IMU3"), QStringLiteral("x-imu3"));
   addWidget(m_encoding);
   addSeparator();
   m_connect = new QToolButton;
@@ -87,6 +92,9 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   m_recording = new QLabel;
   m_recording->setMinimumWidth(150);
   addWidget(m_recording);
+  m_device = new QLabel;  // who the device said it is (x-IMU3), and clipping
+  m_device->setObjectName(QStringLiteral("deviceLabel"));
+  addWidget(m_device);
   refreshPorts();
   m_hotplug.setInterval(kHotplugMs);
   connect(&m_hotplug, &QTimer::timeout, this, &ConnectionBar::refreshPorts);
@@ -204,6 +212,20 @@ void ConnectionBar::setStatus(const app::WorkerStatus& st) {
     m_recording->setToolTip(st.recordingPath);
   } else {
     m_recording->clear();
+  }
+  QString device = st.device.toHtmlEscaped();
+  if (st.clippedSamples > 0) {
+    device += tr("  <span style='color:#C62828'>%n sample(s) clipped</span>", "",
+                 static_cast<int>(std::min<quint64>(st.clippedSamples, INT32_MAX)));
+  }
+  if (device != m_deviceShown) {  // only on a change (30 statuses a second)
+    m_deviceShown = device;
+    m_device->setText(device);
+    m_device->setToolTip(
+        st.clippedSamples > 0
+            ? tr("The accelerometer reached its range (x-IMU3: 24 g, 16 g before 2020): a "
+                 "clipped heel strike makes the track drift.")
+            : QString());
   }
 }
 

@@ -46,6 +46,7 @@ class ConnectionBar : public QToolBar {
   [[nodiscard]] QToolButton* connectButton() const { return m_connect; }
   [[nodiscard]] QToolButton* recordButton() const { return m_record; }
   [[nodiscard]] QLabel* recordingLabel() const { return m_recording; }
+  [[nodiscard]] QLabel* deviceLabel() const { return m_device; }
 
  signals:
   void connectRequested(const footnav::app::SourceSpec& spec);
@@ -61,6 +62,8 @@ class ConnectionBar : public QToolBar {
   QToolButton* m_connect;
   QToolButton* m_record;
   QLabel* m_recording;
+  QLabel* m_device;
+  QString m_deviceShown;
   QTimer m_hotplug;
   bool m_live = false;
   int m_shownLive = -1;  ///< what the connect button shows (-1: not set yet)

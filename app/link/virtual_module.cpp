@@ -486,8 +486,11 @@ void VirtualModuleSource::tick() {
 
 void VirtualModuleSource::flushPending(qint64 now) {
   if (m_pending.empty()) return;
-  emit bytesArrived(QByteArray(m_pending.data(), static_cast<qsizetype>(m_pending.size())), now);
+  // Taken first: the receiver may answer from inside the signal (an x-IMU3
+  // host does), and what the module says back goes into m_pending again.
+  const QByteArray bytes(m_pending.data(), static_cast<qsizetype>(m_pending.size()));
   m_pending.clear();
+  emit bytesArrived(bytes, now);
 }
 
 // ---------------------------------------------------------------------------

@@ -47,6 +47,20 @@ io::ximu3::DecoderOptions XImu3Settings::decoderOptions() const {
   return o;
 }
 
+QString xImu3Summary(const Metadata& info, double rateHz) {
+  if (metaValue(info, "protocol") != "x-imu3") return {};
+  QStringList parts{QString::fromStdString(metaValue(info, "device_name", "x-IMU3"))};
+  const auto add = [&](const char* key, const QString& format) {
+    const std::string v = metaValue(info, key);
+    if (!v.empty()) parts << format.arg(QString::fromStdString(v));
+  };
+  add("serial_number", QStringLiteral("%1"));
+  add("firmware_version", QStringLiteral("firmware %1"));
+  if (rateHz > 0) parts << QStringLiteral("%1 Hz").arg(rateHz, 0, 'g', 4);
+  add("form", QStringLiteral("%1"));
+  return parts.join(QStringLiteral(", "));
+}
+
 QByteArray XImu3Command::bytes() const {
   return QByteArray::fromStdString("{\"" + key + "\":" + value + "}\n");
 }

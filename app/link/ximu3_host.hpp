@@ -44,6 +44,10 @@ struct XImu3Command {
   [[nodiscard]] QByteArray bytes() const;
 };
 
+/// "x-IMU3 0F00DF00, firmware v1.0.0, 400 Hz, binary" from the decoder's device
+/// info (empty unless it is an x-IMU3's).
+[[nodiscard]] QString xImu3Summary(const Metadata& info, double rateHz);
+
 /// The commands of the start-up, in order (pure: for tests and the virtual module).
 [[nodiscard]] std::vector<XImu3Command> xImu3StartupCommands(const XImu3Settings& s);
 
