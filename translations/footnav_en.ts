@@ -86,7 +86,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+23"/>
+        <location filename="../ui/connection_bar.cpp" line="+26"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -411,7 +411,7 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+241"/>
+        <location filename="../app/worker.cpp" line="+246"/>
         <source>%1 ends in a cut-off record; every complete record before it was read.</source>
         <translation>%1 ends in a cut-off record; every complete record before it was read.</translation>
     </message>
@@ -441,7 +441,7 @@
         <translation>%1 holds no samples.</translation>
     </message>
     <message numerus="yes">
-        <location line="+22"/>
+        <location line="+24"/>
         <source>%1: %n row(s) skipped (%2 unparsable, %3 with non-increasing time).</source>
         <translation>
             <numerusform>%1: %n row skipped (%2 unparsable, %3 with non-increasing time).</numerusform>
@@ -484,9 +484,25 @@
         <translation>Re-run cancelled.</translation>
     </message>
     <message>
-        <location line="+223"/>
+        <location line="+236"/>
         <source>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</source>
         <translation>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+37"/>
+        <source>%n gap(s) in the data (%1 s in all, longest %2 s): nothing was integrated across them; each track breaks there and resumes at the next stance.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+8"/>
+        <source>Stance watchdog: the foot walked without an accepted stance for more than 1.5 strides; the detector threshold was raised (%n time(s) so far, longest stretch without stance %1 s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -527,7 +543,7 @@
         <translation>Closed %1.</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+65"/>
         <source>Error on %1: %2.</source>
         <translation>Error on %1: %2.</translation>
     </message>
@@ -560,7 +576,7 @@
 <context>
     <name>footnav::link::VirtualModuleSource</name>
     <message>
-        <location filename="../app/link/virtual_module.cpp" line="+228"/>
+        <location filename="../app/link/virtual_module.cpp" line="+420"/>
         <source>virtual module (%1, %2 Hz)</source>
         <translation>virtual module (%1, %2 Hz)</translation>
     </message>
@@ -611,7 +627,7 @@
 <context>
     <name>footnav::ui::AttitudePanel</name>
     <message>
-        <location filename="../ui/attitude_panel.cpp" line="+16"/>
+        <location filename="../ui/attitude_panel.cpp" line="+17"/>
         <source>Attitude of:</source>
         <translation>Attitude of:</translation>
     </message>
@@ -621,7 +637,17 @@
         <translation>Attitude fusion</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+6"/>
+        <source>Raw measurement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Overlay the raw attitude: roll and pitch from the accelerometer, yaw from the tilt-compensated magnetometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Roll, pitch, yaw</source>
         <translation>Roll, pitch, yaw</translation>
     </message>
@@ -644,6 +670,11 @@
         <location line="+0"/>
         <source>yaw</source>
         <translation>yaw</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>raw %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -717,13 +748,18 @@
         <translation>Text lines</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>x-IMU3</source>
+        <translation>x-IMU3</translation>
+    </message>
+    <message>
         <location line="+5"/>
-        <location line="+131"/>
+        <location line="+134"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location line="-112"/>
+        <location line="-115"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
@@ -733,7 +769,7 @@
         <translation>Record the live link: samples as a footnav CSV log and the raw bytes</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+49"/>
         <source>Demo: virtual foot module (paper route)</source>
         <translation>Demo: virtual foot module (paper route)</translation>
     </message>
@@ -751,6 +787,19 @@
         <location line="+8"/>
         <source>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</source>
         <translation>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>  &lt;span style=&apos;color:#C62828&apos;&gt;%n sample(s) clipped&lt;/span&gt;</source>
+        <translation>
+            <numerusform>  &lt;span style=&apos;color:#C62828&apos;&gt;%n sample clipped&lt;/span&gt;</numerusform>
+            <numerusform>  &lt;span style=&apos;color:#C62828&apos;&gt;%n samples clipped&lt;/span&gt;</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The accelerometer reached its range (x-IMU3: 24 g, 16 g before 2020): a clipped heel strike makes the track drift.</source>
+        <translation>The accelerometer reached its range (x-IMU3: 24 g, 16 g before 2020): a clipped heel strike makes the track drift.</translation>
     </message>
 </context>
 <context>
@@ -973,12 +1022,12 @@
         <translation>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</translation>
     </message>
     <message>
-        <location line="+440"/>
+        <location line="+451"/>
         <source>%1 (%2 m)</source>
         <translation>%1 (%2 m)</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+136"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -1011,7 +1060,7 @@
 <context>
     <name>footnav::ui::LaneStrip</name>
     <message>
-        <location filename="../ui/zupt_panel.cpp" line="+22"/>
+        <location filename="../ui/zupt_panel.cpp" line="+25"/>
         <source>raw</source>
         <translation>raw</translation>
     </message>
@@ -1024,7 +1073,7 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+124"/>
+        <location filename="../ui/main_window.cpp" line="+125"/>
         <source>Messages</source>
         <translation>Messages</translation>
     </message>
@@ -1247,24 +1296,32 @@
     </message>
     <message>
         <location line="-249"/>
-        <location line="+250"/>
+        <location line="+253"/>
         <source>lost %1</source>
         <translation>lost %1</translation>
     </message>
     <message>
-        <location line="-249"/>
-        <location line="+250"/>
+        <location line="-252"/>
+        <location line="+253"/>
         <source>CRC errors %1</source>
         <translation>CRC errors %1</translation>
     </message>
     <message>
-        <location line="-249"/>
-        <location line="+251"/>
+        <location line="-252"/>
+        <location line="+254"/>
         <source>stance %1 %</source>
         <translation>stance %1 %</translation>
     </message>
+    <message numerus="yes">
+        <location line="-5"/>
+        <source>lost %1, %n gap(s) held</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+36"/>
+        <location line="+42"/>
         <source>&amp;Export</source>
         <translation>&amp;Export</translation>
     </message>
@@ -1302,6 +1359,16 @@
         <location line="+1"/>
         <source>PDF document (*.pdf)</source>
         <translation>PDF document (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Paper figures (Figures 8-17, Tables 2-4)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Folder for the paper figures</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1351,11 +1418,30 @@
     <message>
         <location line="+15"/>
         <location line="+14"/>
+        <location line="+26"/>
         <source>There is no walk to export.</source>
         <translation>There is no walk to export.</translation>
     </message>
+    <message numerus="yes">
+        <location line="+13"/>
+        <source>Wrote %n paper figure(s) and table(s) to %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+45"/>
+        <location line="+3"/>
+        <source>; not made: see README.txt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Paper figures not made: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>The saved parameters could not be read (%1); the defaults are used.</source>
         <translation>The saved parameters could not be read (%1); the defaults are used.</translation>
     </message>
@@ -1645,7 +1731,7 @@
 <context>
     <name>footnav::ui::RawPanel</name>
     <message>
-        <location filename="../ui/raw_panel.cpp" line="+15"/>
+        <location filename="../ui/raw_panel.cpp" line="+16"/>
         <source>Live window:</source>
         <translation>Live window:</translation>
     </message>
@@ -1660,7 +1746,27 @@
         <translation>How much of the live stream the time plots show</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+2"/>
+        <source>Denoised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Overlay the wavelet-denoised accelerometer and gyroscope (the prefilter&apos;s settings)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Wavelet-denoised accelerometer and gyroscope overlaid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not denoised: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Accelerometer</source>
         <translation>Accelerometer</translation>
     </message>
@@ -1690,12 +1796,17 @@
         <translation>µT</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
+        <source>%1 denoised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>no magnetometer in this walk</source>
         <translation>no magnetometer in this walk</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+49"/>
         <source>t %1 s  a %2 %3 %4  ω %5 %6 %7</source>
         <translation>t %1 s  a %2 %3 %4  ω %5 %6 %7</translation>
     </message>
@@ -1778,19 +1889,19 @@ Profile key: %4</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+51"/>
+        <location line="+77"/>
         <location line="+35"/>
         <location line="+4"/>
         <location line="+29"/>
-        <location line="+43"/>
-        <location line="+116"/>
+        <location line="+82"/>
+        <location line="+119"/>
         <location line="+39"/>
         <location line="+8"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-324"/>
+        <location line="-392"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>Local gravity, the same value in the detector and the mechanization.</translation>
     </message>
@@ -1827,13 +1938,17 @@ Profile key: %4</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+5"/>
         <location line="+4"/>
-        <location line="+73"/>
+        <location line="+14"/>
+        <location line="+4"/>
+        <location line="+24"/>
+        <location line="+62"/>
         <location line="+12"/>
         <location line="+4"/>
         <location line="+5"/>
-        <location line="+151"/>
+        <location line="+20"/>
+        <location line="+4"/>
+        <location line="+169"/>
         <location line="+8"/>
         <location line="+31"/>
         <location line="+60"/>
@@ -1841,12 +1956,7 @@ Profile key: %4</translation>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-352"/>
-        <source>A longer gap (a pause, an unplugged cable) is integrated as this long.</source>
-        <translation>A longer gap (a pause, an unplugged cable) is integrated as this long.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="-405"/>
         <source>Initial alignment</source>
         <translation>Initial alignment</translation>
     </message>
@@ -1876,12 +1986,15 @@ Profile key: %4</translation>
         <translation>Motion threshold</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <location line="+22"/>
+        <location line="-13"/>
+        <location line="+13"/>
+        <location line="+16"/>
+        <location line="+19"/>
         <location line="+8"/>
         <location line="+47"/>
         <location line="+21"/>
-        <location line="+62"/>
+        <location line="+43"/>
+        <location line="+61"/>
         <location line="+4"/>
         <location line="+132"/>
         <location line="+8"/>
@@ -1889,7 +2002,7 @@ Profile key: %4</translation>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-303"/>
+        <location line="-358"/>
         <source>An angular rate above this ends the initial still period.</source>
         <translation>An angular rate above this ends the initial still period.</translation>
     </message>
@@ -1910,20 +2023,20 @@ Profile key: %4</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+126"/>
-        <location line="+131"/>
+        <location line="+178"/>
+        <location line="+134"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>deg</source>
         <translation>deg</translation>
     </message>
     <message>
-        <location line="-268"/>
+        <location line="-323"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>Angle from true to magnetic north, east positive; turns magnetic heading into true.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+17"/>
         <source>Attitude fusion</source>
         <translation>Attitude fusion</translation>
     </message>
@@ -2164,7 +2277,7 @@ Profile key: %4</translation>
         <translation>Stance while the SHOE statistic stays below this.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+43"/>
         <source>KF</source>
         <translation>KF</translation>
     </message>
@@ -2260,7 +2373,8 @@ Profile key: %4</translation>
         <translation>Velocity</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-199"/>
+        <location line="+199"/>
         <location line="+16"/>
         <source>m/s</source>
         <translation>m/s</translation>
@@ -2341,7 +2455,7 @@ Profile key: %4</translation>
         <translation>Standard deviation of the position hold pseudo-measurement.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Zero angular-rate update</source>
         <translation>Zero angular-rate update</translation>
     </message>
@@ -2391,14 +2505,208 @@ Profile key: %4</translation>
         <translation>Innovation clip</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-216"/>
+        <location line="+216"/>
         <location line="+34"/>
         <location line="+39"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location line="-72"/>
+        <location line="-325"/>
+        <source>A longer step, short of a gap, is integrated as this long.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gap in the data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A longer step (lost rows, a reconnect) is never integrated: the estimators hold until the next stance and resume there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gap speed uncertainty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Walking-speed uncertainty that widens the position covariance over a gap.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gap heading uncertainty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Heading uncertainty gained per second of gap.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Quiet start test</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Quiet start floor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The quiet start test never fires below this rate deviation.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quiet start guard</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dropped before the first motion the quiet start test finds.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+97"/>
+        <source>Adaptive threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adapt to the walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scale the thresholds by tau from the quietest window of the last stride.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Adaptation window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Searched for the quietest window; at least one stride.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quietest window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length of the quietest window whose level sets tau.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Adaptation gain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <location line="+11"/>
+        <location line="+4"/>
+        <source>×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-18"/>
+        <source>tau = this times the quiet level (never below 1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Largest adapted tau</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The adapted thresholds never exceed this many times the fixed ones.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stance watchdog</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Raise tau while the foot walks without an accepted stance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog after</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>strides</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stride periods without stance before the watchdog acts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog boost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Factor tau is raised by at each action.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog largest tau</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The watchdog never raises tau above this.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gait rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Peak rate of the last window above which the foot is taken to be walking.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+53"/>
+        <source>Heading as consider state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</source>
         <translation>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</translation>
     </message>
@@ -3012,7 +3320,57 @@ Profile key: %4</translation>
         <translation>σ²|a|</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+2"/>
+        <source>adapted T ω</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Detector</source>
+        <translation type="unfinished">Detector</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Velocity of:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Velocity (ZUPT-corrected), stance shaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>m/s</source>
+        <translation type="unfinished">m/s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>east</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>north</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ground speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Velocity</source>
+        <translation type="unfinished">Velocity</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>T a,min %1</source>
         <translation>T a,min %1</translation>
     </message>
@@ -3032,7 +3390,7 @@ Profile key: %4</translation>
         <translation>T σa %1</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+34"/>
         <source>Stance: %1 %</source>
         <translation>Stance: %1 %</translation>
     </message>
