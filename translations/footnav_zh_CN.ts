@@ -488,15 +488,15 @@
     <message numerus="yes">
         <location line="+37"/>
         <source>%n gap(s) in the data (%1 s in all, longest %2 s): nothing was integrated across them; each track breaks there and resumes at the next stance.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>数据中有 %n 处间断（共 %1 秒，最长 %2 秒）：未跨越间断积分；每条轨迹在此断开，并在下一次静止时恢复。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <location line="+8"/>
         <source>Stance watchdog: the foot walked without an accepted stance for more than 1.5 strides; the detector threshold was raised (%n time(s) so far, longest stretch without stance %1 s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>静止看门狗：脚在超过 1.5 个步幅内行走而未检测到静止；检测阈值已提高（迄今 %n 次，最长无静止时段 %1 秒）。</numerusform>
         </translation>
     </message>
 </context>
@@ -634,12 +634,12 @@
     <message>
         <location line="+6"/>
         <source>Raw measurement</source>
-        <translation type="unfinished"></translation>
+        <translation>原始测量</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Overlay the raw attitude: roll and pitch from the accelerometer, yaw from the tilt-compensated magnetometer</source>
-        <translation type="unfinished"></translation>
+        <translation>叠加原始姿态：由加速度计得横滚和俯仰，由倾斜补偿磁力计得偏航</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -669,7 +669,7 @@
     <message>
         <location line="+10"/>
         <source>raw %1</source>
-        <translation type="unfinished"></translation>
+        <translation>原始 %1</translation>
     </message>
 </context>
 <context>
@@ -1309,8 +1309,8 @@
     <message numerus="yes">
         <location line="-5"/>
         <source>lost %1, %n gap(s) held</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>丢失 %1，%n 处间断已保持</numerusform>
         </translation>
     </message>
     <message>
@@ -1356,12 +1356,12 @@
     <message>
         <location line="+3"/>
         <source>Paper figures (Figures 8-17, Tables 2-4)…</source>
-        <translation type="unfinished"></translation>
+        <translation>论文图表（图 8-17，表 2-4）…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Folder for the paper figures</source>
-        <translation type="unfinished"></translation>
+        <translation>论文图表的文件夹</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1418,19 +1418,19 @@
     <message numerus="yes">
         <location line="+13"/>
         <source>Wrote %n paper figure(s) and table(s) to %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已将 %n 个论文图表写入 %1</numerusform>
         </translation>
     </message>
     <message>
         <location line="+3"/>
         <source>; not made: see README.txt</source>
-        <translation type="unfinished"></translation>
+        <translation>；未生成的：见 README.txt</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Paper figures not made: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>论文图表未生成：%1</translation>
     </message>
     <message>
         <location line="+26"/>
@@ -1739,22 +1739,22 @@
     <message>
         <location line="+2"/>
         <source>Denoised</source>
-        <translation type="unfinished"></translation>
+        <translation>去噪</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Overlay the wavelet-denoised accelerometer and gyroscope (the prefilter&apos;s settings)</source>
-        <translation type="unfinished"></translation>
+        <translation>叠加小波去噪后的加速度计和陀螺仪（使用预滤波器的设置）</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>Wavelet-denoised accelerometer and gyroscope overlaid</source>
-        <translation type="unfinished"></translation>
+        <translation>已叠加小波去噪后的加速度计和陀螺仪</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Not denoised: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>未去噪：%1</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -1789,7 +1789,7 @@
     <message>
         <location line="+18"/>
         <source>%1 denoised</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 去噪</translation>
     </message>
     <message>
         <location line="+17"/>
@@ -1886,13 +1886,13 @@ Profile key: %4</source>
         <location line="+29"/>
         <location line="+82"/>
         <location line="+119"/>
-        <location line="+39"/>
+        <location line="+43"/>
         <location line="+8"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-392"/>
+        <location line="-396"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
     </message>
@@ -1941,13 +1941,14 @@ Profile key: %4</source>
         <location line="+4"/>
         <location line="+169"/>
         <location line="+8"/>
-        <location line="+31"/>
+        <location line="+8"/>
+        <location line="+27"/>
         <location line="+60"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-405"/>
+        <location line="-409"/>
         <source>Initial alignment</source>
         <translation>初始对准</translation>
     </message>
@@ -1987,13 +1988,13 @@ Profile key: %4</source>
         <location line="+43"/>
         <location line="+61"/>
         <location line="+4"/>
-        <location line="+132"/>
+        <location line="+136"/>
         <location line="+8"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-358"/>
+        <location line="-362"/>
         <source>An angular rate above this ends the initial still period.</source>
         <translation>角速率超过此值即结束初始静止段。</translation>
     </message>
@@ -2015,14 +2016,14 @@ Profile key: %4</source>
     <message>
         <location line="+0"/>
         <location line="+178"/>
-        <location line="+134"/>
+        <location line="+138"/>
         <location line="+8"/>
         <location line="+4"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-327"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>真北到磁北的夹角，东偏为正；用于将磁航向换算为真航向。</translation>
     </message>
@@ -2506,107 +2507,107 @@ Profile key: %4</source>
     <message>
         <location line="-325"/>
         <source>A longer step, short of a gap, is integrated as this long.</source>
-        <translation type="unfinished"></translation>
+        <translation>更长但未构成间断的步长按此长度积分。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Gap in the data</source>
-        <translation type="unfinished"></translation>
+        <translation>数据间断</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>A longer step (lost rows, a reconnect) is never integrated: the estimators hold until the next stance and resume there.</source>
-        <translation type="unfinished"></translation>
+        <translation>更长的步长（丢失的行、重新连接）从不积分：估计器保持状态，直到下一次静止并在那里恢复。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Gap speed uncertainty</source>
-        <translation type="unfinished"></translation>
+        <translation>间断速度不确定度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Walking-speed uncertainty that widens the position covariance over a gap.</source>
-        <translation type="unfinished"></translation>
+        <translation>在间断期间扩大位置协方差的步行速度不确定度。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Gap heading uncertainty</source>
-        <translation type="unfinished"></translation>
+        <translation>间断航向不确定度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Heading uncertainty gained per second of gap.</source>
-        <translation type="unfinished"></translation>
+        <translation>间断每秒增加的航向不确定度。</translation>
     </message>
     <message>
         <location line="+23"/>
         <source>Quiet start test</source>
-        <translation type="unfinished"></translation>
+        <translation>静止起始检验</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</source>
-        <translation type="unfinished"></translation>
+        <translation>当角速率偏离其前段离散度的此倍数时，静止窗口结束（0：整个窗口）。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Quiet start floor</source>
-        <translation type="unfinished"></translation>
+        <translation>静止起始下限</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The quiet start test never fires below this rate deviation.</source>
-        <translation type="unfinished"></translation>
+        <translation>角速率偏差低于此值时，静止起始检验从不触发。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Quiet start guard</source>
-        <translation type="unfinished"></translation>
+        <translation>静止起始保护</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Dropped before the first motion the quiet start test finds.</source>
-        <translation type="unfinished"></translation>
+        <translation>在静止起始检验发现的首次运动之前舍弃的时间。</translation>
     </message>
     <message>
         <location line="+97"/>
         <source>Adaptive threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>自适应阈值</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Adapt to the walk</source>
-        <translation type="unfinished"></translation>
+        <translation>适应步行</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Scale the thresholds by tau from the quietest window of the last stride.</source>
-        <translation type="unfinished"></translation>
+        <translation>用上一步幅中最安静窗口得到的 tau 缩放阈值。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Adaptation window</source>
-        <translation type="unfinished"></translation>
+        <translation>自适应窗口</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Searched for the quietest window; at least one stride.</source>
-        <translation type="unfinished"></translation>
+        <translation>在其中搜索最安静的窗口；至少一个步幅。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Quietest window</source>
-        <translation type="unfinished"></translation>
+        <translation>最安静窗口</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Length of the quietest window whose level sets tau.</source>
-        <translation type="unfinished"></translation>
+        <translation>其水平决定 tau 的最安静窗口的长度。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Adaptation gain</source>
-        <translation type="unfinished"></translation>
+        <translation>自适应增益</translation>
     </message>
     <message>
         <location line="+0"/>
@@ -2614,87 +2615,87 @@ Profile key: %4</source>
         <location line="+11"/>
         <location line="+4"/>
         <source>×</source>
-        <translation type="unfinished"></translation>
+        <translation>×</translation>
     </message>
     <message>
         <location line="-18"/>
         <source>tau = this times the quiet level (never below 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>tau = 此值乘以安静水平（从不低于 1）。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Largest adapted tau</source>
-        <translation type="unfinished"></translation>
+        <translation>最大自适应 tau</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The adapted thresholds never exceed this many times the fixed ones.</source>
-        <translation type="unfinished"></translation>
+        <translation>自适应阈值从不超过固定阈值的此倍数。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Stance watchdog</source>
-        <translation type="unfinished"></translation>
+        <translation>静止看门狗</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Raise tau while the foot walks without an accepted stance.</source>
-        <translation type="unfinished"></translation>
+        <translation>当脚行走而没有检测到静止时提高 tau。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Watchdog after</source>
-        <translation type="unfinished"></translation>
+        <translation>看门狗触发于</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>strides</source>
-        <translation type="unfinished"></translation>
+        <translation>步幅</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stride periods without stance before the watchdog acts.</source>
-        <translation type="unfinished"></translation>
+        <translation>看门狗动作前无静止的步幅周期数。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Watchdog boost</source>
-        <translation type="unfinished"></translation>
+        <translation>看门狗提升</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Factor tau is raised by at each action.</source>
-        <translation type="unfinished"></translation>
+        <translation>每次动作时 tau 提高的倍数。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Watchdog largest tau</source>
-        <translation type="unfinished"></translation>
+        <translation>看门狗最大 tau</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The watchdog never raises tau above this.</source>
-        <translation type="unfinished"></translation>
+        <translation>看门狗从不把 tau 提高到此值以上。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Gait rate</source>
-        <translation type="unfinished"></translation>
+        <translation>步态角速率</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Peak rate of the last window above which the foot is taken to be walking.</source>
-        <translation type="unfinished"></translation>
+        <translation>上一窗口的峰值角速率高于此值时，认为脚在行走。</translation>
     </message>
     <message>
         <location line="+53"/>
         <source>Heading as consider state</source>
-        <translation type="unfinished"></translation>
+        <translation>航向作为考虑状态</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt).</source>
-        <translation type="unfinished"></translation>
+        <translation>零速更新不修正偏航和垂直陀螺零偏（Schmidt）。</translation>
     </message>
     <message>
         <location line="+19"/>
@@ -2928,6 +2929,16 @@ Profile key: %4</source>
         <location line="+1"/>
         <source>Horizontal acceleration above this shows the foot moving.</source>
         <translation>水平加速度高于此值表示脚在运动。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Slide refractory time</source>
+        <translation>滑动不应期</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No second slide is called within this time of one (a slide is rare).</source>
+        <translation>在一次滑动后的此时间内不判定第二次滑动（滑动很少见）。</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -3313,52 +3324,52 @@ Profile key: %4</source>
     <message>
         <location line="+2"/>
         <source>adapted T ω</source>
-        <translation type="unfinished"></translation>
+        <translation>自适应 T ω</translation>
     </message>
     <message>
         <location line="+24"/>
         <source>Detector</source>
-        <translation type="unfinished">检测器</translation>
+        <translation>检测器</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Velocity of:</source>
-        <translation type="unfinished"></translation>
+        <translation>速度来自：</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Velocity (ZUPT-corrected), stance shaded</source>
-        <translation type="unfinished"></translation>
+        <translation>速度（零速修正后），静止区间加阴影</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>m/s</source>
-        <translation type="unfinished">m/s</translation>
+        <translation>m/s</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>east</source>
-        <translation type="unfinished"></translation>
+        <translation>东</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>north</source>
-        <translation type="unfinished"></translation>
+        <translation>北</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>up</source>
-        <translation type="unfinished"></translation>
+        <translation>天</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>ground speed</source>
-        <translation type="unfinished"></translation>
+        <translation>地速</translation>
     </message>
     <message>
         <location line="+12"/>
         <source>Velocity</source>
-        <translation type="unfinished">速度</translation>
+        <translation>速度</translation>
     </message>
     <message>
         <location line="+24"/>
