@@ -357,7 +357,7 @@ void MainWindow::fixStatusLabelSizes() {
   const std::array<std::pair<QLabel*, QString>, 5> widest = {{
       {m_sbRate, tr("%1 Hz").arg(8888)},
       {m_sbSamples, tr("%1 samples").arg(88888888)},
-      {m_sbLost, tr("lost %1").arg(8888888)},
+      {m_sbLost, tr("lost %1, %n gap(s) held", "", 888).arg(8888888)},
       {m_sbCrc, tr("CRC errors %1").arg(888888)},
       {m_sbStance, tr("stance %1 %").arg(100)},
   }};

@@ -46,19 +46,19 @@ std::size_t quietPrefix(const std::vector<ImuSample>& samples, const AlignmentCo
   return n;
 }
 
-Alignment alignStill(const std::vector<ImuSample>& all, const AlignmentConfig& cfg,
+Alignment alignStill(const std::vector<ImuSample>& samples, const AlignmentConfig& cfg,
                      std::optional<double> headingDeg) {
   Alignment a;
   // Only the quiet part: a still start often ends with the first, slow
   // motion of the foot, which the stance detector still calls still and
   // which would otherwise enter the gyro bias (docs/decisions.md).
-  const std::vector<ImuSample> samples(
-      all.begin(), all.begin() + static_cast<std::ptrdiff_t>(quietPrefix(all, cfg)));
+  const std::vector<ImuSample> quiet(
+      samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(quietPrefix(samples, cfg)));
   Vec3 f = Vec3::Zero();
   Vec3 w = Vec3::Zero();
   Vec3 m = Vec3::Zero();
   std::size_t nMag = 0;
-  for (const ImuSample& s : samples) {
+  for (const ImuSample& s : quiet) {
     f += s.acc;
     w += s.gyr;
     if (s.hasMag()) {
@@ -66,7 +66,7 @@ Alignment alignStill(const std::vector<ImuSample>& all, const AlignmentConfig& c
       ++nMag;
     }
   }
-  const double n = static_cast<double>(samples.size());
+  const double n = static_cast<double>(quiet.size());
   f /= n;
   w /= n;
   // Tilt: the rotation that maps measured "up" in b onto n's up (1.3 step 2).
@@ -91,8 +91,8 @@ Alignment alignStill(const std::vector<ImuSample>& all, const AlignmentConfig& c
   a.q = (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * qLevel).normalized();
   a.headingDeg = yaw * kRadToDeg;
   a.gyroBias = cfg.gyroBias ? w : Vec3::Zero();
-  a.samples = samples.size();
-  a.seconds = samples.size() > 1 ? samples.back().t - samples.front().t : 0.0;
+  a.samples = quiet.size();
+  a.seconds = quiet.size() > 1 ? quiet.back().t - quiet.front().t : 0.0;
   a.done = true;
   return a;
 }

@@ -624,7 +624,7 @@ struct StreamDecoder::Impl {
   }
 };
 
-StreamDecoder::StreamDecoder(Encoding forced, ximu3::DecoderOptions xImu3)
+StreamDecoder::StreamDecoder(Encoding forced, const ximu3::DecoderOptions& xImu3)
     : m_impl(std::make_shared<Impl>(xImu3)) {
   m_impl->forced = forced;
   m_impl->mode = forced;

@@ -64,7 +64,7 @@ struct ModuleStatus {
 /// sample kept (so the first sample has t = 0), as in the conformance vectors.
 class StreamDecoder {
  public:
-  explicit StreamDecoder(Encoding forced = Encoding::Auto, ximu3::DecoderOptions xImu3 = {});
+  explicit StreamDecoder(Encoding forced = Encoding::Auto, const ximu3::DecoderOptions& xImu3 = {});
 
   /// Decodes `bytes`, appending complete samples to `out`.
   void feed(std::span<const std::uint8_t> bytes, std::vector<ImuSample>& out);

@@ -96,9 +96,9 @@ SimFloor makeOffice(std::uint64_t seed, double routeMetres) {
   for (int j = 0; j + 1 < ny; ++j) {
     for (int i = 0; i + 1 < nx; ++i) {
       const double bx0 = xs[static_cast<std::size_t>(i)] + cw / 2.0;
-      const double bx1 = xs[static_cast<std::size_t>(i + 1)] - cw / 2.0;
+      const double bx1 = xs[static_cast<std::size_t>(i) + 1] - cw / 2.0;
       const double by0 = ys[static_cast<std::size_t>(j)] + cw / 2.0;
-      const double by1 = ys[static_cast<std::size_t>(j + 1)] - cw / 2.0;
+      const double by1 = ys[static_cast<std::size_t>(j) + 1] - cw / 2.0;
       addOutline(f, bx0, by0, bx1, by1);
       const double ymid = by0 + (by1 - by0) * rng.uniform(0.4, 0.6);
       addWall(f, bx0, ymid, bx1, ymid);
@@ -115,7 +115,7 @@ SimFloor makeOffice(std::uint64_t seed, double routeMetres) {
           addWall(f, cx[static_cast<std::size_t>(c)], ry0, cx[static_cast<std::size_t>(c)], ry1);
         for (int c = 0; c < cols; ++c) {
           const double rx0 = cx[static_cast<std::size_t>(c)];
-          const double rx1 = cx[static_cast<std::size_t>(c + 1)];
+          const double rx1 = cx[static_cast<std::size_t>(c) + 1];
           // Sides facing a corridor: the row's outer side, and the block's ends.
           std::vector<int> sides{row == 0 ? 0 : 1};  // 0 bottom, 1 top, 2 left, 3 right
           if (c == 0) sides.push_back(2);
@@ -150,7 +150,7 @@ SimFloor makeOffice(std::uint64_t seed, double routeMetres) {
 
   // The route: corridor to corridor, never straight back, into about half of
   // the rooms passed (in through the door, two points inside, out again).
-  int at = static_cast<int>(rng.below(static_cast<std::uint64_t>(nx * ny)));
+  int at = static_cast<int>(rng.below(static_cast<std::uint64_t>(nx) * static_cast<std::uint64_t>(ny)));
   int cameBy = -1;
   {
     const auto [x0, y0] = nodeXY(at);

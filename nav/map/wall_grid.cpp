@@ -74,7 +74,7 @@ bool WallGrid::crosses(const Vec2& a, const Vec2& b) const {
   return crossesPx(m_a * a + m_b, m_a * b + m_b);
 }
 
-bool WallGrid::crossesPx(Vec2 a, Vec2 b) const {
+bool WallGrid::crossesPx(const Vec2& a, const Vec2& b) const {
   if (!a.allFinite() || !b.allFinite()) return true;
   // Outside the image every cell is a wall: an end out there is a crossing.
   const auto outside = [this](const Vec2& p) {

@@ -65,7 +65,7 @@ class WallGrid {
   [[nodiscard]] bool crosses(const Vec2& a, const Vec2& b) const;
 
  private:
-  [[nodiscard]] bool crossesPx(Vec2 a, Vec2 b) const;
+  [[nodiscard]] bool crossesPx(const Vec2& a, const Vec2& b) const;
 
   int m_width = 0;
   int m_height = 0;

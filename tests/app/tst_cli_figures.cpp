@@ -12,6 +12,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_run.hpp"
+
 #include <cmath>
 
 class TestCliFigures : public QObject {
@@ -20,22 +22,8 @@ class TestCliFigures : public QObject {
  private:
   QTemporaryDir m_dir;
 
-  struct Run {
-    int code = -1;
-    QByteArray out;
-    QByteArray err;
-  };
-
-  static Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(FOOTNAV_CLI), args);
-    Run r;
-    if (!p.waitForFinished(300000)) return r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-  }
+  using Run = footnav::testing::CliRun;
+  static Run cli(const QStringList& args) { return footnav::testing::runCli(args); }
 
   QString path(const QString& name) const { return m_dir.filePath(name); }
   static QString data(const QString& rel) { return QStringLiteral(FOOTNAV_TEST_DATA "/") + rel; }
