@@ -1,8 +1,8 @@
 #include "nav/zupt/detector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
 
 namespace footnav {
 namespace {
@@ -22,6 +22,7 @@ ZuptDetector::ZuptDetector(const DetectorConfig& cfg, double gravity, double rat
           1, static_cast<std::size_t>(std::lround(cfg.adaptQuietSeconds * m_rateHz)))),
       m_adaptN(std::max<std::size_t>(
           2, static_cast<std::size_t>(std::lround(cfg.adaptWindow * m_rateHz)))),
+      m_period(static_cast<std::size_t>(std::lround(1.2 * m_rateHz))),
       m_varHalf(halfWindow(cfg.varianceWindow, rateHz, 1)),
       m_shoeHalf(halfWindow(cfg.shoeWindow, rateHz, 0)),
       // The variance is plotted for both detectors: look ahead far enough for it.
@@ -170,6 +171,12 @@ void ZuptDetector::watch(std::size_t k, bool stance) {
       m_periods.push_back(k - m_lastStanceStart);
       if (m_periods.size() > 5) m_periods.pop_front();
       m_longestNoStance = std::max(m_longestNoStance, k - m_lastStanceEnd);
+      // The stride period: the median of the last few stance-to-stance times.
+      std::array<std::size_t, 5> p{};
+      std::copy(m_periods.begin(), m_periods.end(), p.begin());
+      const auto n = static_cast<std::ptrdiff_t>(m_periods.size());
+      std::nth_element(p.begin(), p.begin() + n / 2, p.begin() + n);
+      m_period = p[static_cast<std::size_t>(n / 2)];
     }
     m_lastStanceStart = k;
     m_seenStance = true;
@@ -180,14 +187,7 @@ void ZuptDetector::watch(std::size_t k, bool stance) {
   m_prevStance = stance;
   // Also before the first stance: a walk that starts moving unseen.
   if (!m_cfg.watchdog || stance) return;
-  // The stride period: the median of the last few stance-to-stance times
-  // (1.2 s until there are any).
-  std::vector<std::size_t> p(m_periods.begin(), m_periods.end());
-  std::size_t period = static_cast<std::size_t>(std::lround(1.2 * m_rateHz));
-  if (!p.empty()) {
-    std::nth_element(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(p.size() / 2), p.end());
-    period = p[p.size() / 2];
-  }
+  const std::size_t period = m_period;
   const auto late = static_cast<std::size_t>(m_cfg.watchdogStrides * static_cast<double>(period));
   const bool walking = !m_maxW.empty() && m_maxW.front().second > m_cfg.gaitGyro;
   if (!walking || k < m_lastStanceEnd + late || k < m_nextBoostAt) return;

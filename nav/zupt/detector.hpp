@@ -79,6 +79,7 @@ class ZuptDetector {
   std::size_t m_lastStanceStart = 0;
   std::size_t m_nextBoostAt = 0;
   std::deque<std::size_t> m_periods;  ///< recent stance-start to stance-start, samples
+  std::size_t m_period;               ///< their median (1.2 s until there are any)
   std::size_t m_watchdogActions = 0;
   std::size_t m_longestNoStance = 0;
   bool m_boostedNow = false;
