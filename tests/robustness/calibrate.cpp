@@ -299,12 +299,13 @@ std::string f1(double x, const char* fmt = "%.2f") {
 
 int main(int argc, char** argv) {
   std::string testData = FOOTNAV_TEST_DATA;
-  std::string shared = "/work/shared/data";
+  std::string shared;  // the walks new in issue 12: in tests/data too now
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--test-data") testData = argv[i + 1];
     if (a == "--shared") shared = argv[i + 1];
   }
+  if (shared.empty()) shared = testData;
   std::vector<Walk> walks = {
       {"x-io short (400 Hz)",
        testData + "/xio-gait-tracking/short_walk.csv",
