@@ -69,11 +69,9 @@ Alignment alignStill(const std::vector<ImuSample>& samples, const AlignmentConfi
   const double n = static_cast<double>(quiet.size());
   f /= n;
   w /= n;
-  // Tilt: the rotation that maps measured "up" in b onto n's up (1.3 step 2).
-  const Quat qTilt = Quat::FromTwoVectors(f.normalized(), Vec3::UnitZ());
-  // Remove the yaw FromTwoVectors may have introduced so that "no heading" is yaw 0.
-  const Vec3 rpy = rollPitchYaw(qTilt);
-  const Quat qLevel = fromRollPitchYaw(rpy.x(), rpy.y(), 0.0);
+  // Tilt: the rotation that maps measured "up" in b onto n's up (1.3 step 2),
+  // yaw 0 so that "no heading" is yaw 0.
+  const Quat qLevel = levelAttitude(f, 0.0);
   double yaw = 0.0;
   a.headingSource = "none";
   if (nMag > 0) {

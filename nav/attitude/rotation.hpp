@@ -47,6 +47,15 @@ namespace footnav {
               Eigen::AngleAxisd(roll, Vec3::UnitX()));
 }
 
+/// The level attitude whose body "up" is `upBody` (a still module's specific
+/// force), with the given yaw: roll and pitch from gravity (algorithms.md 1.3
+/// step 2), the yaw FromTwoVectors would introduce replaced by `yaw`.
+[[nodiscard]] inline Quat levelAttitude(const Vec3& upBody, double yaw) {
+  const Quat tilt = Quat::FromTwoVectors(upBody.normalized(), Vec3::UnitZ());
+  const Vec3 rpy = rollPitchYaw(tilt);
+  return fromRollPitchYaw(rpy.x(), rpy.y(), yaw);
+}
+
 /// Wraps an angle to (-pi, pi].
 [[nodiscard]] inline double wrapPi(double a) {
   a = std::fmod(a + kPi, 2.0 * kPi);

@@ -43,9 +43,7 @@ Vec3 activationWeights(const Vec3& v, const Mat3& s, double kappa) {
 }  // namespace
 
 Quat relevelKeepingYaw(const Quat& before, const Vec3& upBody) {
-  const Quat tilt = Quat::FromTwoVectors(upBody.normalized(), Vec3::UnitZ());
-  const Vec3 rpy = rollPitchYaw(tilt);
-  return fromRollPitchYaw(rpy.x(), rpy.y(), yawOf(before)).normalized();
+  return levelAttitude(upBody, yawOf(before)).normalized();
 }
 
 // ---------------------------------------------------------------- gaps
