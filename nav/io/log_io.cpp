@@ -53,6 +53,12 @@ std::string toString(LogFormat f) {
       return "raw6";
     case LogFormat::XImu3:
       return "x-imu3";
+    case LogFormat::Fnb1:
+      return "fnb1";
+    case LogFormat::Text:
+      return "text";
+    case LogFormat::OpenShoeStream:
+      return "openshoe-stream";
   }
   return "auto";
 }
@@ -66,9 +72,12 @@ LogFormat logFormatFromString(std::string_view s) {
   if (s == "openshoe") return LogFormat::OpenShoe;
   if (s == "raw6") return LogFormat::Raw6;
   if (s == "x-imu3" || s == "ximu3") return LogFormat::XImu3;
-  throw std::invalid_argument(
-      "unknown log format '" + std::string(s) +
-      "' (expected auto, footnav, xio, ucr, gaitmap, openshoe, raw6 or x-imu3)");
+  if (s == "fnb1") return LogFormat::Fnb1;
+  if (s == "text") return LogFormat::Text;
+  if (s == "openshoe-stream") return LogFormat::OpenShoeStream;
+  throw std::invalid_argument("unknown log format '" + std::string(s) +
+                              "' (expected auto, footnav, xio, ucr, gaitmap, openshoe, raw6, "
+                              "x-imu3, fnb1, text or openshoe-stream)");
 }
 
 namespace detail {

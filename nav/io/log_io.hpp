@@ -37,6 +37,9 @@ enum class LogFormat {
   OpenShoe,   ///< OpenShoe MicroStrain `data_inert.txt` (g, rad/s, Gauss, host time stamps)
   Raw6,       ///< no header, no time: `ax,ay,az,gx,gy,gz` in m/s^2 and rad/s at a given rate
   XImu3,      ///< an x-IMU3 byte stream as received or logged (nav/io/ximu3.hpp), by content
+  Fnb1,       ///< an FNB1 byte stream as a serial terminal captures it (nav/io/stream_file.hpp)
+  Text,       ///< a text-protocol capture (serial-protocol.md 2), by content
+  OpenShoeStream,  ///< an OpenShoe / oblu byte stream (nav/io/openshoe.hpp)
 };
 
 enum class Foot { Left, Right };
@@ -78,7 +81,12 @@ struct ReadOptions {
   double rateHz = 0.0;
 };
 
-/// Reads a walk log from a file (any supported layout). Throws InputError.
+/// 1 / the median sample interval (0 with fewer than two samples or no
+/// interval): the one rate guess of every reader, the window and the CLI.
+[[nodiscard]] double medianRateHz(const std::vector<ImuSample>& samples);
+
+/// Reads a walk log from a file (any supported layout, and the byte streams
+/// of nav/io/stream_file.hpp, told apart by content). Throws InputError.
 [[nodiscard]] WalkLog readLog(const std::string& path, const ReadOptions& opts = {});
 /// Same, from text already in memory; `name` is used in messages.
 [[nodiscard]] WalkLog parseLog(std::string_view text, const std::string& name,

@@ -4,6 +4,7 @@
 #include "nav/io/file_util.hpp"
 #include "nav/io/foreign_log_reader.hpp"
 #include "nav/io/log_io.hpp"
+#include "nav/io/stream_file.hpp"
 #include "nav/io/text_util.hpp"
 #include "nav/io/ximu3.hpp"
 
@@ -346,7 +347,8 @@ struct Header {
       throw InputError(name, h.line,
                        "unrecognised header '" + std::string(body.substr(0, 80)) +
                            "' (expected footnav CSV v1, x-io NGIMU, UCR, gaitmap, OpenShoe or "
-                           "six-number rows)");
+                           "six-number rows, or a foot module's byte stream: FNB1, text "
+                           "protocol, OpenShoe, x-IMU3, FNRAW1)");
     }
     return h;
   }
@@ -409,6 +411,53 @@ void decideRate(WalkLog& log, const std::string& name) {
 
 }  // namespace
 
+double medianRateHz(const std::vector<ImuSample>& samples) {
+  const double dt = medianInterval(samples);
+  return dt > 0.0 ? 1.0 / dt : 0.0;
+}
+
+namespace {
+
+/// The one sentence for a file that is none of what footnav reads.
+WalkLog parseLogText(std::string_view text, const std::string& name, const ReadOptions& opts);
+
+/// True unless the file names a log layout: `# footnav log v1` first, or an
+/// x-io or UCR header row (those are read, and fail, as logs).
+bool mayBeTextStream(std::string_view text) {
+  detail::LineReader lines(text);
+  std::string_view line;
+  bool first = true;
+  while (lines.next(line)) {
+    const auto body = trim(line);
+    if (body.empty()) continue;
+    if (body.front() == '#') {
+      if (first && trim(body.substr(1)).rfind("footnav log", 0) == 0) return false;
+      first = false;
+      continue;
+    }
+    std::vector<std::string_view> cells;
+    detail::splitCells(line, cells);
+    const LogFormat f = detectFormat(cells, false);
+    return f == LogFormat::Auto || f == LogFormat::FootnavV1;
+  }
+  return false;
+}
+
+[[noreturn]] void notAWalk(std::string_view text, const std::string& name, const InputError& why) {
+  const auto printable =
+      std::all_of(text.begin(), text.begin() + std::min<std::size_t>(text.size(), 256), [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return u >= 0x20 || c == '\n' || c == '\r' || c == '\t';
+      });
+  if (printable) throw why;  // a text file: the reader's own line and reason say it best
+  throw InputError(name, 0,
+                   "binary data that is no walk footnav reads (tried the FNB1, OpenShoe and "
+                   "x-IMU3 byte streams and the FNRAW1 capture; the text layouts are footnav CSV "
+                   "v1, x-io NGIMU, UCR, gaitmap, OpenShoe, raw6 and the text protocol)");
+}
+
+}  // namespace
+
 WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptions& opts) {
   const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(text.data()),
                                             text.size());
@@ -416,6 +465,42 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
       (opts.format == LogFormat::Auto && ximu3::looksLikeStream(bytes))) {
     return ximu3::readStream(bytes, name);  // by content, whatever the file is called
   }
+  // Byte streams as a serial terminal captures them (issue 13), by content.
+  if (opts.format == LogFormat::Fnb1) return decodeStreamFile(bytes, name, StreamKind::Fnb1);
+  if (opts.format == LogFormat::Text) return decodeStreamFile(bytes, name, StreamKind::Text);
+  if (opts.format == LogFormat::OpenShoeStream)
+    return decodeStreamFile(bytes, name, StreamKind::OpenShoe);
+  if (opts.format == LogFormat::Auto) {
+    if (const StreamKind k = sniffBinaryStream(bytes); k != StreamKind::None)
+      return decodeStreamFile(bytes, name, k);
+  }
+  if (opts.format == LogFormat::Auto && detail::sniffForeignLayout(text) == LogFormat::Auto &&
+      mayBeTextStream(text)) {
+    // No `# footnav log v1`: a text-protocol capture when the log reader
+    // refuses it and the text receiver takes it (its broken lines counted).
+    // Decided the same with or without skipBadRows (the window skips, `process`
+    // does not): a file is a capture by what it holds, not by how it is read.
+    ReadOptions strict = opts;
+    strict.skipBadRows = false;
+    try {
+      return parseLogText(text, name, strict);
+    } catch (const InputError& e) {
+      if (looksLikeTextStream(bytes)) {
+        WalkLog log = decodeStreamFile(bytes, name, StreamKind::Text);
+        log.stats.warnings.insert(
+            log.stats.warnings.begin(),
+            name + ": read as a text-protocol capture (serial-protocol.md 2): " + e.message());
+        return log;
+      }
+      if (!opts.skipBadRows) notAWalk(text, name, e);
+    }
+  }
+  return parseLogText(text, name, opts);
+}
+
+namespace {
+
+WalkLog parseLogText(std::string_view text, const std::string& name, const ReadOptions& opts) {
   WalkLog log;
   const LogFormat foreign =
       opts.format == LogFormat::Auto ? detail::sniffForeignLayout(text) : opts.format;
@@ -503,5 +588,7 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
   countGaps(log, sampleLines, name);
   return log;
 }
+
+}  // namespace
 
 }  // namespace footnav::io
