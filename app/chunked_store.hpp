@@ -9,6 +9,7 @@
 #include <array>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <type_traits>
 
@@ -29,10 +30,14 @@ class ChunkedStore {
   ChunkedStore(const ChunkedStore&) = delete;
   ChunkedStore& operator=(const ChunkedStore&) = delete;
 
-  /// Writer only. Returns false (and keeps nothing) when the store is full.
+  /// Writer only. Returns false (and keeps nothing) when the store is full;
+  /// every such value is counted (dropped()), and the worker shows the count.
   bool append(const T& value) {
     const std::size_t n = m_size.load(std::memory_order_relaxed);
-    if (n >= kCapacity) return false;
+    if (n >= kCapacity) {
+      m_dropped.fetch_add(1, std::memory_order_relaxed);
+      return false;
+    }
     const std::size_t c = n >> ChunkBits;
     T* chunk = m_dir[c].load(std::memory_order_relaxed);
     if (chunk == nullptr) {
@@ -43,6 +48,9 @@ class ChunkedStore {
     m_size.store(n + 1, std::memory_order_release);
     return true;
   }
+
+  /// Values refused because the store was full. Any thread.
+  [[nodiscard]] std::uint64_t dropped() const { return m_dropped.load(std::memory_order_relaxed); }
 
   /// Number of slots a reader may read. Any thread.
   [[nodiscard]] std::size_t size() const { return m_size.load(std::memory_order_acquire); }
@@ -78,6 +86,7 @@ class ChunkedStore {
 
  private:
   std::unique_ptr<std::atomic<T*>[]> m_dir;
+  std::atomic<std::uint64_t> m_dropped{0};
   std::atomic<std::size_t> m_size{0};
 };
 

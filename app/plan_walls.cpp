@@ -47,6 +47,35 @@ std::optional<map::PlanFrame> readPlanFrame(const QString& planPath, QString* er
   return fr;
 }
 
+std::optional<GeoAnchor> readPlanAnchor(const QString& planPath, QString* error) {
+  QFile f(planPath + QStringLiteral(".footnav.json"));
+  if (!f.open(QIODevice::ReadOnly)) return std::nullopt;
+  const QJsonObject a = QJsonDocument::fromJson(f.readAll()).object().value("anchor").toObject();
+  if (a.isEmpty()) return std::nullopt;
+  const QJsonValue lat = a.value("latitude_deg"), lon = a.value("longitude_deg");
+  if (!lat.isDouble() || !lon.isDouble() || std::abs(lat.toDouble()) > 90.0 ||
+      std::abs(lon.toDouble()) > 180.0) {
+    if (error)
+      *error = f.fileName() + QStringLiteral(
+                                  ": 'anchor' needs latitude_deg (-90..90) and "
+                                  "longitude_deg (-180..180)");
+    return std::nullopt;
+  }
+  GeoAnchor g;
+  g.latitudeDeg = lat.toDouble();
+  g.longitudeDeg = lon.toDouble();
+  g.headingDeg = a.value("heading_deg").toDouble(0.0);
+  g.altitudeM = a.value("altitude_m").toDouble(0.0);
+  return g;
+}
+
+QTransform planToLocal(const map::PlanFrame& frame) {
+  const map::Vec2 o = frame.toLocal(map::Vec2(0, 0));
+  const map::Vec2 u = frame.toLocal(map::Vec2(1, 0)) - o;
+  const map::Vec2 v = frame.toLocal(map::Vec2(0, 1)) - o;
+  return {u.x(), u.y(), v.x(), v.y(), o.x(), o.y()};
+}
+
 std::shared_ptr<map::WallGrid> wallsFromImage(const QImage& plan, const map::PlanFrame& frame,
                                               int threshold) {
   // Transparent pixels count as white paper.

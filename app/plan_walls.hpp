@@ -4,11 +4,13 @@
 // with their calibration sidecar (docs/export.md section 4).
 #pragma once
 
+#include "app/export/geo_export.hpp"
 #include "nav/map/floor_gen.hpp"
 #include "nav/map/wall_grid.hpp"
 
 #include <QImage>
 #include <QString>
+#include <QTransform>
 
 #include <memory>
 #include <optional>
@@ -21,6 +23,13 @@ inline constexpr int kDefaultWallThreshold = 128;  ///< grey level below which a
 /// origin and rotation. nullopt and a sentence naming the file and the key
 /// when it is missing, unreadable or not calibrated.
 [[nodiscard]] std::optional<map::PlanFrame> readPlanFrame(const QString& planPath, QString* error);
+
+/// The plan's anchor on the globe (the sidecar's optional `anchor`, docs/export.md
+/// section 4): nullopt without one; `error` set only when it is there but unreadable.
+[[nodiscard]] std::optional<GeoAnchor> readPlanAnchor(const QString& planPath, QString* error);
+
+/// Plan pixels -> local metres of a calibration (the PDF report draws the plan with it).
+[[nodiscard]] QTransform planToLocal(const map::PlanFrame& frame);
 
 /// The plan's walls: pixels whose grey level (alpha-blended on white) is
 /// below `threshold`.

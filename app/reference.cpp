@@ -18,103 +18,6 @@ std::optional<Vec3> TruthInterpolator::at(double t) {
   return eval::interpolate(tr, t, m_index);  // walks on from the last call's place
 }
 
-bool needsHeadingAlignment(const Walk& walk) {
-  if (walk.truth.size() < 2 || walk.hasMag || walk.start.headingDeg) return false;
-  return !std::isfinite(walk.truth.front().yawDeg);
-}
-
-HeadingAligner::HeadingAligner(bool enabled, const std::vector<TruthPoint>* truth)
-    : m_enabled(enabled), m_truth(truth), m_ready(!enabled) {}
-
-namespace {
-constexpr double kAlignDistance = 1.0;  // m, cli.md "heading@1m"
-
-double horizontalDistance(const std::array<float, 3>& a, const std::array<float, 3>& b) {
-  return std::hypot(double(a[0]) - b[0], double(a[1]) - b[1]);
-}
-
-double wrapDeg(double a) {
-  while (a > 180.0) a -= 360.0;
-  while (a <= -180.0) a += 360.0;
-  return a;
-}
-}  // namespace
-
-void HeadingAligner::push(const EpochRec& e, std::vector<EpochRec>& out) {
-  if (m_ready) {
-    EpochRec r = e;
-    if (m_enabled) apply(r);
-    out.push_back(r);
-    return;
-  }
-  m_held.push_back(e);
-  const EpochRec& first = m_held.front();
-  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
-    if (horizontalDistance(e.est[i].p, first.est[i].p) < kAlignDistance) return;
-  }
-  decide();
-  if (!m_ready) return;
-  for (EpochRec& h : m_held) {
-    apply(h);
-    out.push_back(h);
-  }
-  m_held.clear();
-}
-
-void HeadingAligner::decide() {
-  // Direction of the truth's first metre.
-  const auto& tr = *m_truth;
-  std::optional<Vec3> dir;
-  for (const TruthPoint& p : tr) {
-    const Vec3 d = p.p - tr.front().p;
-    if (std::hypot(d.x(), d.y()) >= kAlignDistance) {
-      dir = d;
-      break;
-    }
-  }
-  if (!dir) return;
-  const double truthHeading = std::atan2(dir->y(), dir->x());
-  const EpochRec& first = m_held.front();
-  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
-    for (const EpochRec& h : m_held) {
-      if (horizontalDistance(h.est[i].p, first.est[i].p) >= kAlignDistance) {
-        const double heading = std::atan2(double(h.est[i].p[1]) - first.est[i].p[1],
-                                          double(h.est[i].p[0]) - first.est[i].p[0]);
-        m_delta[i] = truthHeading - heading;
-        break;
-      }
-    }
-  }
-  m_start = first;
-  m_ready = true;
-}
-
-void HeadingAligner::apply(EpochRec& e) const {
-  for (std::size_t i = 0; i < kEstimatorCount; ++i) {
-    const double c = std::cos(m_delta[i]);
-    const double s = std::sin(m_delta[i]);
-    EstRec& r = e.est[i];
-    const double x0 = m_start.est[i].p[0];
-    const double y0 = m_start.est[i].p[1];
-    const double dx = r.p[0] - x0;
-    const double dy = r.p[1] - y0;
-    r.p[0] = static_cast<float>(x0 + c * dx - s * dy);
-    r.p[1] = static_cast<float>(y0 + s * dx + c * dy);
-    const Vec3 v = r.velocity();
-    r.setVelocity(Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()));
-    r.rpyDeg[2] = static_cast<float>(wrapDeg(r.rpyDeg[2] + m_delta[i] * kRadToDeg));
-  }
-}
-
-void HeadingAligner::finish(std::vector<EpochRec>& out) {
-  if (!m_ready && !m_held.empty()) decide();
-  for (EpochRec& h : m_held) {
-    if (m_ready && m_enabled) apply(h);
-    out.push_back(h);
-  }
-  m_held.clear();
-}
-
 std::optional<ErrorRec> errorAt(const EpochRec& e, TruthInterpolator& truth) {
   const auto ref = truth.at(e.t);
   if (!ref) return std::nullopt;
@@ -169,6 +72,10 @@ double percentile(std::vector<double>& v, double q) {
       static_cast<std::size_t>(std::clamp(q * double(v.size() - 1), 0.0, double(v.size() - 1)));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
+}
+
+double horizontalDistance(const std::array<float, 3>& a, const std::array<float, 3>& b) {
+  return std::hypot(double(a[0]) - b[0], double(a[1]) - b[1]);
 }
 
 void summarizeTrack(const Run& run, std::size_t n, std::size_t i, EstimatorMetrics& m) {

@@ -1,5 +1,5 @@
-// Judging a run against its reference: truth interpolated at epoch times,
-// the heading@1m alignment of cli.md ("process"), and the Table 4 summary of
+// Judging a run against its reference: truth interpolated at epoch times and
+// the Table 4 summary of
 // algorithms.md 11.1 (with CEP and final error of 11.2). Plain C++ on the
 // Walk's records; the worker calls it, the GUI only reads the results.
 #pragma once
@@ -24,34 +24,6 @@ class TruthInterpolator {
   const std::vector<TruthPoint>* m_truth;
   double m_period;
   std::size_t m_index = 0;  ///< eval::interpolate's hint
-};
-
-/// True when the walk needs the heading@1m alignment: a timed truth, and
-/// neither a magnetometer nor a truth yaw fixes the starting heading.
-[[nodiscard]] bool needsHeadingAlignment(const Walk& walk);
-
-/// Holds epochs back until every estimator and the truth have moved 1 m from
-/// the start, then rotates each estimator's track about its start so its first
-/// metre points where the truth's does (cli.md "process"), and releases them.
-class HeadingAligner {
- public:
-  HeadingAligner(bool enabled, const std::vector<TruthPoint>* truth);
-  /// Feeds one epoch; appends to `out` the epochs that are final.
-  void push(const EpochRec& e, std::vector<EpochRec>& out);
-  /// End of stream: releases what is held (rotated if the 1 m was reached).
-  void finish(std::vector<EpochRec>& out);
-  [[nodiscard]] bool applied() const { return m_ready && m_enabled; }
-
- private:
-  void decide();
-  void apply(EpochRec& e) const;
-
-  bool m_enabled;
-  const std::vector<TruthPoint>* m_truth;
-  bool m_ready = false;
-  std::vector<EpochRec> m_held;
-  std::array<double, kEstimatorCount> m_delta{};
-  EpochRec m_start{};
 };
 
 /// Errors of one epoch against the truth; nullopt outside the truth's span.

@@ -1,6 +1,12 @@
 #include "app/settings.hpp"
 
+#include "nav/config_json.hpp"
+
 #include <QFileInfo>
+
+#include <nlohmann/json.hpp>
+
+#include <exception>
 
 namespace footnav::app {
 
@@ -11,7 +17,23 @@ const QString kBaud = QStringLiteral("link/baud");
 const QString kEncoding = QStringLiteral("link/encoding");
 const QString kGeometry = QStringLiteral("window/geometry");
 const QString kState = QStringLiteral("window/state");
+const QString kConfig = QStringLiteral("pipeline/config");
 }  // namespace
+
+PipelineConfig AppSettings::pipelineConfig(QString* error) const {
+  const QString text = m_settings.value(kConfig).toString();
+  if (text.isEmpty()) return PipelineConfig{};
+  try {
+    return configFromJson(nlohmann::json::parse(text.toStdString()));
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return PipelineConfig{};
+  }
+}
+
+void AppSettings::setPipelineConfig(const PipelineConfig& cfg) {
+  m_settings.setValue(kConfig, QString::fromStdString(toJson(cfg).dump()));
+}
 
 AppSettings::AppSettings() : m_settings(QStringLiteral("footnav"), QStringLiteral("footnav")) {}
 

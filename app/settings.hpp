@@ -1,7 +1,9 @@
 // What the window remembers between runs (QSettings; no widgets here):
-// recent files, the last port, baud and encoding, and the window layout.
-// The sensor-analysis and tuning issues add the parameters and floor plans.
+// recent files, the last port, baud and encoding, the pipeline parameters
+// and the window layout. The window and `footnav FILE --export` read them here.
 #pragma once
+
+#include "nav/config.hpp"
 
 #include <QByteArray>
 #include <QSettings>
@@ -27,6 +29,11 @@ class AppSettings {
   void setLastBaud(qint32 baud);
   [[nodiscard]] QString lastEncoding() const;
   void setLastEncoding(const QString& encoding);
+
+  /// The pipeline parameters the settings dialog saved (defaults when none);
+  /// a saved text that does not parse gives the defaults and `error` says why.
+  [[nodiscard]] PipelineConfig pipelineConfig(QString* error = nullptr) const;
+  void setPipelineConfig(const PipelineConfig& cfg);
 
   [[nodiscard]] QByteArray windowGeometry() const;
   [[nodiscard]] QByteArray windowState() const;

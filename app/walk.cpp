@@ -59,7 +59,8 @@ namespace {
 std::array<float, 3> toFloat3(const Vec3& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
-Vec3 toVec3(const std::array<float, 3>& a) { return {a[0], a[1], a[2]}; }
+std::array<double, 3> toArray3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 toVec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 }  // namespace
 
 void EstRec::setVelocity(const Vec3& v) {
@@ -72,9 +73,9 @@ void EstRec::setVelocity(const Vec3& v) {
 SampleRec toRecord(const ImuSample& s) {
   SampleRec r;
   r.t = s.t;
-  r.acc = toFloat3(s.acc);
-  r.gyr = toFloat3(s.gyr);
-  r.mag = toFloat3(s.mag);
+  r.acc = toArray3(s.acc);
+  r.gyr = toArray3(s.gyr);
+  r.mag = toArray3(s.mag);
   return r;
 }
 

@@ -8,6 +8,7 @@
 
 #include "app/chunked_store.hpp"
 #include "nav/config.hpp"
+#include "nav/io/log_io.hpp"
 #include "nav/pipeline.hpp"
 #include "nav/types.hpp"
 
@@ -19,17 +20,19 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace footnav::app {
 
-/// One IMU sample, 48 bytes (ImuSample is 96): float keeps 7 significant
-/// digits, far below the sensors' noise; t stays double (hours at 1 kHz).
+/// One IMU sample, 80 bytes (ImuSample is 96): the values exactly as read,
+/// in double, so every run over the walk (the first, a re-run, an export)
+/// gives the pipeline the samples `footnav-cli process` gives it (issue 13).
 struct SampleRec {
-  double t = 0.0;              ///< s, module clock from walk start
-  std::array<float, 3> acc{};  ///< m/s^2
-  std::array<float, 3> gyr{};  ///< rad/s
-  std::array<float, 3> mag{};  ///< uT, NaN without a reading
+  double t = 0.0;               ///< s, module clock from walk start
+  std::array<double, 3> acc{};  ///< m/s^2
+  std::array<double, 3> gyr{};  ///< rad/s
+  std::array<double, 3> mag{};  ///< uT, NaN without a reading
 };
 
 /// One estimator's state at an epoch: position, velocity, attitude (32 bytes).
@@ -166,9 +169,13 @@ class Walk {
   double truthPeriod = 0.0;  ///< s; > 0: the truth repeats (the demo's looping route)
   std::vector<Checkpoint> checkpoints;
   Metadata meta;
+  /// The path as opened (a file) or the link's description (live): what the
+  /// run host writes as `log` in the track files, as `process` writes its LOG.
+  std::string source;
+  io::LogStats logStats;  ///< what the reader skipped and counted (a file), for the metrics
   double rateHz = 0.0;
   bool hasMag = false;
-  StartPose start;
+  StartPose start;  ///< the run host's (app/run_host.hpp startPose)
 
   /// The run the panels show. Replaced (never modified in place) on re-run.
   void setRun(std::shared_ptr<Run> run);

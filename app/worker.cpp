@@ -2,8 +2,9 @@
 
 #include "app/batch_handoff.hpp"
 
-#include "app/link/raw_capture.hpp"
 #include "app/reference.hpp"
+#include "app/run_host.hpp"
+#include "app/walk_file.hpp"
 
 #include <QDateTime>
 #include <QFile>
@@ -23,29 +24,11 @@ constexpr int kSummaryIntervalMs = 1000;              // Table 4 summary during 
 constexpr double kStanceWindowS = 10.0;               // stance fraction of the last 10 s
 constexpr double kLowStanceFraction = 0.02;           // "near zero"
 constexpr double kLowStanceSeconds = kStanceWindowS;  // for this long before warning
-constexpr std::size_t kRateProbeSamples = 50;
 
 qint64 steadyUs() {
   return std::chrono::duration_cast<std::chrono::microseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
-}
-
-double medianRate(const std::vector<ImuSample>& s) {
-  std::vector<double> dt;
-  for (std::size_t i = 1; i < s.size(); ++i) dt.push_back(s[i].t - s[i - 1].t);
-  if (dt.empty()) return 0.0;
-  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-  const double m = dt[dt.size() / 2];
-  return m > 0 ? 1.0 / m : 0.0;
-}
-
-bool looksLikeRawCapture(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return false;
-  const QByteArray head = f.read(4096);
-  if (head.startsWith(QByteArray(link::kRawMagic, 8))) return true;
-  return head.contains('\0') || head.contains("\xA5\x5A");
 }
 
 ReceiverCounters toCounters(const io::DecoderCounters& c) {
@@ -62,76 +45,70 @@ ReceiverCounters toCounters(const io::DecoderCounters& c) {
 }  // namespace
 
 // ---------------------------------------------------------------------------
-// Processor: one run's pipeline and everything that turns its epochs into
-// records (heading@1m alignment, errors, stance intervals).
+// Processor: one run of the run host (app/run_host.hpp, the same as
+// `footnav-cli process` and `live`) and the sink that turns its epochs into
+// the window's records (errors against the truth, stance intervals).
 
 class Worker::Processor {
  public:
-  Processor(const Walk& walk, std::shared_ptr<Run> run, double rateHz)
+  Processor(const Walk& walk, std::shared_ptr<Run> run)
       : m_walk(walk),
         m_run(std::move(run)),
-        m_pipeline(m_run->config(), walk.start, rateHz),
-        m_aligner(needsHeadingAlignment(walk), &walk.truth),
+        m_host(runSetupFor(walk, m_run->config()),
+               [this](const std::vector<NavEpoch>& b) { consume(b); }),
         m_truth(&walk.truth, walk.truthPeriod) {}
 
-  void push(const ImuSample& s) {
-    m_out.clear();
-    m_pipeline.push(s, m_out);
-    consume(m_out);
+  /// A stored walk, whole (a file, its re-run): RunHost::runRecorded over the
+  /// store. `progress(i)` is asked every block; false stops early.
+  bool runStored(std::size_t count, const std::function<bool(std::size_t)>& progress) {
+    const ChunkedStore<SampleRec>& samples = m_walk.samples;
+    return m_host.runRecorded(
+        count,
+        [&samples](std::size_t from, std::size_t to, std::vector<ImuSample>& out) {
+          for (std::size_t k = from; k < to; ++k) out.push_back(toSample(samples[k]));
+        },
+        m_walk.rateHz, m_walk.hasMag,
+        [&progress](std::size_t i, std::size_t) { return progress(i); });
   }
 
-  /// push() for samples 0..count-1 of a stored walk, with the records made on
-  /// a second thread while this one runs the pipeline (the two cost about the
-  /// same). `progress(i)` is asked every 1024 samples; false stops early.
-  /// On return every record is stored, as after the same push() calls.
-  bool pushStored(const ChunkedStore<SampleRec>& samples, std::size_t count,
-                  const std::function<bool(std::size_t)>& progress) {
-    BatchHandoff<NavEpoch> records([this](const std::vector<NavEpoch>& b) { consume(b); });
-    // Blocks of 1024: over each the pipeline runs the KF on its own thread.
-    constexpr std::size_t kBlock = 1024;
+  /// A stream (live, or the re-run of a walk that was live): samples as they come.
+  void push(std::span<const ImuSample> s, double announcedRateHz) {
+    m_host.push(s, announcedRateHz);
+  }
+  void pushStored(std::size_t count, double rateHz) {
     std::vector<ImuSample> block;
-    block.reserve(kBlock);
+    constexpr std::size_t kBlock = 2048;
     for (std::size_t i = 0; i < count; i += kBlock) {
-      if (!progress(i)) return false;  // records' destructor joins
       block.clear();
-      const std::size_t end = std::min(count, i + kBlock);
-      for (std::size_t k = i; k < end; ++k) block.push_back(toSample(samples[k]));
-      m_pipeline.push(std::span<const ImuSample>(block), records.buffer());
-      records.handOverIfFull();
+      for (std::size_t k = i; k < std::min(count, i + kBlock); ++k)
+        block.push_back(toSample(m_walk.samples[k]));
+      m_host.push(block, rateHz);
     }
-    return true;
   }
 
-  void finish() {
-    m_out.clear();
-    m_pipeline.finish(m_out);
-    consume(m_out);
-    m_final.clear();
-    m_aligner.finish(m_final);
-    store();
+  /// The end of the walk (file) or of the stream.
+  void finish(double announcedRateHz = 0.0) {
+    m_host.finish(announcedRateHz);
     if (m_inStance) closeStance(m_run->epochs.size() - 1);
-    m_run->setAlignment(m_pipeline.alignment());
-    m_run->setSummary(summarize(m_walk, *m_run, m_aligner.applied()));
+    updateSummary();
     m_run->complete.store(true);
   }
 
-  [[nodiscard]] RunCounters counters() const { return m_pipeline.counters(); }
+  [[nodiscard]] bool started() const { return m_host.started(); }
+  [[nodiscard]] double rateHz() const { return m_host.rateHz(); }
+  [[nodiscard]] const StartPose& start() const { return m_host.start(); }
+  [[nodiscard]] RunCounters counters() const { return m_host.counters(); }
 
   void updateSummary() {
-    m_run->setAlignment(m_pipeline.alignment());
-    m_run->setSummary(summarize(m_walk, *m_run, m_aligner.applied()));
+    m_run->setAlignment(m_host.alignment());
+    m_run->setSummary(summarize(m_walk, *m_run, m_host.headingAligned()));
   }
 
  private:
   void consume(const std::vector<NavEpoch>& out) {
-    m_final.clear();
-    for (const NavEpoch& e : out) m_aligner.push(toRecord(e), m_final);
-    store();
-  }
-
-  void store() {
-    for (const EpochRec& r : m_final) {
-      if (!m_run->epochs.append(r)) return;
+    for (const NavEpoch& e : out) {
+      const EpochRec r = toRecord(e);
+      if (!m_run->epochs.append(r)) continue;  // counted (dropped()), shown by the worker
       const std::size_t index = m_run->epochs.size() - 1;
       if (!m_walk.truth.empty()) {
         if (const auto err = errorAt(r, m_truth)) m_run->errors.append(*err);
@@ -162,11 +139,8 @@ class Worker::Processor {
 
   const Walk& m_walk;
   std::shared_ptr<Run> m_run;
-  Pipeline m_pipeline;
-  HeadingAligner m_aligner;
+  RunHost m_host;
   TruthInterpolator m_truth;
-  std::vector<NavEpoch> m_out;
-  std::vector<EpochRec> m_final;
   bool m_inStance = false;
   std::size_t m_stanceStart = 0;
 };
@@ -222,139 +196,64 @@ void Worker::publishLoadProgress(double fraction, const QString& stage, bool for
   emit statusChanged(m_status);
 }
 
-void Worker::loadSamples(const LoadRequest& req, io::WalkLog& log, QString& name) {
-  name = QFileInfo(req.path).fileName();
-  if (looksLikeRawCapture(req.path)) {
-    const link::RawCapture cap = link::readRawCapture(req.path);
-    if (!cap.error.isEmpty()) throw std::runtime_error(cap.error.toStdString());
-    io::StreamDecoder decoder;
-    const QByteArray bytes = cap.bytes();
-    decoder.feed({reinterpret_cast<const std::uint8_t*>(bytes.constData()),
-                  static_cast<std::size_t>(bytes.size())},
-                 log.samples);
-    decoder.finish(log.samples);
-    log.meta = decoder.deviceInfo();
-    log.rateHz =
-        decoder.announcedRateHz() > 0 ? decoder.announcedRateHz() : medianRate(log.samples);
-    log.hasMag = std::any_of(log.samples.begin(), log.samples.end(),
-                             [](const ImuSample& s) { return s.hasMag(); });
-    log.stats.lostSamples = decoder.counters().lostSamples;
-    log.stats.clippedSamples = decoder.counters().clippedSamples;
-    if (cap.truncated) {
-      emit notice(
-          {Notice::Level::Warning, Notice::Kind::Load,
-           tr("%1 ends in a cut-off record; every complete record before it was read.").arg(name)});
-    }
-    return;
-  }
-  io::ReadOptions opts;
-  opts.format = req.format;
-  opts.skipBadRows = true;  // skipped rows are counted and reported below, never silent
-  log = io::readLog(req.path.toStdString(), opts);
-}
-
-void Worker::loadReference(const LoadRequest& req, Walk& walk) {
-  const QFileInfo info(req.path);
-  const QString dir = info.absolutePath();
-  const QString stem = info.completeBaseName();
-  QString truthPath = req.truthPath;
-  std::optional<io::Foot> foot = req.foot;
-  if (truthPath.isEmpty()) {
-    const QString lower = info.fileName().toLower();
-    if (lower.startsWith(QLatin1String("imumeas"))) {  // the UCR layout
-      truthPath = dir + QStringLiteral("/positionGt.csv");
-      if (!foot) foot = lower.contains(QLatin1String("right")) ? io::Foot::Right : io::Foot::Left;
-    } else {
-      for (const QString& c :
-           {dir + '/' + stem + QStringLiteral("_truth.csv"),
-            dir + '/' + stem + QStringLiteral(".truth.csv"), dir + QStringLiteral("/truth.csv")}) {
-        if (QFileInfo::exists(c) && c != info.absoluteFilePath()) {
-          truthPath = c;
-          break;
-        }
-      }
-    }
-  }
-  QString cpPath = req.checkpointsPath;
-  if (cpPath.isEmpty()) {
-    for (const QString& c : {dir + '/' + stem + QStringLiteral("_checkpoints.csv"),
-                             dir + QStringLiteral("/checkpoints.csv")}) {
-      if (QFileInfo::exists(c)) {
-        cpPath = c;
-        break;
-      }
-    }
-  }
-  try {
-    if (!truthPath.isEmpty() && QFileInfo::exists(truthPath)) {
-      walk.truth = io::readTruth(truthPath.toStdString(), foot.value_or(io::Foot::Left));
-    }
-  } catch (const std::exception& e) {
-    emit notice({Notice::Level::Warning, Notice::Kind::Load,
-                 tr("The truth file was not used: %1").arg(QString::fromStdString(e.what()))});
-  }
-  try {
-    if (!cpPath.isEmpty()) walk.checkpoints = io::readCheckpoints(cpPath.toStdString());
-  } catch (const std::exception& e) {
-    emit notice({Notice::Level::Warning, Notice::Kind::Load,
-                 tr("The checkpoint file was not used: %1").arg(QString::fromStdString(e.what()))});
-  }
-}
-
-void setStartPose(Walk& walk) {
-  // cli.md "process": start at the first truth row, else the first checkpoint,
-  // else the origin; heading from the magnetometer, else the truth's yaw.
-  if (!walk.truth.empty()) {
-    walk.start.position = walk.truth.front().p;
-    if (!walk.hasMag && std::isfinite(walk.truth.front().yawDeg)) {
-      walk.start.headingDeg = walk.truth.front().yawDeg;
-    }
-  } else if (!walk.checkpoints.empty()) {
-    walk.start.position = Vec3(walk.checkpoints.front().x, walk.checkpoints.front().y, 0.0);
-  }
-}
-
 void Worker::openFile(const LoadRequest& req) {
   m_cancel.store(false);
-  stopRecording();
-  closeSource();
-  m_statusTimer.stop();
   m_progressClock.invalidate();
-  m_status = WorkerStatus{};
-  m_status.sourceName = QFileInfo(req.path).fileName();
-  m_walk.reset();
-  m_run.reset();
+  const QString name = QFileInfo(req.path).fileName();
+  // A failed open leaves the previous state whole (walk, run, live link,
+  // status): nothing is torn down until the new walk is read.
+  const WorkerStatus before = m_status;
+  const bool wasTimed = m_statusTimer.isActive();
+  m_statusTimer.stop();
+  WorkerStatus loading;
+  loading.sourceName = name;
+  m_status = loading;
   publishLoadProgress(0.0, tr("Reading"), true);
 
-  io::WalkLog log;
-  QString name;
   QElapsedTimer clock;
   clock.start();
+  WalkFile file;
+  QString failure;
   try {
-    loadSamples(req, log, name);
+    WalkFileRequest wr;
+    wr.path = req.path.toStdString();
+    wr.read.format = req.format;
+    wr.read.skipBadRows = true;  // skipped rows are counted and reported below, never silent
+    wr.truthPath = req.truthPath.toStdString();
+    wr.checkpointsPath = req.checkpointsPath.toStdString();
+    wr.findReferences = req.findReferences;
+    wr.truthFoot = req.foot;
+    file = loadWalkFile(wr);
+    if (file.log.samples.empty()) failure = tr("%1 holds no samples.").arg(name);
   } catch (const std::exception& e) {
-    m_status.mode = WorkerStatus::Mode::Idle;
+    failure = tr("Could not open %1: %2").arg(name, QString::fromStdString(e.what()));
+  }
+  if (!failure.isEmpty()) {
+    m_status = before;
+    if (wasTimed) m_statusTimer.start();
     emit statusChanged(m_status);
-    const QString msg = tr("Could not open %1: %2").arg(req.path, QString::fromStdString(e.what()));
-    emit notice({Notice::Level::Error, Notice::Kind::Load, msg});
-    emit loadFinished(false, msg);
+    emit notice({Notice::Level::Error, Notice::Kind::Load, failure});
+    emit loadFinished(false, failure);
     return;
   }
-  if (log.samples.empty()) {
-    m_status.mode = WorkerStatus::Mode::Idle;
-    emit statusChanged(m_status);
-    const QString msg = tr("%1 holds no samples.").arg(req.path);
-    emit notice({Notice::Level::Error, Notice::Kind::Load, msg});
-    emit loadFinished(false, msg);
-    return;
-  }
+  stopRecording();
+  closeSource();
+  m_walk.reset();
+  m_run.reset();
+  m_processor.reset();
+  io::WalkLog& log = file.log;
 
   auto walk = std::make_shared<Walk>(Walk::Origin::File, name);
+  walk->source = req.path.toStdString();
   walk->meta = log.meta;
-  walk->rateHz = log.rateHz > 0 ? log.rateHz : medianRate(log.samples);
+  walk->rateHz = nominalRateHz(log.rateHz, log.samples);
   walk->hasMag = log.hasMag;
-  loadReference(req, *walk);
-  setStartPose(*walk);
+  walk->truth = std::move(file.truth);
+  walk->checkpoints = std::move(file.checkpoints);
+  walk->start = startPose(runSetupFor(*walk, m_config), walk->hasMag);
+  for (const std::string& n : file.notices) {
+    emit notice({Notice::Level::Warning, Notice::Kind::Load, QString::fromStdString(n)});
+  }
   m_status.clippedSamples = log.stats.clippedSamples;
   m_status.device = link::xImu3Summary(log.meta, log.rateHz);
   ReceiverCounters counters;
@@ -364,14 +263,11 @@ void Worker::openFile(const LoadRequest& req) {
   // Samples go compact first, then the reader's copy is freed (memory budget).
   for (const ImuSample& s : log.samples) walk->samples.append(toRecord(s));
   const io::LogStats stats = log.stats;
+  walk->logStats = stats;
   log = io::WalkLog{};
-  if (stats.skippedRows > 0) {
+  if (const std::string skipped = skippedRowsSentence(stats); !skipped.empty()) {
     emit notice({Notice::Level::Warning, Notice::Kind::BadData,
-                 tr("%1: %n row(s) skipped (%2 unparsable, %3 with non-increasing time).", "",
-                    static_cast<int>(stats.skippedRows))
-                     .arg(name)
-                     .arg(stats.badRows)
-                     .arg(stats.nonIncreasingRows)});
+                 tr("%1: %2.").arg(name, QString::fromStdString(skipped))});
   }
   m_walk = walk;
   emit walkStarted(m_walk);
@@ -387,8 +283,8 @@ void Worker::openFile(const LoadRequest& req) {
   m_status.loadFraction = 1.0;
   publishStatus();
   m_statusTimer.start();
-  const QString msg = ok ? tr("%1: %2 samples, %3 s (read in %4 s, processed in %5 s)")
-                               .arg(name)
+  const QString msg = ok ? tr("%1 (%2): %3 samples, %4 s (read in %5 s, processed in %6 s)")
+                               .arg(name, QString::fromStdString(file.kind))
                                .arg(m_walk->samples.size())
                                .arg(t1 - t0, 0, 'f', 1)
                                .arg(readS, 0, 'f', 2)
@@ -398,15 +294,22 @@ void Worker::openFile(const LoadRequest& req) {
 }
 
 bool Worker::processStored(std::size_t count, double from, double to, const QString& stage) {
-  const double rate = m_walk->rateHz > 0 ? m_walk->rateHz : 100.0;
-  m_processor = std::make_unique<Processor>(*m_walk, m_run, rate);
-  const bool done = m_processor->pushStored(m_walk->samples, count, [&](std::size_t i) {
+  m_processor = std::make_unique<Processor>(*m_walk, m_run);
+  if (m_walk->origin() == Walk::Origin::Live) {
+    // A walk that was live runs again as a stream, as it ran (the pipeline's
+    // own prefilter; the rate it found), so a re-run with the same
+    // parameters gives the same epochs.
+    publishLoadProgress(from, stage, true);
+    m_processor->pushStored(count, m_walk->rateHz);
+    return true;
+  }
+  const bool done = m_processor->runStored(count, [&](std::size_t i) {
     if (m_cancel.load()) return false;
     publishLoadProgress(from + (to - from) * double(i) / double(count), stage);
     return true;
   });
   if (!done) return false;
-  if (m_walk->origin() == Walk::Origin::File) m_processor->finish();
+  m_processor->finish();
   return true;
 }
 
@@ -418,10 +321,10 @@ void Worker::rerun(const PipelineConfig& cfg) {
   }
   m_cancel.store(false);
   const WorkerStatus::Mode mode = m_status.mode;
-  const bool wasLive = mode == WorkerStatus::Mode::Live;
   startRun(cfg);
   const bool ok = processStored(m_walk->samples.size(), 0.0, 1.0, tr("Re-running"));
-  if (wasLive && m_walk->origin() == Walk::Origin::Live && !m_source) m_processor->finish();
+  // A live walk whose link is closed is complete; one still streaming goes on.
+  if (m_walk->origin() == Walk::Origin::Live && !m_source) m_processor->finish(m_walk->rateHz);
   m_status.mode = mode;
   publishStatus();
   emit rerunFinished(ok, ok ? tr("Re-run done.") : tr("Re-run cancelled."));
@@ -466,8 +369,9 @@ void Worker::startLive(const SourceSpec& spec) {
       // loop k is due at t_n + k * duration).
       walk->truthPeriod = sim.log.samples[n - 1].t - sim.log.samples[0].t + 1.0 / sim.log.rateHz;
     }
-    setStartPose(*walk);
+    walk->start = startPose(runSetupFor(*walk, m_config), walk->hasMag);
   }
+  walk->source = m_source->description().toStdString();
   m_walk = walk;
   m_xImu3Host = std::make_unique<link::XImu3Host>(m_source.get(), spec.xImu3);
   connect(m_xImu3Host.get(), &link::XImu3Host::problem, this, [this](const QString& s) {
@@ -510,8 +414,13 @@ void Worker::finishLiveWalk() {
   if (m_decoder) m_decoder->finish(m_decoded);
   for (const ImuSample& s : m_decoded) m_walk->samples.append(toRecord(s));
   if (m_processor) {
-    for (const ImuSample& s : m_decoded) m_processor->push(s);
-    m_processor->finish();
+    const double announced = m_decoder ? m_decoder->announcedRateHz() : 0.0;
+    m_processor->push(m_decoded, announced);
+    m_processor->finish(announced);
+    if (m_walk->rateHz <= 0) {
+      m_walk->rateHz = m_processor->rateHz();
+      m_walk->start = m_processor->start();
+    }
     m_processor.reset();
   }
   m_status.connected = false;
@@ -540,22 +449,16 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
   for (const ImuSample& s : m_decoded) m_walk->samples.append(toRecord(s));
   m_walk->lastArrivalUs.store(hostTimeUs > 0 ? hostTimeUs : steadyUs());
   if (!m_processor) {
-    // The pipeline needs the nominal rate: announced by the module, else measured.
-    double rate = m_decoder->announcedRateHz();
-    const std::size_t n = m_walk->samples.size();
-    if (rate <= 0 && n >= kRateProbeSamples) {
-      std::vector<ImuSample> probe;
-      for (std::size_t i = 0; i < n; ++i) probe.push_back(toSample(m_walk->samples[i]));
-      rate = medianRate(probe);
-    }
-    if (rate <= 0) return;
-    m_walk->rateHz = rate;
     startRun(m_config);
-    m_processor = std::make_unique<Processor>(*m_walk, m_run, rate);
-    for (std::size_t i = 0; i < n; ++i) m_processor->push(toSample(m_walk->samples[i]));
-    return;
+    m_processor = std::make_unique<Processor>(*m_walk, m_run);
   }
-  for (const ImuSample& s : m_decoded) m_processor->push(s);
+  // The run host holds the first samples until the rate is known (announced
+  // by the module, else from their spacing), as `footnav-cli live` does.
+  m_processor->push(m_decoded, m_decoder->announcedRateHz());
+  if (m_processor->started() && m_walk->rateHz <= 0) {
+    m_walk->rateHz = m_processor->rateHz();
+    m_walk->start = m_processor->start();
+  }
 }
 
 void Worker::onConnection(bool connected, const QString& message) {
@@ -758,6 +661,17 @@ void Worker::publishStatus() {
     m_status.playhead = m_status.walkEnd;
     m_status.playing = live;
   }
+  const quint64 dropped =
+      (m_walk ? m_walk->samples.dropped() : 0) +
+      (m_run ? m_run->epochs.dropped() + m_run->errors.dropped() + m_run->stances.dropped() : 0);
+  if (dropped > m_status.droppedRecords) {
+    emit notice({Notice::Level::Error, Notice::Kind::General,
+                 tr("The walk's store is full: %1 samples or records were not kept (the window "
+                    "holds at most %2 samples; record long sessions with footnav-cli record).")
+                     .arg(dropped)
+                     .arg(ChunkedStore<SampleRec>::kCapacity)});
+  }
+  m_status.droppedRecords = dropped;
   m_status.recording = m_recorder != nullptr;
   if (m_recorder) {
     m_status.recordingMs = m_recordingClock.elapsed();

@@ -28,7 +28,6 @@
 
 namespace footnav::app {
 
-class HeadingAligner;
 class TruthInterpolator;
 
 /// What opening a file uses besides the log itself (empty = look beside it).
@@ -38,6 +37,9 @@ struct LoadRequest {
   QString checkpointsPath;
   io::LogFormat format = io::LogFormat::Auto;
   std::optional<io::Foot> foot;  ///< UCR truth columns (default: from the file name)
+  /// Look beside the file for its truth and checkpoints (the Open dialog);
+  /// `footnav FILE --export` takes only what is named, as `process` does.
+  bool findReferences = true;
 };
 
 /// A message for the window's banner (never a modal dialog).
@@ -77,6 +79,9 @@ struct WorkerStatus {
   /// Who the device said it is (x-IMU3: "x-IMU3 0F00DF00, firmware v1.0, 400 Hz binary").
   QString device;
   quint64 clippedSamples = 0;  ///< accelerometer at its range (x-IMU3 live or file)
+  /// Samples and records the walk's stores refused because they were full
+  /// (ChunkedStore::dropped): never silent, a banner says it when it grows.
+  quint64 droppedRecords = 0;
 };
 
 class Worker : public QObject {
@@ -130,8 +135,6 @@ class Worker : public QObject {
   void finishLiveWalk();
   void startRun(const PipelineConfig& cfg);
   bool processStored(std::size_t count, double from, double to, const QString& stage);
-  void loadSamples(const LoadRequest& req, io::WalkLog& log, QString& name);
-  void loadReference(const LoadRequest& req, Walk& walk);
   void updateLiveStats();
   void writeRecording(const QByteArray& data, qint64 hostTimeUs, bool event);
 

@@ -64,7 +64,8 @@ if(FOOTNAV_BUILD_GUI)
       qt_add_executable(${name} ${src})
       target_link_libraries(${name} PRIVATE ${lib} Qt6::Test footnav_warnings)
       target_compile_definitions(${name} PRIVATE FOOTNAV_TEST_DATA="${FOOTNAV_TEST_DATA}"
-                                 FOOTNAV_CLI="$<TARGET_FILE:footnav-cli>")
+                                 FOOTNAV_CLI="$<TARGET_FILE:footnav-cli>"
+                                 FOOTNAV_GUI="$<TARGET_FILE:footnav>")
       add_test(NAME ${label}.${name} COMMAND ${name})
       set_tests_properties(${label}.${name} PROPERTIES LABELS "${label}" TIMEOUT 600
                            ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

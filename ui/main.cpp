@@ -2,12 +2,22 @@
 // the built-in demo: the virtual foot module walking the seed paper's route.
 //   footnav [FILE] [--demo] [--connect PORT] [--baud N] [--screenshot FILE.png]
 //           [--screenshot-after SECONDS] [--quit-after SECONDS]
+//   footnav FILE --export DIR [--truth T] [--checkpoints C] [--config JSON]
+//     processes FILE through the window's worker, writes what the window
+//     exports (app/export/walk_export.hpp exportWalkTo) and quits, no display.
+#include "app/export/walk_export.hpp"
+#include "app/settings.hpp"
+#include "app/worker.hpp"
+#include "nav/config_json.hpp"
 #include "ui/i18n.hpp"
 #include "ui/main_window.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFutureWatcher>
+#include <QGuiApplication>
 #include <QTimer>
+#include <QtConcurrent>
 
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +43,25 @@ struct Options {
   QCommandLineOption quitAfter{QStringLiteral("quit-after"),
                                QCoreApplication::translate("main", "Quit after this many seconds."),
                                QStringLiteral("SECONDS")};
+  QCommandLineOption exportDir{
+      QStringLiteral("export"),
+      QCoreApplication::translate(
+          "main",
+          "Process FILE as the window does, write its exports (track CSVs, zupt.csv, "
+          "metrics.json, report.pdf) to DIR and quit; no display needed."),
+      QStringLiteral("DIR")};
+  QCommandLineOption truth{QStringLiteral("truth"),
+                           QCoreApplication::translate("main", "With --export: the truth file."),
+                           QStringLiteral("TRUTH")};
+  QCommandLineOption checkpoints{
+      QStringLiteral("checkpoints"),
+      QCoreApplication::translate("main", "With --export: the checkpoint file."),
+      QStringLiteral("CSV")};
+  QCommandLineOption config{
+      QStringLiteral("config"),
+      QCoreApplication::translate("main",
+                                  "With --export: parameters (JSON) instead of the saved ones."),
+      QStringLiteral("JSON")};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription(QCoreApplication::translate(
@@ -43,7 +72,8 @@ struct Options {
         QStringLiteral("file"),
         QCoreApplication::translate("main", "Walk log or raw capture to open."),
         QStringLiteral("[FILE]"));
-    parser.addOptions({demo, connect, baud, shot, shotAfter, quitAfter});
+    parser.addOptions(
+        {demo, connect, baud, shot, shotAfter, quitAfter, exportDir, truth, checkpoints, config});
   }
 };
 
@@ -76,10 +106,91 @@ void answerWithoutDisplay(int argc, char** argv) {
   std::exit(0);          // not reached: process() exits for each of the three
 }
 
+/// `footnav FILE --export DIR`: the window's worker (WorkerHost) opens and
+/// processes FILE, then exportWalkTo writes what the window exports; no
+/// widget, no display (offscreen). Exit codes as footnav-cli: 0, 2, 3.
+int exportAndQuit(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QGuiApplication app(argc, argv);
+  setApplicationNames();
+  QCommandLineParser parser;
+  const Options opts;
+  opts.addTo(parser);
+  parser.process(app);
+  const QStringList files = parser.positionalArguments();
+  if (files.size() != 1) {
+    std::fprintf(stderr, "footnav: --export takes exactly one FILE\n");
+    return 2;
+  }
+  footnav::PipelineConfig cfg;
+  if (parser.isSet(opts.config)) {
+    try {
+      cfg = footnav::loadConfigFile(parser.value(opts.config).toStdString());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "footnav: %s\n", e.what());
+      return 3;
+    }
+  } else {
+    QString error;
+    cfg = footnav::app::AppSettings().pipelineConfig(&error);
+    if (!error.isEmpty())
+      std::fprintf(stderr, "footnav: saved parameters unreadable (%s); defaults used\n",
+                   qPrintable(error));
+  }
+  footnav::app::WorkerHost host;
+  host.setConfig(cfg);
+  const QString dir = parser.value(opts.exportDir);
+  std::shared_ptr<footnav::app::Walk> walk;
+  int rc = 0;
+  QObject::connect(host.worker(), &footnav::app::Worker::walkStarted, &app,
+                   [&walk](std::shared_ptr<footnav::app::Walk> w) { walk = std::move(w); });
+  QObject::connect(host.worker(), &footnav::app::Worker::notice, &app,
+                   [](const footnav::app::Notice& n) {
+                     std::fprintf(stderr, "footnav: %s\n", qPrintable(n.text));
+                   });
+  QObject::connect(
+      host.worker(), &footnav::app::Worker::loadFinished, &app,
+      [&](bool ok, const QString& message) {
+        if (!ok || !walk) {
+          rc = 3;  // the notice said why
+          QCoreApplication::quit();
+          return;
+        }
+        std::fprintf(stderr, "footnav: %s\n", qPrintable(message));
+        auto* watcher = new QFutureWatcher<footnav::app::WalkExportResult>(&app);
+        QObject::connect(watcher, &QFutureWatcher<footnav::app::WalkExportResult>::finished, &app,
+                         [&rc, watcher] {
+                           const footnav::app::WalkExportResult r = watcher->result();
+                           std::fprintf(r.ok ? stdout : stderr, "%s\n", qPrintable(r.message));
+                           rc = r.ok ? 0 : 3;
+                           QCoreApplication::quit();
+                         });
+        watcher->setFuture(QtConcurrent::run(
+            [w = walk, dir] { return footnav::app::exportWalkTo(*w, dir, std::nullopt); }));
+      });
+  footnav::app::LoadRequest req;
+  req.path = files.first();
+  req.truthPath = parser.value(opts.truth);
+  req.checkpointsPath = parser.value(opts.checkpoints);
+  req.findReferences = false;  // as `footnav-cli process`: only what is named
+  host.openFile(req);
+  QGuiApplication::exec();
+  return rc;
+}
+
+bool wantsExport(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray a(argv[i]);
+    if (a == "--export" || a.startsWith("--export=")) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   answerWithoutDisplay(argc, argv);
+  if (wantsExport(argc, argv)) return exportAndQuit(argc, argv);
   // Software rendering everywhere (style.md: OpenGL is the first source of rendering bugs).
   QCoreApplication::setAttribute(Qt::AA_UseSoftwareOpenGL);
   QApplication app(argc, argv);

@@ -49,7 +49,6 @@ constexpr int kLiveRefreshMs = 66;  // live: 15 Hz, the CPU a laptop can spare
 // QSettings keys beside app::AppSettings' (same "footnav"/"footnav" store).
 const QString kPlanKey = QStringLiteral("plan/path");
 const QString kCalibrationKey = QStringLiteral("plan/calibration");
-const QString kConfigKey = QStringLiteral("pipeline/config");
 const QString kClientRectKey = QStringLiteral("window/clientRect");
 
 /// The store app::AppSettings and ui/i18n use (organization and application "footnav").
@@ -806,15 +805,10 @@ app::ImageExportResult MainWindow::exportScreenshotTo(QWidget* widget, const QSt
 // ----- Tuning ----------------------------------------------------------------
 
 void MainWindow::loadSavedConfig() {
-  const QString text = store().value(kConfigKey).toString();
-  if (!text.isEmpty()) {
-    try {
-      m_config = configFromJson(nlohmann::json::parse(text.toStdString()));
-    } catch (const std::exception& e) {
-      warn(tr("The saved parameters could not be read (%1); the defaults are used.")
-               .arg(QString::fromUtf8(e.what())));
-      m_config = PipelineConfig{};
-    }
+  QString error;
+  m_config = app::AppSettings().pipelineConfig(&error);
+  if (!error.isEmpty()) {
+    warn(tr("The saved parameters could not be read (%1); the defaults are used.").arg(error));
   }
   m_host->setConfig(m_config);
 }
@@ -831,7 +825,7 @@ SettingsDialog* MainWindow::openSettings() {
 
 void MainWindow::applyConfig(const PipelineConfig& cfg) {
   m_config = cfg;
-  store().setValue(kConfigKey, QString::fromStdString(toJson(cfg).dump()));
+  app::AppSettings().setPipelineConfig(cfg);
   if (!m_walk || m_walk->samples.empty()) {
     m_host->setConfig(cfg);
     statusBar()->showMessage(tr("Parameters saved; they apply to the next walk."), 8000);

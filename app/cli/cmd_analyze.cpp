@@ -6,7 +6,7 @@
 #include "nav/analysis/allan.hpp"
 #include "nav/analysis/noise_fit.hpp"
 #include "nav/io/log_io.hpp"
-#include "ui/allan_plot.hpp"
+#include "ui/figures/allan_plot.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -187,11 +187,6 @@ int run(const QStringList& args) {
     const QString suffix = QFileInfo(p.value(plot)).suffix().toLower();
     if (suffix != QLatin1String("png") && suffix != QLatin1String("svg")) {
       return usageError(cmd, "--plot file must end in .png or .svg");
-    }
-    if (!ui::canRenderCharts()) {
-      return usageError(cmd,
-                        "--plot needs footnav-cli to start a QApplication for this "
-                        "command (see docs/analysis.md); this build started none");
     }
   }
 

@@ -2,7 +2,6 @@
 // (cli.md "figures"; issue 17). The work is ui/figures/paper_figures: the same
 // pipeline as `process`, drawn with QPainter offscreen (no widgets).
 #include "app/cli/common.hpp"
-#include "app/cli/report.hpp"
 #include "nav/config_json.hpp"
 #include "ui/figures/paper_figures.hpp"
 

@@ -1,8 +1,9 @@
 // footnav-cli live: the pipeline as samples arrive from a foot module, and at
 // the end what `process` would write and print (cli.md "record and live").
 #include "app/cli/common.hpp"
-#include "app/cli/report.hpp"
+#include "app/cli/metrics_table.hpp"
 #include "app/link/capture_run.hpp"
+#include "app/run_host.hpp"
 #include "nav/config_json.hpp"
 
 #include <algorithm>
@@ -15,84 +16,28 @@
 namespace footnav::cli {
 namespace {
 
-/// Samples kept back until the rate is known (announced, or from their spacing).
-constexpr std::size_t kRateProbeSamples = 32;
-
-/// Feeds the pipeline sample by sample; creates it once the rate is known.
+/// The run host on the stream (app/run_host.hpp): what the window's live walk runs.
 class LiveRun {
  public:
-  explicit LiveRun(const RunSetup& setup) : m_setup(setup), m_run(setup.filters) {}
+  explicit LiveRun(const app::RunSetup& setup)
+      : m_run(setup.filters, setup),
+        m_host(setup, [this](const std::vector<NavEpoch>& b) { m_run.addAll(b); }) {}
 
   void add(std::span<const ImuSample> batch, double announcedRateHz) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (const ImuSample& s : batch) {
-      if (!m_pipeline) {
-        m_held.push_back(s);
-        if (announcedRateHz <= 0 && m_held.size() < kRateProbeSamples) continue;
-        start(announcedRateHz);
-        continue;
-      }
-      push(s);
-    }
-    m_busy += std::chrono::steady_clock::now() - t0;
+    if (!batch.empty()) m_hasMag = m_hasMag || batch.front().hasMag();
+    m_host.push(batch, announcedRateHz);
   }
-
   void finish(double announcedRateHz) {
-    if (!m_pipeline && !m_held.empty()) start(announcedRateHz);
-    if (!m_pipeline) return;
-    m_pipeline->finish(m_epochs);
-    m_run.addAll(m_epochs);
-    m_epochs.clear();
+    m_host.finish(announcedRateHz);
     m_run.close();
   }
-
-  [[nodiscard]] RunCollector& collector() { return m_run; }
-  [[nodiscard]] const Pipeline* pipeline() const { return m_pipeline.get(); }
-  [[nodiscard]] double rateHz() const { return m_rateHz; }
-  [[nodiscard]] bool hasMag() const { return m_hasMag; }
-  [[nodiscard]] std::size_t samples() const { return m_samples; }
-  [[nodiscard]] double firstT() const { return m_firstT; }
-  [[nodiscard]] double lastT() const { return m_lastT; }
-  [[nodiscard]] double busySeconds() const { return m_busy.count(); }
+  [[nodiscard]] app::RunCollector& collector() { return m_run; }
+  [[nodiscard]] const app::RunHost& host() const { return m_host; }
 
  private:
-  void start(double announcedRateHz) {
-    m_rateHz = announcedRateHz > 0 ? announcedRateHz : medianRate();
-    m_hasMag = m_held.front().hasMag();
-    m_pipeline = std::make_unique<Pipeline>(m_setup.config, startPose(m_setup, m_hasMag), m_rateHz);
-    for (const ImuSample& h : m_held) push(h);
-    m_held.clear();
-  }
-
-  [[nodiscard]] double medianRate() const {
-    std::vector<double> dt;
-    for (std::size_t i = 1; i < m_held.size(); ++i) dt.push_back(m_held[i].t - m_held[i - 1].t);
-    if (dt.empty()) return 100.0;
-    std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-    const double d = dt[dt.size() / 2];
-    return d > 0 ? 1.0 / d : 100.0;
-  }
-
-  void push(const ImuSample& s) {
-    if (m_samples == 0) m_firstT = s.t;
-    m_lastT = s.t;
-    ++m_samples;
-    m_pipeline->push(s, m_epochs);
-    m_run.addAll(m_epochs);
-    m_epochs.clear();
-  }
-
-  const RunSetup& m_setup;
-  RunCollector m_run;
-  std::unique_ptr<Pipeline> m_pipeline;
-  std::vector<ImuSample> m_held;
-  std::vector<NavEpoch> m_epochs;
-  double m_rateHz = 0.0;
+  app::RunCollector m_run;
+  app::RunHost m_host;
   bool m_hasMag = false;
-  std::size_t m_samples = 0;
-  double m_firstT = 0.0;
-  double m_lastT = 0.0;
-  std::chrono::duration<double> m_busy{0};
 };
 
 int run(const QStringList& args) {
@@ -117,7 +62,7 @@ int run(const QStringList& args) {
   if (const QString e = linkOpts.read(p, o); !e.isEmpty()) return usageError(cmd, e);
   if (p.isSet(log)) o.logPath = p.value(log);
 
-  RunSetup setup;
+  app::RunSetup setup;
   setup.logName = o.port.toStdString();
   if (const QString e = parseFilterList(p.value(filters), setup.filters); !e.isEmpty())
     return usageError(cmd, e);
@@ -141,27 +86,21 @@ int run(const QStringList& args) {
       });
   live.finish(r.rateHz);
   link::printCaptureSummary(cmd, r);
+  app::RunStats stats = live.host().stats();
   std::fprintf(
       stderr,
       "footnav-cli live: the pipeline took %.3f s of CPU-bound work for %.1f s of stream.\n",
-      live.busySeconds(), live.lastT() - live.firstT());
-  if (link::captureFailedOnDevice(r) && live.samples() == 0) return kExitDevice;
-  if (live.pipeline() == nullptr) {
+      stats.seconds, stats.durationS);
+  if (link::captureFailedOnDevice(r) && stats.samples == 0) return kExitDevice;
+  if (!live.host().started()) {
     std::fprintf(stderr, "footnav-cli live: no samples arrived; nothing to report.\n");
     return link::captureFailedOnDevice(r) ? kExitDevice : kExitOk;
   }
 
-  RunStats stats;
-  stats.samples = live.samples();
-  stats.rateHz = live.rateHz();
-  stats.durationS = live.lastT() - live.firstT();
-  stats.log.rows = live.samples();
+  stats.log.rows = stats.samples;
   stats.log.lostSamples = r.counters.lostSamples;
   stats.log.clippedSamples = r.counters.clippedSamples;
-  stats.takeFrom(*live.pipeline());
-  stats.seconds = live.busySeconds();
-  const bool aligned = alignHeadingsIfNeeded(live.collector(), setup, live.hasMag());
-  nlohmann::json metrics = metricsJson(live.collector(), setup, stats, aligned);
+  nlohmann::json metrics = app::metricsJson(live.collector(), setup, stats);
   metrics["link"] = {{"bytes", r.counters.bytes},
                      {"frames_ok", r.counters.framesOk},
                      {"crc_errors", r.counters.crcErrors},
@@ -197,7 +136,7 @@ int run(const QStringList& args) {
   }
   if (p.isSet(out)) {
     try {
-      writeOutputs(p.value(out).toStdString(), live.collector(), setup, aligned);
+      app::writeOutputs(p.value(out).toStdString(), live.collector(), setup, stats.headingAligned);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "footnav-cli live: %s\n", e.what());
       return kExitBadInput;

@@ -1,7 +1,9 @@
 // footnav-cli process: the whole pipeline over a walk log (cli.md).
 #include "app/cli/common.hpp"
-#include "app/cli/report.hpp"
+#include "app/cli/metrics_table.hpp"
 #include "app/plan_walls.hpp"
+#include "app/run_host.hpp"
+#include "app/walk_file.hpp"
 #include "nav/config_json.hpp"
 
 #include <cmath>
@@ -27,7 +29,10 @@ int run(const QStringList& args) {
   const QCommandLineOption heading("heading", "Starting heading in degrees (overrides all).",
                                    "DEG");
   const QCommandLineOption format(
-      "format", "Force the log layout: footnav, xio, ucr, gaitmap, openshoe, raw6.", "FMT", "auto");
+      "format",
+      "Force the layout: footnav, xio, ucr, gaitmap, openshoe, raw6, x-imu3, fnb1, text, "
+      "openshoe-stream (default: told by content).",
+      "FMT", "auto");
   const QCommandLineOption foot(
       "foot", "Which foot: the truth's columns (UCR, gaitmap) and a two-foot log's sensor.", "FOOT",
       "left");
@@ -51,17 +56,19 @@ int run(const QStringList& args) {
   const QCommandLineOption mapSeed("map-seed", "Random seed of the map estimator.", "N", "1");
   const QCommandLineOption mapSource("map-source", "Estimator the map filter follows: ins or oekf.",
                                      "NAME", "ins");
-  p.addOptions({truth, checkpoints, out, config, filters, json, heading, format, foot, rate, skipBad,
-                plan, start, threshold, particles, mapSeed, mapSource});
+  p.addOptions({truth, checkpoints, out, config, filters, json, heading, format, foot, rate,
+                skipBad, plan, start, threshold, particles, mapSeed, mapSource});
   p.addPositionalArgument(
-      "LOG", "Walk log (footnav CSV v1, x-io NGIMU, UCR, gaitmap, OpenShoe or raw6 layout).");
+      "LOG",
+      "Walk log (footnav CSV v1, x-io NGIMU, UCR, gaitmap, OpenShoe or raw6 layout) or a "
+      "capture of a foot module's bytes (FNRAW1, FNB1, text protocol, OpenShoe, x-IMU3).");
   if (auto rc = parseArgs(
           p, args, "Run prefilter, attitude fusion, ZUPT, INS, KF and OEKF over a walk log."))
     return *rc;
   const QString cmd = QStringLiteral("process");
   if (p.positionalArguments().size() != 1) return usageError(cmd, "expects exactly one LOG");
 
-  RunSetup setup;
+  app::RunSetup setup;
   setup.logName = p.positionalArguments().first().toStdString();
   const QString fl = p.value(foot).toLower();
   if (fl != "left" && fl != "right") return usageError(cmd, "--foot takes left or right");
@@ -122,29 +129,25 @@ int run(const QStringList& args) {
     if (!ok || !(ro.rateHz > 0.0)) return usageError(cmd, "--rate takes a positive number of Hz");
   }
 
-  io::WalkLog log;
+  app::WalkFile file;
   try {
     if (p.isSet(config)) {
       setup.config = loadConfigFile(p.value(config).toStdString());
       setup.configSource = p.value(config).toStdString();
     }
-    // The truth is parsed on a second thread while the log is (both are text
-    // of tens of MB for an hour's walk); a log error still comes first.
-    std::future<std::vector<TruthPoint>> truthRead;
-    if (p.isSet(truth)) {
-      truthRead = std::async(std::launch::async, [path = p.value(truth).toStdString(), whichFoot] {
-        return io::readTruth(path, whichFoot);
-      });
-    }
-    log = io::readLog(setup.logName, ro);
-    if (truthRead.valid()) setup.truth = truthRead.get();
-    if (p.isSet(checkpoints))
-      setup.checkpoints = io::readCheckpoints(p.value(checkpoints).toStdString());
-  } catch (const io::InputError& e) {
-    return inputError(cmd, e.what());
+    app::WalkFileRequest req;
+    req.path = setup.logName;
+    req.read = ro;
+    if (p.isSet(truth)) req.truthPath = p.value(truth).toStdString();
+    if (p.isSet(checkpoints)) req.checkpointsPath = p.value(checkpoints).toStdString();
+    file = app::loadWalkFile(req);  // cli.md: references only where named
   } catch (const std::exception& e) {
     return inputError(cmd, e.what());
   }
+  const io::WalkLog& log = file.log;
+  setup.truth = std::move(file.truth);
+  setup.checkpoints = std::move(file.checkpoints);
+  for (const auto& n : file.notices) std::fprintf(stderr, "warning: %s\n", n.c_str());
   if (log.samples.empty()) return inputError(cmd, setup.logName + ": the log holds no samples");
   if (setup.walls) {
     if (givenStart) {
@@ -157,18 +160,18 @@ int run(const QStringList& args) {
   }
   for (const auto& w : log.stats.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 
-  RunStats stats;
-  RunCollector run = runLog(log, setup, stats);
-  const bool aligned = alignHeadingsIfNeeded(run, setup, log.hasMag);
+  app::RunStats stats;
+  app::RunCollector run = app::runLog(log, setup, stats);
+  const bool aligned = stats.headingAligned;
   // The track files are written while the metrics are computed: both only read `run`.
   std::future<void> written;
   if (p.isSet(out)) {
     written =
         std::async(std::launch::async, [&run, &setup, aligned, dir = p.value(out).toStdString()] {
-          writeOutputs(dir, run, setup, aligned);
+          app::writeOutputs(dir, run, setup, aligned);
         });
   }
-  const nlohmann::json metrics = metricsJson(run, setup, stats, aligned);
+  const nlohmann::json metrics = app::metricsJson(run, setup, stats);
   if (written.valid()) {
     try {
       written.get();

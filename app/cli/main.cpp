@@ -1,7 +1,6 @@
 // footnav-cli: the ground station's work without a window (spec: cli.md).
 #include "app/cli/command.hpp"
 
-#include <QApplication>
 #include <QCoreApplication>
 #include <QGuiApplication>
 
@@ -29,11 +28,13 @@ void printUsage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Qt Charts (analyze --plot) needs a QApplication; `figures` draws with QPainter
-  // alone and needs a QGuiApplication (fonts); everything else runs on a
+  // `figures`, `export` and `analyze --plot` draw with QPainter alone and
+  // need a QGuiApplication (fonts, offscreen); everything else runs on a
   // QCoreApplication so footnav-cli works on a headless box without a display.
+  // footnav-cli links no Widgets (issue 13).
   bool gui = false;
-  const bool figures = argc > 1 && std::strcmp(argv[1], "figures") == 0;
+  const bool figures =
+      argc > 1 && (std::strcmp(argv[1], "figures") == 0 || std::strcmp(argv[1], "export") == 0);
   if (argc > 1 && std::strcmp(argv[1], "analyze") == 0) {
     for (int i = 2; i < argc; ++i) {
       gui = gui || std::strcmp(argv[i], "--plot") == 0 || std::strncmp(argv[i], "--plot=", 7) == 0;
@@ -42,9 +43,7 @@ int main(int argc, char** argv) {
   if ((gui || figures) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
     qputenv("QT_QPA_PLATFORM", "offscreen");
   std::unique_ptr<QCoreApplication> app;
-  if (gui) {
-    app = std::make_unique<QApplication>(argc, argv);
-  } else if (figures) {
+  if (gui || figures) {
     app = std::make_unique<QGuiApplication>(argc, argv);
   } else {
     app = std::make_unique<QCoreApplication>(argc, argv);

@@ -1,5 +1,7 @@
 #include "app/export/geo_export.hpp"
 
+#include "app/run_host.hpp"
+
 #include "nav/config_json.hpp"
 
 #include <QCoreApplication>
@@ -437,16 +439,11 @@ ExportResult exportTracks(const WalkExportData& data, TrackFormat format, const 
           ExportText::tr("Could not create the folder %1.").arg(QDir::toNativeSeparators(path));
       return res;
     }
-    const std::string config = toJson(data.config).dump();
-    const QString version = QCoreApplication::applicationVersion();
     for (const ExportTrack& tr : data.tracks) {
-      Metadata comments = {{"footnav track", "v1"},
-                           {"filter", estimatorName(tr.id)},
-                           {"log", data.logName.toStdString()},
-                           {"generator", ("footnav " + version).trimmed().toStdString()},
-                           {"config_source", data.configSource.toStdString()},
-                           {"config", config}};
-      if (!data.aligned.isEmpty()) comments.emplace_back("aligned", data.aligned.toStdString());
+      // The comment lines of `footnav-cli process --out` (one implementation).
+      const Metadata comments =
+          trackComments(data.logName.toStdString(), estimatorName(tr.id), data.config,
+                        data.configSource.toStdString(), !data.aligned.isEmpty());
       const QString file =
           QDir(path).filePath(QStringLiteral("track_%1.csv").arg(estimatorName(tr.id)));
       try {

@@ -1,10 +1,12 @@
-// The window's Walk as export data (issue 6): the run's epochs become the
-// track rows of log-format.md section 4 for each estimator, the worker's
-// RunSummary becomes the footnav-metrics/1 object, the receiver counters are
-// listed, and the result feeds the track CSV, GeoJSON and the PDF report.
+// The window's Walk as export data (issues 6 and 13): the walk run again by
+// the run host gives the track rows of log-format.md section 4 and the
+// footnav-metrics/1 object `footnav-cli process` gives, the receiver counters
+// are listed, and the result feeds the track CSV, GeoJSON and the PDF report.
 #include "app/export/geo_export.hpp"
 #include "app/export/report_pdf.hpp"
 #include "app/export/walk_export.hpp"
+#include "app/run_host.hpp"
+#include "nav/sim/simulator.hpp"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -15,40 +17,33 @@ using namespace footnav::app;
 
 namespace {
 
-std::shared_ptr<Walk> makeWalk() {
-  auto walk = std::make_shared<Walk>(Walk::Origin::Live, QStringLiteral("/dev/ttyUSB0"));
-  walk->rateHz = 100.0;
+/// A simulated walk (the seed paper's route, 100 Hz) as the window holds it.
+struct SimWalk {
+  io::WalkLog log;
+  std::vector<TruthPoint> truth;
+};
+
+const SimWalk& simWalk() {
+  static const SimWalk w = [] {
+    sim::SimConfig cfg;
+    cfg.fullTruth = false;
+    sim::SimResult r = sim::simulate(cfg);
+    return SimWalk{std::move(r.log), std::move(r.truth)};
+  }();
+  return w;
+}
+
+std::shared_ptr<Walk> makeWalk(Walk::Origin origin = Walk::Origin::File) {
+  const SimWalk& sim = simWalk();
+  auto walk = std::make_shared<Walk>(origin, QStringLiteral("paper.csv"));
+  walk->source = "/walks/paper.csv";
+  walk->rateHz = sim.log.rateHz;
+  walk->hasMag = sim.log.hasMag;
   walk->meta = {{"rate_hz", "100"}, {"started", "2026-12-12T10:42:00Z"}};
-  walk->truth = {{0.0, Vec3(0, 0, 0)}, {2.0, Vec3(2, 0, 0)}};
-  auto run = std::make_shared<Run>(PipelineConfig{});
-  for (int k = 0; k <= 200; ++k) {
-    SampleRec s;
-    s.t = 0.01 * k;
-    walk->samples.append(s);
-    EpochRec e;
-    e.t = s.t;
-    for (std::size_t i = 0; i < kEstimatorCount; ++i) {
-      e.est[i].p = {static_cast<float>(0.01 * k), static_cast<float>(0.001 * i * k), 0.0f};
-      e.est[i].setVelocity(Vec3(1.0, 0.0, 0.0));
-      e.est[i].rpyDeg = {0.0f, 0.0f, 90.0f};
-    }
-    if (k % 50 < 20) e.flags |= kFlagStance;
-    run->epochs.append(e);
-  }
-  run->stances.append({0.0, 0.19, 0, 19});
-  RunSummary sum;
-  sum.reference = QStringLiteral("truth");
-  for (auto& m : sum.est) {
-    m.valid = true;
-    m.east = {-0.1, 0.2, 0.05, 1.5, 98.5};
-    m.north = {-0.3, 0.1, 0.07, 2.5, 97.5};
-    m.rmse2dM = 0.09;
-    m.cep50M = 0.04;
-    m.cep95M = 0.12;
-    m.distanceM = 2.0;
-  }
-  run->setSummary(sum);
-  walk->setRun(run);
+  walk->truth = sim.truth;
+  walk->logStats = sim.log.stats;
+  for (const ImuSample& x : sim.log.samples) walk->samples.append(toRecord(x));
+  walk->setRun(std::make_shared<Run>(PipelineConfig{}));
   ReceiverCounters c;
   c.bytes = 12345;
   c.framesOk = 201;
@@ -57,33 +52,62 @@ std::shared_ptr<Walk> makeWalk() {
   return walk;
 }
 
+void compareRows(const std::vector<io::TrackRow>& a, const std::vector<io::TrackRow>& b) {
+  QCOMPARE(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    QCOMPARE(a[i].t, b[i].t);
+    QVERIFY(a[i].p == b[i].p && a[i].v == b[i].v && a[i].rpyDeg == b[i].rpyDeg);
+    QCOMPARE(a[i].zupt, b[i].zupt);
+  }
+}
+
 }  // namespace
 
 class TestExportWalk : public QObject {
   Q_OBJECT
 
  private slots:
-  void tracksAndMetricsFromTheRun() {
+  // Issue 13: the window exports the run host's tracks and metrics, the
+  // numbers `footnav-cli process` gives for the same samples, bit for bit.
+  void tracksAndMetricsAreTheCliRun() {
     const auto walk = makeWalk();
     const WalkExportData d = exportDataFromWalk(*walk);
-    QCOMPARE(d.logName, QStringLiteral("/dev/ttyUSB0"));
+    QCOMPARE(d.logName, QStringLiteral("/walks/paper.csv"));
+    QCOMPARE(d.configSource, QStringLiteral("defaults"));
     QCOMPARE(d.tracks.size(), std::size_t{3});
     QCOMPARE(d.tracks[2].id, EstimatorId::Oekf);
-    QCOMPARE(d.tracks[2].rows.size(), std::size_t{201});
-    const io::TrackRow& r = d.tracks[2].rows[100];
-    QVERIFY(std::abs(r.p.x() - 1.0) < 1e-6 && std::abs(r.p.y() - 0.2) < 1e-6);
-    QVERIFY(std::abs(r.v.x() - 1.0) < 1e-9);
-    QCOMPARE(r.rpyDeg.z(), 90.0);
-    QVERIFY(d.tracks[0].rows[0].zupt && !d.tracks[0].rows[30].zupt);
-    const auto& m = d.metrics;
-    QCOMPARE(m["format"].get<std::string>(), std::string("footnav-metrics/1"));
-    QCOMPARE(m["log"]["samples"].get<int>(), 201);
-    QCOMPARE(m["zupt"]["intervals"].get<int>(), 1);
-    QCOMPARE(m["filters"]["kf"]["error"]["north"]["confidence_pct"].get<double>(), 97.5);
-    QCOMPARE(m["filters"]["oekf"]["error"]["cep95_m"].get<double>(), 0.12);
-    QCOMPARE(m["filters"]["ins"]["final"][0].get<double>(), 2.0);
+    RunSetup setup;
+    setup.truth = simWalk().truth;
+    setup.logName = "/walks/paper.csv";
+    RunStats stats;
+    const RunCollector cli = runLog(simWalk().log, setup, stats);
+    for (const ExportTrack& t : d.tracks) compareRows(t.rows, cli.rows(t.id));
+    nlohmann::json m1 = metricsJson(cli, setup, stats);
+    nlohmann::json m2 = d.metrics;
+    m1.erase("processing");
+    m2.erase("processing");
+    QVERIFY2(m1 == m2, (m1.dump(1) + "\n--\n" + m2.dump(1)).c_str());
+    QVERIFY(m2["filters"]["oekf"]["error"].contains("mean_2d_m"));
     QVERIFY(!d.counters.empty());
     QCOMPARE(d.counters[2].second, std::uint64_t{2});  // CRC errors
+  }
+
+  // A walk that was live is exported as it ran: as a stream (RunHost::push).
+  void aLiveWalkIsExportedAsTheStreamRan() {
+    const auto walk = makeWalk(Walk::Origin::Live);
+    const WalkExportData d = exportDataFromWalk(*walk);
+    RunSetup setup = runSetupFor(*walk, PipelineConfig{});
+    RunCollector live(setup.filters, setup);
+    RunHost host(setup, [&live](const std::vector<NavEpoch>& b) { live.addAll(b); });
+    const auto& samples = simWalk().log.samples;
+    for (std::size_t i = 0; i < samples.size(); i += 7) {  // any chunking: same epochs
+      host.push(std::span<const ImuSample>(samples).subspan(
+                    i, std::min<std::size_t>(7, samples.size() - i)),
+                walk->rateHz);
+    }
+    host.finish(walk->rateHz);
+    live.close();
+    for (const ExportTrack& t : d.tracks) compareRows(t.rows, live.rows(t.id));
   }
 
   void walkWithoutRunExportsNothing() {
@@ -99,7 +123,7 @@ class TestExportWalk : public QObject {
     const WalkExportData d = exportDataFromWalk(*makeWalk());
     QVERIFY(exportTracks(d, TrackFormat::Csv, dir.filePath("tracks"), std::nullopt).ok);
     QCOMPARE(io::readTrack(dir.filePath("tracks/track_oekf.csv").toStdString()).size(),
-             std::size_t{201});
+             d.tracks[2].rows.size());
     QVERIFY(exportTracks(d, TrackFormat::GeoJson, dir.filePath("w.geojson"),
                          GeoAnchor{52.0, 13.0, 0.0, 0.0})
                 .ok);

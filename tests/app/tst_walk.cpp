@@ -1,6 +1,7 @@
 // The Walk store: compact records, chunks that never move while a reader
 // reads, conversions, the heading@1m alignment and the Table 4 summary.
 #include "app/reference.hpp"
+#include "app/run_host.hpp"
 #include "app/walk.hpp"
 
 #include <QTest>
@@ -18,7 +19,8 @@ class TstWalk : public QObject {
   void recordsAreCompact();
   void readerSeesEverySlotWhileTheWriterAppends();
   void slotsNeverMove();
-  void conversionsKeepFloatPrecision();
+  void aFullStoreCountsWhatItRefuses();
+  void conversionsKeepSamplesExact();
   void headingAlignmentRotatesTheFirstMetreOntoTheTruth();
   void summaryMatchesHandComputedMetrics();
 };
@@ -26,7 +28,7 @@ class TstWalk : public QObject {
 void TstWalk::recordsAreCompact() {
   // The one-hour budget (docs/window.md): 48 B per sample, 176 B per epoch
   // (168 before the detector's adapted threshold).
-  QCOMPARE(sizeof(SampleRec), std::size_t(48));
+  QCOMPARE(sizeof(SampleRec), std::size_t(80));
   QCOMPARE(sizeof(EpochRec), std::size_t(176));
   QVERIFY(sizeof(EpochRec) * 4 < sizeof(NavEpoch));
 }
@@ -61,15 +63,26 @@ void TstWalk::slotsNeverMove() {
   QCOMPARE(store.lowerBound(store.size(), 10.0, [](double v) { return v; }), std::size_t(10));
 }
 
-void TstWalk::conversionsKeepFloatPrecision() {
+void TstWalk::aFullStoreCountsWhatItRefuses() {
+  ChunkedStore<int, 2, 2> store;  // 2 chunks of 4: room for 8
+  int kept = 0;
+  for (int i = 0; i < 11; ++i) kept += store.append(i) ? 1 : 0;
+  QCOMPARE(kept, 8);
+  QCOMPARE(store.size(), std::size_t(8));
+  QCOMPARE(store.dropped(), std::uint64_t(3));  // issue 13: never a silent drop
+  QCOMPARE(store[7], 7);
+}
+
+void TstWalk::conversionsKeepSamplesExact() {
   ImuSample s;
   s.t = 3599.99;
   s.acc = Vec3(0.123456, -9.80665, 1e-3);
   s.gyr = Vec3(0.5, -0.25, 3.0);
   const ImuSample back = toSample(toRecord(s));
   QCOMPARE(back.t, s.t);
-  QVERIFY((back.acc - s.acc).norm() < 1e-5);
-  QVERIFY((back.gyr - s.gyr).norm() < 1e-6);
+  // Exact: the pipeline must see what `footnav-cli process` sees (issue 13).
+  QCOMPARE(back.acc, s.acc);
+  QCOMPARE(back.gyr, s.gyr);
   QVERIFY(!back.hasMag());
   // z-y-x angles of a known rotation.
   const Quat q = Eigen::AngleAxisd(30 * kDegToRad, Vec3::UnitZ()) *
@@ -88,14 +101,15 @@ void TstWalk::headingAlignmentRotatesTheFirstMetreOntoTheTruth() {
   // Truth walks north; every estimator walks east: all are turned by +90 deg.
   std::vector<TruthPoint> truth;
   for (int k = 0; k <= 40; ++k) truth.push_back({0.1 * k, Vec3(0, 2.5 + 0.1 * k, 0), kNaN});
-  HeadingAligner aligner(true, &truth);
-  std::vector<EpochRec> out;
+  HeadingAligner aligner(true, &truth);  // the run host's (app/run_host.hpp)
+  std::vector<NavEpoch> out;
   for (int k = 0; k <= 40; ++k) {
-    EpochRec e;
+    NavEpoch e;
     e.t = 0.1 * k;
     for (auto& est : e.est) {
-      est.p = {static_cast<float>(0.1 * k), 2.5f, 0.0f};
-      est.rpyDeg = {0, 0, 0};
+      est.p = Vec3(0.1 * k, 2.5, 0.0);
+      est.v = Vec3(1.0, 0.0, 0.0);
+      est.q = Quat::Identity();
     }
     aligner.push(e, out);
   }
@@ -103,9 +117,10 @@ void TstWalk::headingAlignmentRotatesTheFirstMetreOntoTheTruth() {
   QVERIFY(aligner.applied());
   QCOMPARE(out.size(), std::size_t(41));
   for (const auto& est : out.back().est) {
-    QVERIFY(std::abs(est.p[0]) < 1e-4);
-    QVERIFY(std::abs(est.p[1] - 6.5f) < 1e-4);
-    QVERIFY(std::abs(est.rpyDeg[2] - 90.0f) < 1e-3);
+    QVERIFY(std::abs(est.p.x()) < 1e-9);
+    QVERIFY(std::abs(est.p.y() - 6.5) < 1e-9);
+    QVERIFY(std::abs(est.v.y() - 1.0) < 1e-9);
+    QVERIFY(std::abs(rpyDeg(est.q)[2] - 90.0f) < 1e-3);
   }
 }
 

@@ -250,7 +250,7 @@ Panel timePanel(QString title, QString yLabel) {
   return p;
 }
 
-void addBands(Panel& p, const cli::RunCollector& run, double t0, double t1) {
+void addBands(Panel& p, const app::RunCollector& run, double t0, double t1) {
   for (const auto& [a, b] : run.zupt()) {
     if (b >= t0 && a <= t1) p.bands.emplace_back(std::max(a, t0), std::min(b, t1));
   }
@@ -259,7 +259,7 @@ void addBands(Panel& p, const cli::RunCollector& run, double t0, double t1) {
 
 struct WalkContext {
   const PaperInputs* in;
-  const cli::RunCollector* run;
+  const app::RunCollector* run;
   QString source;  ///< "walk.csv, 100 Hz, 45.2 s"
   double t0 = 0.0, t1 = 0.0;
 };
@@ -621,10 +621,10 @@ PaperFigures buildPaperFigures(const PaperInputs& in) {
   PaperFigures out;
   const io::WalkLog& walk = in.walk;
   if (walk.samples.empty()) throw std::invalid_argument("the walk holds no samples");
-  cli::RunStats stats;
-  cli::RunCollector run = cli::runLog(walk, in.setup, stats, true);
-  const bool aligned = cli::alignHeadingsIfNeeded(run, in.setup, walk.hasMag);
-  out.metrics = cli::metricsJson(run, in.setup, stats, aligned);
+  app::RunStats stats;
+  app::RunCollector run = app::runLog(walk, in.setup, stats, true);
+  const bool aligned = stats.headingAligned;
+  out.metrics = app::metricsJson(run, in.setup, stats);
   WalkContext c{&in, &run, describe(in.walkName, walk), walk.samples.front().t,
                 walk.samples.back().t};
   if (aligned)

@@ -8,7 +8,7 @@
 // on a worker thread.
 #pragma once
 
-#include "app/cli/report.hpp"
+#include "app/run_host.hpp"
 #include "app/walk.hpp"
 #include "nav/analysis/allan.hpp"
 #include "nav/analysis/noise_fit.hpp"
@@ -32,7 +32,7 @@ struct PaperInputs {
   io::WalkLog walk;                  ///< the walk (raw, as recorded)
   std::optional<io::WalkLog> still;  ///< a recording at rest (Figures 8-9, Tables 2-3)
   QString stillName;
-  cli::RunSetup setup;           ///< config, truth, heading: as `process` takes them
+  app::RunSetup setup;           ///< config, truth, heading: as `process` takes them
   double minStillStartS = 60.0;  ///< a walk's still start this long stands in for --still
 };
 
