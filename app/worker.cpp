@@ -438,6 +438,8 @@ void Worker::startLive(const SourceSpec& spec) {
   m_lastBad = 0;
   m_lastBadCheckMs = 0;
   m_lastBadNoticeMs = -1;
+  m_linkTime.start(steadyUs());  // issue 15: outages count as lost samples
+  m_outageLost = 0;
   m_decoder = std::make_unique<io::StreamDecoder>(spec.encoding, spec.xImu3.decoderOptions());
   m_decoded.clear();
   m_run.reset();
@@ -534,8 +536,12 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
                   m_decoded);
   if (m_xImu3Host) m_xImu3Host->afterFeed(*m_decoder);
   if (m_decoded.empty()) return;
+  if (const auto gap = m_linkTime.take(m_decoded, hostTimeUs, m_decoder->announcedRateHz());
+      gap && gap->reanchored)
+    m_outageLost += gap->lost;  // the module's clock and seq did not show it
   if (m_recorder) {
-    m_recorder->appendSamples(m_decoded, m_decoder->deviceInfo(), m_decoder->announcedRateHz());
+    m_recorder->appendSamples(m_decoded, m_decoder->deviceInfo(), m_decoder->announcedRateHz(),
+                              hostTimeUs);
   }
   for (const ImuSample& s : m_decoded) m_walk->samples.append(toRecord(s));
   m_walk->lastArrivalUs.store(hostTimeUs > 0 ? hostTimeUs : steadyUs());
@@ -560,11 +566,12 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
 
 void Worker::onConnection(bool connected, const QString& message) {
   m_status.connected = connected;
+  if (!connected) m_linkTime.disconnected(steadyUs(), message);
   if (connected && m_xImu3Host && m_decoder) {
     m_xImu3Host->reset();  // a new connection: ask again
     m_xImu3Host->afterFeed(*m_decoder);
   }
-  writeRecording(message.toUtf8(), steadyUs(), true);
+  if (m_recorder) m_recorder->connectionChanged(connected, message, steadyUs());
   if (connected) {
     emit notice({Notice::Level::Info, Notice::Kind::Reconnected, message});
   } else {
@@ -650,7 +657,9 @@ void Worker::updateLiveStats() {
   m_status.rateHz = now > t0 ? 1000.0 * double(n - n0) / double(now - t0) : 0.0;
   if (m_decoder) {
     const auto& c = m_decoder->counters();
-    m_walk->setCounters(toCounters(c));
+    ReceiverCounters rc = toCounters(c);
+    rc.lostSamples += m_outageLost;
+    m_walk->setCounters(rc);
     m_status.clippedSamples = c.clippedSamples;
     if (m_decoder->xImu3() != nullptr) {
       m_status.device = link::xImu3Summary(m_decoder->deviceInfo(), m_decoder->announcedRateHz());

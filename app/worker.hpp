@@ -163,6 +163,8 @@ class Worker : public QObject {
   qint64 m_lastBadNoticeMs = -1;
   qint64 m_lastSummaryMs = 0;
   std::unique_ptr<link::Recorder> m_recorder;
+  link::LinkTimeBase m_linkTime;   // outages the module's clock does not show
+  std::uint64_t m_outageLost = 0;  // their samples, added to the lost count
   QElapsedTimer m_recordingClock;
 };
 

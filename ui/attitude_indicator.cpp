@@ -2,6 +2,7 @@
 
 #include "ui/theme.hpp"
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -49,29 +50,53 @@ void AttitudeIndicator::paintEvent(QPaintEvent*) {
 void AttitudeIndicator::paintHorizon(QPainter& p, const QRectF& r) const {
   const QPointF c = r.center();
   const double rad = r.width() / 2.0;
-  QPainterPath clip;
-  clip.addEllipse(r);
-  p.save();
-  p.setClipPath(clip);
   const double pxPerDeg = rad / 45.0;
-  p.translate(c);
-  p.rotate(-m_roll);
-  p.translate(0, m_pitch * pxPerDeg);
-  const double big = rad * 4;
-  p.fillRect(QRectF(-big, -big, 2 * big, big), QColor(0x3D, 0x8B, 0xD6));
-  p.fillRect(QRectF(-big, 0, 2 * big, big), QColor(0x8B, 0x5A, 0x2B));
-  p.setPen(QPen(Qt::white, 1.5));
-  p.drawLine(QPointF(-big, 0), QPointF(big, 0));
+  // No clip: sky and ground are the dial's circle intersected with each half
+  // plane, and the ladder is drawn where it lies inside the circle. An SVG
+  // export drops clip paths (QSvgGenerator), and the unclipped sky covered a
+  // quarter of the window there (issue 15).
+  QTransform t;
+  t.translate(c.x(), c.y());
+  t.rotate(-m_roll);
+  t.translate(0, m_pitch * pxPerDeg);
+  const QPointF o = t.inverted().map(c);  // the circle's centre in the horizon's frame
+  QPainterPath circle;
+  circle.addEllipse(o, rad, rad);
+  const double big = rad * 4 + std::abs(o.y()) + std::abs(o.x());
+  QPainterPath skyHalf, groundHalf;
+  skyHalf.addRect(QRectF(-big, -big, 2 * big, big));
+  groundHalf.addRect(QRectF(-big, 0, 2 * big, big));
+  p.save();
+  p.setTransform(t, true);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(0x3D, 0x8B, 0xD6));
+  p.drawPath(circle.intersected(skyHalf));
+  p.setBrush(QColor(0x8B, 0x5A, 0x2B));
+  p.drawPath(circle.intersected(groundHalf));
+  p.setBrush(Qt::NoBrush);
+  auto inside = [&](const QPointF& q, double margin) {
+    return std::hypot(q.x() - o.x(), q.y() - o.y()) <= rad - margin;
+  };
+  if (std::abs(o.y()) < rad) {
+    const double half = std::sqrt(rad * rad - o.y() * o.y());
+    p.setPen(QPen(Qt::white, 1.5));
+    p.drawLine(QPointF(o.x() - half, 0), QPointF(o.x() + half, 0));
+  }
   QFont f;
   f.setPointSizeF(6.5);
   p.setFont(f);
+  const QFontMetricsF fm(f);
   for (int deg = -60; deg <= 60; deg += 10) {
     if (deg == 0) continue;
     const double y = -deg * pxPerDeg;
     const double w = (deg % 20 == 0 ? 0.35 : 0.2) * rad;
+    if (!inside(QPointF(-w, y), 1.0) || !inside(QPointF(w, y), 1.0)) continue;
     p.setPen(QPen(Qt::white, 1.0));
     p.drawLine(QPointF(-w, y), QPointF(w, y));
-    if (deg % 20 == 0) p.drawText(QPointF(w + 3, y + 3), QString::number(deg));
+    const QString label = QString::number(deg);
+    const QPointF at(w + 3, y + 3);
+    if (deg % 20 == 0 && inside(at + QPointF(fm.horizontalAdvance(label), -fm.ascent()), 1.0))
+      p.drawText(at, label);
   }
   p.restore();
   // Roll scale and the fixed reference symbol.

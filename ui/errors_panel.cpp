@@ -61,8 +61,11 @@ ErrorsPanel::ErrorsPanel(QWidget* parent) : Panel(parent) {
     connect(c, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
     plotLayout->addWidget(c, 1);
   }
-  m_internals = new TimeChart(tr("OEKF internals"), tr("weight, μ"));
-  m_internals->setSecondaryAxis(tr("√R (mm/s)"));
+  // The axes' meaning goes in the title: a vertical axis title longer than
+  // the short plot is tall was cut to "weig..." and "sqrt(R) (...".
+  m_internals = new TimeChart(
+      tr("OEKF internals: weights f and fading μ (left), √R in mm/s (right)"), QString());
+  m_internals->setSecondaryAxis(QString());
   const QStringList w = {tr("f x"), tr("f y"), tr("f z")};
   std::vector<int> lines;
   for (int i = 0; i < 3; ++i)
@@ -84,6 +87,7 @@ ErrorsPanel::ErrorsPanel(QWidget* parent) : Panel(parent) {
   m_internals->setEmptyText(tr("no OEKF updates yet"));
   connect(m_internals, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
   plotLayout->addWidget(m_internals, 1);
+  alignTimeCharts({m_east, m_north, m_internals});  // one time axis under the cursor
   split->addWidget(plots);
 
   m_table = new QTableWidget(kRowCount, static_cast<int>(kEstimatorCount));

@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
 
   footnav::ui::MainWindow window;
   const bool scripted = parser.isSet(shot) || parser.isSet(quitAfter);
-  if (!scripted) window.restoreLayout();  // documentation screenshots use the default layout
+  if (!scripted) window.restoreLayout();     // documentation screenshots use the default layout
+  window.setAskBeforeDiscarding(!scripted);  // unsaved checkpoints: asked at quit
   window.show();
 
   const QStringList files = parser.positionalArguments();

@@ -13,6 +13,7 @@
 #include "ui/raw_panel.hpp"
 #include "ui/settings_dialog.hpp"
 #include "ui/timeline_bar.hpp"
+#include "ui/widget_svg.hpp"
 #include "ui/zupt_panel.hpp"
 
 #include <QAction>
@@ -32,6 +33,7 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QSvgRenderer>
 #include <QtConcurrent/QtConcurrentRun>
@@ -73,19 +75,6 @@ std::array<QPolygonF, kEstimatorCount> runTracks(const app::Run& run) {
   return out;
 }
 
-/// The OEKF track of a run (time, position) for checkpoint distances.
-std::vector<eval::TrackPoint> oekfPoints(const app::Run& run) {
-  std::vector<eval::TrackPoint> pts;
-  const std::size_t n = run.epochs.size();
-  pts.reserve(n);
-  const auto k = static_cast<std::size_t>(EstimatorId::Oekf);
-  for (std::size_t i = 0; i < n; ++i) {
-    const app::EpochRec& r = run.epochs[i];
-    pts.push_back({r.t, Vec3(r.est[k].p[0], r.est[k].p[1], r.est[k].p[2])});
-  }
-  return pts;
-}
-
 QImage readPlanImage(const QString& path) {
   if (!path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) return QImage(path);
   QSvgRenderer svg(path);
@@ -97,9 +86,19 @@ QImage readPlanImage(const QString& path) {
   return img;
 }
 
-QLabel* statusLabel(const QString& tip) {
+/// The walk as the exports take it, with the checkpoints the floor plan
+/// shows (placed, edited or opened by the user), not the walk file's own
+/// (issue 15: "export what is on screen").
+app::WalkExportData exportSnapshot(const app::Walk& walk, const std::vector<Checkpoint>& cps,
+                                   const std::vector<double>& dist) {
+  app::WalkExportData data = app::exportDataFromWalk(walk);
+  data.checkpoints = cps;
+  data.checkpointDistM = dist;
+  return data;
+}
+
+QLabel* statusLabel() {
   auto* l = new QLabel;
-  l->setToolTip(tip);
   l->setContentsMargins(6, 0, 6, 0);
   return l;
 }
@@ -190,8 +189,7 @@ void MainWindow::buildDocks() {
   m_floor = new FloorPlanPanel;
   m_errors = new ErrorsPanel;
   m_panels = {m_raw, m_attitude, m_zupt, m_floor, m_errors};
-  const std::array<QString, 5> titles = {tr("Raw sensors"), tr("Attitude"), tr("ZUPT detector"),
-                                         tr("Floor plan"), tr("Errors and OEKF internals")};
+  const std::array<QString, 5> titles = dockTitles();
   const std::array<QString, 5> names = {QStringLiteral("rawDock"), QStringLiteral("attitudeDock"),
                                         QStringLiteral("zuptDock"), QStringLiteral("floorDock"),
                                         QStringLiteral("errorsDock")};
@@ -284,6 +282,12 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   buildPlanMenu(file);
   file->addSeparator();
+  m_renameRecording = file->addAction(tr("Rena&me the last recording…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Rename the recording"), m_lastRecording, tr("footnav walk log (*.csv)"));
+    if (!path.isEmpty()) renameRecording(path);
+  });
+  m_renameRecording->setEnabled(false);
   buildExportMenu(file);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -327,20 +331,20 @@ void MainWindow::buildMenus() {
 
 void MainWindow::buildStatusBar() {
   QStatusBar* sb = statusBar();
-  m_sbSource = statusLabel(tr("Source"));
-  m_sbRate = statusLabel(tr("Sample rate measured over the last second (module clock for files)"));
-  m_sbSamples = statusLabel(tr("Samples received or loaded"));
-  m_sbLost = statusLabel(tr("Samples lost on the link (sequence gaps) or in the log (time gaps)"));
-  m_sbCrc = statusLabel(tr("Frames whose CRC failed, and text lines that did not parse"));
-  m_sbStance = statusLabel(tr("Share of epochs in stance (last 10 s live, whole walk on replay)"));
+  m_sbSource = statusLabel();
+  m_sbRate = statusLabel();
+  m_sbSamples = statusLabel();
+  m_sbLost = statusLabel();
+  m_sbCrc = statusLabel();
+  m_sbStance = statusLabel();
   m_progress = new QProgressBar;
   m_progress->setMaximumWidth(220);
   m_progress->setRange(0, 1000);
   m_progress->setTextVisible(true);
   m_progress->hide();
   m_cancel = new QToolButton;
-  m_cancel->setText(tr("Cancel"));
   m_cancel->hide();
+  setStatusTips();
   connect(m_cancel, &QToolButton::clicked, this, [this] { m_host->cancel(); });
   sb->addWidget(m_sbSource, 1);
   sb->addPermanentWidget(m_progress);
@@ -440,6 +444,8 @@ void MainWindow::startLive(const app::SourceSpec& spec) {
   m_cursorPinned = false;
   m_timeline->setLiveFollowing(true);
   m_banner->dismiss();
+  m_recording = false;  // the worker stops a recording for a new source
+  m_renameRecording->setEnabled(!m_lastRecording.isEmpty());
   m_host->startLive(spec);
 }
 
@@ -448,17 +454,76 @@ void MainWindow::disconnectSource() { m_host->stopLive(); }
 void MainWindow::onRecordRequested(bool on) {
   if (!on) {
     m_host->stopRecording();
+    m_recording = false;
+    m_renameRecording->setEnabled(!m_lastRecording.isEmpty());
+    if (!m_lastRecording.isEmpty()) {
+      app::Notice n;
+      n.level = app::Notice::Level::Info;
+      n.kind = app::Notice::Kind::Recording;
+      n.text = tr("Recorded to %1. File ▸ Rename the last recording… gives it another name.")
+                   .arg(m_lastRecording);
+      onNotice(n);
+    }
     return;
   }
-  const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
-  const QString suggested = QDir::home().filePath(QStringLiteral("walk-%1.csv").arg(stamp));
-  const QString path = QFileDialog::getSaveFileName(this, tr("Record the walk to"), suggested,
-                                                    tr("footnav walk log (*.csv)"));
-  if (path.isEmpty()) {
+  // Issue 15: recording starts now, into a default name (a dialog first lost
+  // the seconds it stayed open); File ▸ Rename the last recording… renames it.
+  const QString path = defaultRecordingPath();
+  if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
+    warn(tr("Cannot record: the folder %1 cannot be made.").arg(QFileInfo(path).absolutePath()),
+         true);
     m_connection->recordButton()->setChecked(false);
     return;
   }
   m_host->startRecording(path);
+  m_recording = true;
+  m_lastRecording = path;
+  m_renameRecording->setEnabled(false);
+  statusBar()->showMessage(
+      tr("Recording to %1 (and its raw bytes beside it); rename it once stopped.").arg(path),
+      10000);
+}
+
+QString MainWindow::defaultRecordingPath() const {
+  QString dir = m_recordingFolder;
+  if (dir.isEmpty()) {
+    const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    dir = QDir(docs.isEmpty() ? QDir::homePath() : docs).filePath(QStringLiteral("footnav"));
+  }
+  const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+  QString path = QDir(dir).filePath(QStringLiteral("walk-%1.csv").arg(stamp));
+  for (int n = 2; QFileInfo::exists(path); ++n)  // two recordings within a second
+    path = QDir(dir).filePath(QStringLiteral("walk-%1-%2.csv").arg(stamp).arg(n));
+  return path;
+}
+
+bool MainWindow::renameRecording(const QString& newPath) {
+  if (m_lastRecording.isEmpty() || m_recording) {
+    warn(tr("There is no finished recording to rename (stop the recording first)."));
+    return false;
+  }
+  QString to = newPath;
+  if (!to.endsWith(QLatin1String(".csv"))) to += QStringLiteral(".csv");
+  auto raw = [](QString csv) { return csv.chopped(4) + QStringLiteral(".fnraw"); };
+  const QString from = m_lastRecording;
+  if (QFileInfo(to).absoluteFilePath() == QFileInfo(from).absoluteFilePath()) return true;
+  for (const QString& f : {to, raw(to)}) {
+    if (QFileInfo::exists(f)) {
+      warn(tr("Not renamed: %1 exists already.").arg(f));
+      return false;
+    }
+  }
+  if (!QFile::rename(from, to)) {
+    warn(tr("Could not rename %1 to %2.").arg(from, to), true);
+    return false;
+  }
+  if (QFileInfo::exists(raw(from)) && !QFile::rename(raw(from), raw(to))) {
+    warn(tr("The log is now %1, but its raw capture %2 could not be renamed.").arg(to, raw(from)),
+         true);
+  }
+  m_lastRecording = to;
+  statusBar()->showMessage(tr("The recording is now %1").arg(to), 8000);
+  return true;
 }
 
 // ----- Worker signals --------------------------------------------------------
@@ -591,6 +656,9 @@ void MainWindow::refreshNow() {
       m_panels[i]->setCursorTime(v.cursor);
     }
   }
+  // Live, the checkpoint labels follow the growing walk (once a second).
+  if (v.live && m_frame % 15 == 0 && extendCheckpointDistances())
+    m_floor->view()->setEditedCheckpoints(m_checkpoints.checkpoints(), m_cpDistances);
   m_timeline->setCursorTime(m_cursor);
   updateStatusBar();
   emit refreshed();
@@ -627,6 +695,31 @@ void MainWindow::updateStatusBar() {
 // ----- Window events ---------------------------------------------------------
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (m_askBeforeDiscarding && m_checkpoints.isModified() && !m_checkpoints.checkpoints().empty()) {
+    // Issue 15: placed checkpoints are not lost on quit without a question.
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved checkpoints"),
+        tr("%n checkpoint(s) placed on the plan are not saved. Save them before quitting?", "",
+           static_cast<int>(m_checkpoints.checkpoints().size())),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      QString path = QFileDialog::getSaveFileName(this, tr("Save checkpoints"), QString(),
+                                                  tr("Checkpoints (*.csv)"));
+      if (path.isEmpty()) {
+        event->ignore();
+        return;
+      }
+      if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".csv");
+      if (!saveCheckpoints(path)) {
+        event->ignore();
+        return;
+      }
+    }
+  }
   m_settings.setWindowLayout(saveGeometry(), saveState());
   store().setValue(kClientRectKey, normalGeometry());
   QMainWindow::closeEvent(event);
@@ -678,7 +771,27 @@ void MainWindow::buildExportMenu(QMenu* file) {
   m_exportMenu->setEnabled(false);
 }
 
+QString MainWindow::trackExportRefusal(app::TrackFormat format) const {
+  if (!m_walk || !m_run) return tr("There is no walk to export.");
+  if (!app::needsAnchor(format) || m_cal.anchor) return {};
+  // Issue 15: said before any file dialog, with the way to an anchor.
+  const QString how =
+      m_planPath.isEmpty()
+          ? tr("open a floor plan (File ▸ Open floor plan…), then in File ▸ Calibrate floor "
+               "plan… tick \"Anchor on the globe\" and type the latitude and longitude of its "
+               "origin")
+          : tr("in File ▸ Calibrate floor plan… tick \"Anchor on the globe\" and type the "
+               "latitude and longitude of the plan's origin");
+  return tr("%1 needs the plan's place on the globe, and there is none: %2. The track CSV needs "
+            "no anchor.")
+      .arg(app::trackFormatSuffix(format).toUpper(), how);
+}
+
 void MainWindow::askTrackExport(app::TrackFormat format) {
+  if (const QString why = trackExportRefusal(format); !why.isEmpty()) {
+    reportExport(false, why);
+    return;
+  }
   QString path;
   if (format == app::TrackFormat::Csv) {
     path = QFileDialog::getExistingDirectory(this, tr("Folder for the track files"));
@@ -730,8 +843,9 @@ void MainWindow::exportTracksTo(app::TrackFormat format, const QString& path) {
   }
   // The snapshot is taken in the export thread: exportDataFromWalk reads the
   // append-only stores below the sizes it sees, so the worker may go on.
-  runExport([walk = m_walk, format, path, anchor = m_cal.anchor] {
-    const app::WalkExportData data = app::exportDataFromWalk(*walk);
+  runExport([walk = m_walk, format, path, anchor = m_cal.anchor, cps = m_checkpoints.checkpoints(),
+             dist = m_cpDistances] {
+    const app::WalkExportData data = exportSnapshot(*walk, cps, dist);
     const app::ExportResult r = app::exportTracks(data, format, path, anchor);
     return ExportOutcome{r.ok, r.message};
   });
@@ -756,8 +870,8 @@ void MainWindow::exportReportTo(const QString& path) {
                      world.left(), world.top() + world.height());
     }
   }
-  runExport([walk = m_walk, path, opt] {
-    const app::WalkExportData data = app::exportDataFromWalk(*walk);
+  runExport([walk = m_walk, path, opt, cps = m_checkpoints.checkpoints(), dist = m_cpDistances] {
+    const app::WalkExportData data = exportSnapshot(*walk, cps, dist);
     const app::ReportResult r = app::writeReportPdf(path, data, opt);
     return ExportOutcome{r.ok, r.message};
   });
@@ -795,6 +909,9 @@ app::ImageExportResult MainWindow::exportScreenshotTo(QWidget* widget, const QSt
   refreshNow();
   app::ImageExportOptions opt;
   opt.title = w == this ? windowTitle() : w->windowTitle();
+  // SVG: widget by widget, so it looks like the PNG (ui/widget_svg.hpp).
+  if (app::imageFormatForPath(path) == app::ImageFormat::Svg)
+    return exportWidgetSvg(w, path, opt.title);
   return app::exportImage(
       path, w->size(),
       [w](QPainter& p) {
@@ -860,7 +977,74 @@ void MainWindow::dismissBefore() {
 
 void MainWindow::onLanguageChanged(const QString& code) {
   saveLanguage(code);
-  statusBar()->showMessage(tr("The language applies when footnav starts again."), 10000);
+  // Issue 15: at once. installTranslations sends every widget a
+  // LanguageChange; changeEvent rebuilds what this window can.
+  installTranslations(*QCoreApplication::instance(), code);
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  QMainWindow::changeEvent(event);
+  if (event->type() == QEvent::LanguageChange && m_raw != nullptr) retranslate();
+}
+
+void MainWindow::retranslate() {
+  // The menus, made again in the new language (their enabled states kept).
+  const bool exportOn = m_exportMenu != nullptr && m_exportMenu->isEnabled();
+  const bool renameOn = m_renameRecording != nullptr && m_renameRecording->isEnabled();
+  const std::array<QString, 5> titles = dockTitles();  // first: the menus list them
+  for (std::size_t i = 0; i < m_docks.size(); ++i) m_docks[i]->setWindowTitle(titles[i]);
+  const QList<QAction*> old = menuBar()->actions();
+  menuBar()->clear();
+  for (QAction* a : old) {
+    if (a->menu() != nullptr) a->menu()->deleteLater();
+  }
+  buildMenus();
+  m_exportMenu->setEnabled(exportOn);
+  m_renameRecording->setEnabled(renameOn);
+  // The plot panels set their texts when made: made again (they draw from
+  // the ViewState, so nothing of the walk is lost; their own choices, such
+  // as the raw window or the attitude source, return to the defaults).
+  rebuildPlotPanels();
+  m_bannerBar->setWindowTitle(tr("Messages"));
+  setStatusTips();
+  fixStatusLabelSizes();
+  updateStatusBar();
+  updateTitle();
+  refreshNow();
+  statusBar()->showMessage(
+      tr("Language changed. The connection bar, the timeline and the floor plan's toolbar change "
+         "when footnav starts again."),
+      15000);
+}
+
+void MainWindow::rebuildPlotPanels() {
+  m_raw = new RawPanel;
+  m_attitude = new AttitudePanel;
+  m_zupt = new ZuptPanel;
+  m_errors = new ErrorsPanel;
+  m_panels = {m_raw, m_attitude, m_zupt, m_floor, m_errors};
+  for (std::size_t i : {0u, 1u, 2u, 4u}) {
+    auto* scroll = qobject_cast<QScrollArea*>(m_docks[i]->widget());
+    scroll->setWidget(m_panels[i]);  // the old panel is deleted
+    connect(m_panels[i], &Panel::cursorRequested, this, &MainWindow::onCursorRequested);
+  }
+  connect(m_raw, &RawPanel::windowChanged, this, [this] { refreshNow(); });
+  m_zupt->setStance(m_status.stanceFraction, m_status.stanceWarning);
+}
+
+std::array<QString, 5> MainWindow::dockTitles() {
+  return {tr("Raw sensors"), tr("Attitude"), tr("ZUPT detector"), tr("Floor plan"),
+          tr("Errors and OEKF internals")};
+}
+
+void MainWindow::setStatusTips() {
+  m_sbSource->setToolTip(tr("Source"));
+  m_sbRate->setToolTip(tr("Sample rate measured over the last second (module clock for files)"));
+  m_sbSamples->setToolTip(tr("Samples received or loaded"));
+  m_sbLost->setToolTip(tr("Samples lost on the link (sequence gaps) or in the log (time gaps)"));
+  m_sbCrc->setToolTip(tr("Frames whose CRC failed, and text lines that did not parse"));
+  m_sbStance->setToolTip(tr("Share of epochs in stance (last 10 s live, whole walk on replay)"));
+  m_cancel->setText(tr("Cancel"));
 }
 
 void MainWindow::warn(const QString& text, bool error) {
@@ -995,18 +1179,50 @@ void MainWindow::editCheckpointAt(const QPointF& world, bool remove) {
     if (i < 0) return;
     m_checkpoints.remove(static_cast<std::size_t>(i));
   } else {
-    m_checkpoints.add(world);
+    m_checkpoints.add(world, m_checkpoints.nextLabel());  // saved with a label (issue 15)
   }
   m_checkpointsFromFile = true;
   updateCheckpoints();
 }
 
 void MainWindow::updateCheckpoints() {
-  // No checkpoints, nothing to measure (and no copy of an hour's track made).
-  m_cpDistances = m_run && !m_checkpoints.checkpoints().empty()
-                      ? m_checkpoints.distancesToTrack(oekfPoints(*m_run))
-                      : std::vector<double>(m_checkpoints.checkpoints().size(), NAN);
+  // From the start of the run; then extended by the epochs that come (live).
+  m_cpBest.assign(m_checkpoints.checkpoints().size(), HUGE_VAL);
+  m_cpScanned = 0;
+  m_cpRun = m_run;
+  extendCheckpointDistances();
   m_floor->view()->setEditedCheckpoints(m_checkpoints.checkpoints(), m_cpDistances);
+}
+
+bool MainWindow::extendCheckpointDistances() {
+  // Each checkpoint's distance to the nearest OEKF point (2-D, as
+  // eval::errorsAgainstCheckpoints): only the epochs since the last call are
+  // looked at, so a live walk's labels follow it (issue 15).
+  const std::vector<Checkpoint>& cps = m_checkpoints.checkpoints();
+  if (m_cpRun.lock() != m_run || m_cpBest.size() != cps.size()) {
+    m_cpBest.assign(cps.size(), HUGE_VAL);
+    m_cpScanned = 0;
+    m_cpRun = m_run;
+  }
+  const std::size_t n = m_run && !cps.empty() ? m_run->epochs.size() : 0;
+  const auto k = static_cast<std::size_t>(EstimatorId::Oekf);
+  for (; m_cpScanned < n; ++m_cpScanned) {
+    const auto& p = m_run->epochs[m_cpScanned].est[k].p;
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1])) continue;
+    for (std::size_t c = 0; c < cps.size(); ++c)
+      m_cpBest[c] = std::min(m_cpBest[c], std::hypot(p[0] - cps[c].x, p[1] - cps[c].y));
+  }
+  std::vector<double> shown(cps.size(), NAN);
+  for (std::size_t c = 0; c < cps.size(); ++c) {
+    if (std::isfinite(m_cpBest[c])) shown[c] = m_cpBest[c];
+  }
+  // Changed as the plan prints it (cm)? Only then is the plan's layer redrawn.
+  auto cm = [](double d) { return std::isfinite(d) ? std::llround(d * 100.0) : -1LL; };
+  const bool changed = shown.size() != m_cpDistances.size() ||
+                       !std::equal(shown.begin(), shown.end(), m_cpDistances.begin(),
+                                   [&](double a, double b) { return cm(a) == cm(b); });
+  m_cpDistances = std::move(shown);
+  return changed;
 }
 
 }  // namespace footnav::ui

@@ -69,6 +69,11 @@ class MainWindow : public QMainWindow {
   /// Track CSV (path = folder), GeoJSON, GPX or KML of the walk, off the GUI
   /// thread; the result sentence goes to the banner and `exportFinished`.
   void exportTracksTo(app::TrackFormat format, const QString& path);
+  /// Why File ▸ Export ▸ `format` cannot run now (no walk; a geo format and
+  /// no anchor, with how to set one), said before any file dialog; empty: it can.
+  [[nodiscard]] QString trackExportRefusal(app::TrackFormat format) const;
+  /// File ▸ Export ▸ `format` as the menu runs it (refusal first, then the file dialog).
+  void askTrackExport(app::TrackFormat format);
   /// The one-page PDF report, with the floor plan and its calibration when loaded.
   void exportReportTo(const QString& path);
   /// The seed paper's Figures 8-17 and Tables 2-4 into `dir` (as `footnav-cli figures`).
@@ -96,6 +101,17 @@ class MainWindow : public QMainWindow {
   /// Each checkpoint's distance (m) to the OEKF track, as the plan labels them.
   [[nodiscard]] const std::vector<double>& checkpointDistances() const { return m_cpDistances; }
   [[nodiscard]] QMenu* exportMenu() const { return m_exportMenu; }
+  /// An interactive window asks before quitting with unsaved checkpoints
+  /// (scripted runs and tests do not; main.cpp sets it).
+  void setAskBeforeDiscarding(bool ask) { m_askBeforeDiscarding = ask; }
+  /// Record starts at once into `FOLDER/walk-YYYYMMDD-HHmmss.csv` (+ `.fnraw`);
+  /// FOLDER is the user's documents folder's `footnav`, or this one when set.
+  void setRecordingFolder(const QString& dir) { m_recordingFolder = dir; }
+  [[nodiscard]] QString defaultRecordingPath() const;
+  /// The last recording's log (empty before the first).
+  [[nodiscard]] const QString& lastRecording() const { return m_lastRecording; }
+  /// Renames the stopped recording's log and raw capture (".csv" added when missing).
+  bool renameRecording(const QString& newPath);
 
   [[nodiscard]] app::WorkerHost* host() const { return m_host.get(); }
   [[nodiscard]] std::shared_ptr<app::Walk> walk() const { return m_walk; }
@@ -123,6 +139,9 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  /// A new language (installTranslations): menus, dock titles, the status bar
+  /// and the plot panels change at once (issue 15).
+  void changeEvent(QEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -151,12 +170,18 @@ class MainWindow : public QMainWindow {
   };
   void runExport(std::function<ExportOutcome()> job);
   void reportExport(bool ok, const QString& message);
-  void askTrackExport(app::TrackFormat format);
   void askScreenshot(QWidget* widget, const QString& what);
   void onRerunFinished(bool ok, const QString& message);
   void onLanguageChanged(const QString& code);
+  void retranslate();
+  void rebuildPlotPanels();
+  [[nodiscard]] static std::array<QString, 5> dockTitles();
+  void setStatusTips();
   void applyPlan();
   void updateCheckpoints();
+  /// Takes the run's new epochs into the checkpoint distances; true when a
+  /// label changed.
+  bool extendCheckpointDistances();
   void loadSavedConfig();
   void warn(const QString& text, bool error = false);
 
@@ -180,7 +205,15 @@ class MainWindow : public QMainWindow {
   PlanCalibration m_cal;
   CheckpointEditor m_checkpoints;
   bool m_checkpointsFromFile = false;  // opened or edited: kept across walks
+  bool m_askBeforeDiscarding = false;
+  QString m_recordingFolder;
+  QString m_lastRecording;
+  bool m_recording = false;  // Record is pressed
+  QAction* m_renameRecording = nullptr;
   std::vector<double> m_cpDistances;
+  std::vector<double> m_cpBest;     // nearest OEKF distance so far, per checkpoint
+  std::size_t m_cpScanned = 0;      // epochs of m_cpRun looked at
+  std::weak_ptr<app::Run> m_cpRun;  // the run m_cpBest belongs to
   QMenu* m_exportMenu = nullptr;
   int m_exportsRunning = 0;
 

@@ -2,10 +2,12 @@
 
 #include "nav/eval/metrics.hpp"
 
+#include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QGridLayout>
 #include <QGroupBox>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -14,6 +16,8 @@
 #include <QPainter>
 #include <QPushButton>
 #include <QSaveFile>
+#include <QScreen>
+#include <QShortcut>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
@@ -231,6 +235,15 @@ bool CheckpointEditor::setLabel(std::size_t index, const QString& label) {
   return true;
 }
 
+QString CheckpointEditor::nextLabel() const {
+  for (std::size_t n = 1;; ++n) {
+    const std::string label = "CP" + std::to_string(n);
+    if (std::none_of(m_cps.begin(), m_cps.end(),
+                     [&](const Checkpoint& c) { return c.label == label; }))
+      return QString::fromStdString(label);
+  }
+}
+
 int CheckpointEditor::hit(const QPointF& local, double radiusM) const {
   int best = -1;
   double bestD = radiusM;
@@ -390,13 +403,27 @@ PlanCalibrationDialog::PlanCalibrationDialog(const QImage& plan, const PlanCalib
   }
   connect(m_anchorBox, &QGroupBox::toggled, this, &PlanCalibrationDialog::takeAnchor);
 
+  m_anchorHint = new QLabel(m_anchorBox);
+  m_anchorHint->setObjectName(QStringLiteral("anchorHint"));
+  m_anchorHint->setWordWrap(true);
+  ag->addWidget(m_anchorHint, 2, 0, 1, 4);
   layout->addWidget(m_status);
+  // Issue 15: a Close button and Escape (every change is already saved).
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+  buttons->setObjectName(QStringLiteral("buttons"));
+  connect(buttons, &QDialogButtonBox::rejected, this, &QWidget::close);
+  layout->addWidget(buttons);
+  auto* escape = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+  escape->setContext(Qt::WindowShortcut);
+  connect(escape, &QShortcut::activated, this, &QWidget::close);
+  resize(initialSize());
   connect(m_apply, &QPushButton::clicked, this, &PlanCalibrationDialog::applyScale);
   connect(m_rotation, &QDoubleSpinBox::valueChanged, this, [this](double v) {
     m_cal.rotationDeg = v;
     updateState();
     emit calibrated(m_cal);
   });
+  showAnchorHint();
   updateState();
 }
 
@@ -478,13 +505,40 @@ void PlanCalibrationDialog::takeOrigin() {
 }
 
 void PlanCalibrationDialog::takeAnchor() {
-  if (m_anchorBox->isChecked()) {
+  // Ticking the box is not yet a place: 0 N, 0 E stands for "not typed" and
+  // is not saved as an anchor until a latitude or longitude is entered.
+  const bool typed = m_latitude->value() != 0.0 || m_longitude->value() != 0.0;
+  if (m_anchorBox->isChecked() && typed) {
     m_cal.anchor = app::GeoAnchor{m_latitude->value(), m_longitude->value(), m_heading->value(),
                                   m_altitude->value()};
   } else {
     m_cal.anchor.reset();
   }
+  showAnchorHint();
   emit calibrated(m_cal);
+}
+
+void PlanCalibrationDialog::showAnchorHint() {
+  const bool waiting = m_anchorBox->isChecked() && !m_cal.anchor;
+  m_anchorHint->setVisible(waiting);
+  m_anchorHint->setText(
+      PlanCalibrationDialog::tr("Type the latitude and longitude of the origin: the anchor is "
+                                "saved once they are set (0 N, 0 E counts as not set)."));
+}
+
+QSize PlanCalibrationDialog::initialSize() const {
+  // The plan at 1:1 where the screen allows, else the largest window that
+  // leaves a margin of the screen free; never smaller than the controls need.
+  const QScreen* screen =
+      parentWidget() != nullptr ? parentWidget()->screen() : QGuiApplication::primaryScreen();
+  const QSize avail = screen != nullptr ? screen->availableGeometry().size() : QSize(1280, 800);
+  const QSize controls = sizeHint();
+  const QSize want(std::max(m_plan.width() + 40, controls.width()),
+                   m_plan.height() + controls.height() - m_picture->minimumHeight() + 20);
+  const QSize cap(avail.width() * 85 / 100, avail.height() * 85 / 100);
+  return want.boundedTo(cap)
+      .expandedTo(minimumSizeHint())
+      .expandedTo(QSize(720, 560).boundedTo(cap));
 }
 
 void PlanCalibrationDialog::applyScale() {

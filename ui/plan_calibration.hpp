@@ -95,6 +95,8 @@ class CheckpointEditor {
   /// The checkpoint nearest `local` within `radiusM`, or -1.
   [[nodiscard]] int hit(const QPointF& local, double radiusM) const;
   [[nodiscard]] bool isModified() const { return m_modified; }
+  /// "CP1", "CP2", ...: the first such label no checkpoint has yet.
+  [[nodiscard]] QString nextLabel() const;
 
   bool load(const QString& path, QString* error);
   /// Writes log-format.md section 3 via io::writeCheckpoints (atomically).
@@ -138,7 +140,10 @@ class PlanCalibrationDialog : public QWidget {
   void paintPicture(QPainter& p) const;
   void takeOrigin();
   void takeAnchor();
+  void showAnchorHint();
   void showOrigin();
+  /// The plan at 1:1 where the screen allows (85 % of it at most).
+  [[nodiscard]] QSize initialSize() const;
 
   QImage m_plan;
   PlanCalibration m_cal;
@@ -153,6 +158,7 @@ class PlanCalibrationDialog : public QWidget {
   QDoubleSpinBox* m_longitude = nullptr;
   QDoubleSpinBox* m_heading = nullptr;
   QDoubleSpinBox* m_altitude = nullptr;
+  QLabel* m_anchorHint = nullptr;
   QLabel* m_status = nullptr;
   QPushButton* m_apply = nullptr;
 };

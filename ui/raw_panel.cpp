@@ -87,6 +87,7 @@ RawPanel::RawPanel(QWidget* parent)
     m_charts[static_cast<std::size_t>(c)] = chart;
     layout->addWidget(chart, 1);
   }
+  alignTimeCharts({m_charts.begin(), m_charts.end()});  // one time axis under the cursor
 }
 
 void RawPanel::setDenoisedShown(bool on) {

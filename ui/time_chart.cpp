@@ -3,6 +3,7 @@
 #include "ui/decimate.hpp"
 #include "ui/theme.hpp"
 
+#include <QElapsedTimer>
 #include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
@@ -10,10 +11,12 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPen>
+#include <QPointer>
 #include <QStringList>
 #include <QStyleOptionGraphicsItem>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace footnav::ui {
@@ -424,6 +427,77 @@ void TimeChart::mouseReleaseEvent(QMouseEvent* event) {
 void TimeChart::resizeEvent(QResizeEvent* event) {
   QChartView::resizeEvent(event);
   placeCursor();
+}
+
+namespace {
+
+constexpr int kSideMargin = 2;  // TimeChart's own left and right chart margins
+
+class ChartAligner : public QObject {
+ public:
+  ChartAligner(const std::vector<TimeChart*>& charts, QObject* parent) : QObject(parent) {
+    for (TimeChart* c : charts) {
+      m_charts.emplace_back(c);
+      connect(c->chart(), &QChart::plotAreaChanged, this, &ChartAligner::align);
+    }
+  }
+
+  void align() {
+    if (m_busy) return;
+    // A guard against a layout that answers a margin with another plot edge
+    // forever: at most 12 changes a second.
+    if (!m_clock.isValid() || m_clock.elapsed() > 1000) {
+      m_clock.start();
+      m_changes = 0;
+    }
+    if (m_changes > 12) return;
+    m_busy = true;
+    // Each chart's plot edges without the extra margin it has now, in the
+    // coordinates of the charts' common window.
+    struct Edge {
+      QChart* chart;
+      double left;
+      double right;
+    };
+    std::vector<Edge> edges;
+    double left = -1e9, right = 1e9;
+    for (const QPointer<TimeChart>& c : m_charts) {
+      if (!c || !c->isVisible()) continue;
+      const QRectF plot = c->chart()->plotArea();
+      if (plot.width() <= 0) continue;
+      const QMarginsF m = c->chart()->margins();
+      const QPointF origin = c->mapTo(c->window(), c->mapFromScene(QPointF(0, 0)));
+      const Edge e{c->chart(), origin.x() + plot.left() - (m.left() - kSideMargin),
+                   origin.x() + plot.right() + (m.right() - kSideMargin)};
+      left = std::max(left, e.left);
+      right = std::min(right, e.right);
+      edges.push_back(e);
+    }
+    if (edges.size() > 1) {
+      for (const Edge& e : edges) {
+        const QMargins want(kSideMargin + static_cast<int>(std::lround(left - e.left)), 0,
+                            kSideMargin + static_cast<int>(std::lround(e.right - right)), 0);
+        if (e.chart->margins() != want) {
+          ++m_changes;
+          e.chart->setMargins(want);
+        }
+      }
+    }
+    m_busy = false;
+  }
+
+ private:
+  std::vector<QPointer<TimeChart>> m_charts;
+  bool m_busy = false;
+  QElapsedTimer m_clock;
+  int m_changes = 0;
+};
+
+}  // namespace
+
+void alignTimeCharts(const std::vector<TimeChart*>& charts) {
+  if (charts.size() < 2) return;
+  new ChartAligner(charts, charts.front());
 }
 
 }  // namespace footnav::ui

@@ -114,4 +114,11 @@ class TimeChart : public QChartView {
   QList<QPointF> m_scratch;
 };
 
+/// Keeps the plot areas of stacked charts (one above the other) at the same
+/// left and right edges, so the shared cursor and the time axes line up
+/// whatever the width of each chart's tick labels or a right-hand axis:
+/// each chart's margins take up the difference, again whenever a plot area
+/// moves. Hidden charts are left out. Owned by the first chart.
+void alignTimeCharts(const std::vector<TimeChart*>& charts);
+
 }  // namespace footnav::ui

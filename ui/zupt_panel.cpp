@@ -158,6 +158,7 @@ ZuptPanel::ZuptPanel(QWidget* parent) : Panel(parent) {
     connect(c, &TimeChart::cursorRequested, this, &Panel::cursorRequested);
     dl->addWidget(c, 1);
   }
+  alignTimeCharts({m_acc, m_gyro});  // one time axis under the cursor (and the lanes)
   m_lanes = new LaneStrip;
   dl->addWidget(m_lanes);
   m_tabs->addTab(detector, tr("Detector"));

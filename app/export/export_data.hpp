@@ -33,8 +33,11 @@ struct WalkExportData {
   QString configSource = "defaults";    ///< profile file the parameters came from
   std::vector<ExportTrack> tracks;      ///< INS, KF, OEKF (those that ran)
   std::vector<TruthPoint> truth;        ///< timed reference, may be empty
-  std::vector<Checkpoint> checkpoints;  ///< surveyed points, may be empty
-  nlohmann::json metrics;               ///< `footnav-metrics/1` (cli.md), null when unknown
+  std::vector<Checkpoint> checkpoints;  ///< surveyed or placed points, may be empty
+  /// Each checkpoint's distance (m) to the OEKF track as the window shows it
+  /// (same order; empty or NaN where unknown).
+  std::vector<double> checkpointDistM;
+  nlohmann::json metrics;  ///< `footnav-metrics/1` (cli.md), null when unknown
   /// Receiver counters and log statistics, in the order to show them.
   std::vector<std::pair<QString, std::uint64_t>> counters;
   QString aligned;  ///< "heading@1m" when the tracks were rotated onto the truth

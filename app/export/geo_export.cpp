@@ -322,9 +322,12 @@ QByteArray geoJsonDocument(const WalkExportData& data, const GeoAnchor& anchor) 
   for (std::size_t i = 0; i < data.checkpoints.size(); ++i) {
     const Checkpoint& c = data.checkpoints[i];
     const GeoPoint g = plane.toGeodetic(Vec3(c.x, c.y, 0.0));
-    feature(QJsonObject{{"role", "checkpoint"},
-                        {"index", static_cast<qint64>(i)},
-                        {"name", QString::fromStdString(c.label)}});
+    QJsonObject props{{"role", "checkpoint"},
+                      {"index", static_cast<qint64>(i)},
+                      {"name", QString::fromStdString(c.label)}};
+    if (i < data.checkpointDistM.size() && std::isfinite(data.checkpointDistM[i]))
+      props["distance_to_oekf_m"] = std::round(data.checkpointDistM[i] * 1e4) / 1e4;
+    feature(props);
     o << "\"geometry\":{\"type\":\"Point\",\"coordinates\":[";
     o.fixed(g.longitudeDeg, 9) << ",";
     o.fixed(g.latitudeDeg, 9) << "]}}";

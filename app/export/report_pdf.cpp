@@ -232,8 +232,10 @@ void paintTrack(QPainter& p, const Mm& mm, const QRectF& boxMm, const WalkExport
     p.setBrush(Qt::white);
     p.drawEllipse(q, mm(0.9), mm(0.9));
     p.setBrush(Qt::NoBrush);
-    const QString label =
-        cp.label.empty() ? QString::number(i + 1) : QString::fromStdString(cp.label);
+    QString label = cp.label.empty() ? QString::number(i + 1) : QString::fromStdString(cp.label);
+    // The distance to the OEKF track, as the window labels the checkpoint.
+    if (i < d.checkpointDistM.size() && std::isfinite(d.checkpointDistM[i]))
+      label += ReportText::tr(" (%1 m)").arg(d.checkpointDistM[i], 0, 'f', 2);
     p.drawText(q + QPointF(mm(1.2), -mm(1.0)), label);
   }
   p.restore();

@@ -52,6 +52,7 @@ LinkSession::LinkSession(ByteSource* source, io::Encoding encoding, Recorder* re
 
 void LinkSession::onBytes(const QByteArray& data, qint64 hostTimeUs) {
   if (m_recorder != nullptr) m_recorder->appendRaw(data, hostTimeUs);
+  m_arrivalUs = hostTimeUs;
   m_bytes += static_cast<std::uint64_t>(data.size());
   const auto* p = reinterpret_cast<const std::uint8_t*>(data.constData());
   const std::span<const std::uint8_t> bytes(p, static_cast<std::size_t>(data.size()));
@@ -77,9 +78,7 @@ void LinkSession::onConnection(bool connected, const QString& message) {
     m_xHost->afterFeed(m_decoder);
   }
   if (m_recorder != nullptr) {
-    m_recorder->appendEvent(
-        (connected ? QStringLiteral("connected: ") : QStringLiteral("disconnected: ")) + message,
-        monotonicUs());
+    m_recorder->connectionChanged(connected, message, monotonicUs());
     m_recorder->flush(!connected);  // a hang-up: everything so far goes to the disk now
   }
 }
@@ -104,18 +103,21 @@ void LinkSession::deliver() {
   // firmware): its samples wait for the start-up conversation (a few hundred ms).
   const bool hold = m_holdForAnswers && m_xHost && m_xHost->started() && !m_xHost->done();
   if (m_recorder != nullptr && !hold && !m_held.empty()) {
-    m_recorder->appendSamples(m_held, m_decoder.deviceInfo(), m_decoder.announcedRateHz());
+    m_recorder->appendSamples(m_held, m_decoder.deviceInfo(), m_decoder.announcedRateHz(),
+                              m_heldArrivalUs);
     m_held.clear();
   }
   if (m_batch.empty()) return;
   m_samples += m_batch.size();
   if (m_recorder != nullptr) {
     if (m_protocol == LinkProtocol::OpenShoe) {
-      m_recorder->appendSamples(m_batch, Metadata{{"protocol", "openshoe"}}, 0.0);
+      m_recorder->appendSamples(m_batch, Metadata{{"protocol", "openshoe"}}, 0.0, m_arrivalUs);
     } else if (hold) {
       m_held.insert(m_held.end(), m_batch.begin(), m_batch.end());
+      m_heldArrivalUs = m_arrivalUs;
     } else {
-      m_recorder->appendSamples(m_batch, m_decoder.deviceInfo(), m_decoder.announcedRateHz());
+      m_recorder->appendSamples(m_batch, m_decoder.deviceInfo(), m_decoder.announcedRateHz(),
+                                m_arrivalUs);
     }
   }
   if (m_sink) m_sink(m_batch);

@@ -75,6 +75,8 @@ class LinkSession : public QObject {
   std::unique_ptr<XImu3Host> m_xHost;
   bool m_holdForAnswers = true;   ///< cleared by finish()
   std::vector<ImuSample> m_held;  ///< samples waiting for the x-IMU3's answers (recording)
+  qint64 m_arrivalUs = 0;         ///< host arrival of the bytes being decoded
+  qint64 m_heldArrivalUs = 0;     ///< of the newest held sample
   LinkProtocol m_protocol = LinkProtocol::Fnb1;
   io::openshoe::Decoder m_openShoe;
   std::vector<io::openshoe::StepDisplacement> m_steps;

@@ -44,10 +44,10 @@ qint64 monotonicMs() { return monotonicUs() / 1000; }
 
 }  // namespace
 
-QByteArray formatLogRow(const ImuSample& s, bool withMag, bool withSeq) {
+QByteArray formatLogRow(const ImuSample& s, bool withMag, bool withSeq, double tOffset) {
   QByteArray row;
   row.reserve(160);
-  appendNumber(row, s.t, 6, true);
+  appendNumber(row, s.t + tOffset, 6, true);
   for (const Vec3* v : {&s.acc, &s.gyr}) {
     for (int i = 0; i < 3; ++i) {
       row += ',';
@@ -68,6 +68,80 @@ QByteArray formatLogRow(const ImuSample& s, bool withMag, bool withSeq) {
   return row;
 }
 
+QByteArray formatGapLine(const LinkGap& gap) {
+  QByteArray line = "# gap: from_s=";
+  appendNumber(line, gap.fromS, 6, true);
+  line += ", to_s=";
+  appendNumber(line, gap.toS, 6, true);
+  line += ", lost_samples=" + QByteArray::number(static_cast<qulonglong>(gap.lost));
+  if (gap.reanchored) {
+    line += ", t_offset_s=";
+    appendNumber(line, gap.offsetS, 6, true);
+  }
+  QString cause = gap.cause;
+  cause.replace(QLatin1Char('\n'), QLatin1Char(' ')).replace(QLatin1Char('\r'), QLatin1Char(' '));
+  if (!cause.isEmpty()) line += ", cause=" + cause.toUtf8();
+  line += '\n';
+  return line;
+}
+
+void LinkTimeBase::start(qint64 startUs) {
+  *this = LinkTimeBase{};
+  m_startUs = startUs;
+}
+
+void LinkTimeBase::disconnected(qint64 hostUs, const QString& cause) {
+  if (m_down) return;  // one outage until samples come again
+  m_down = true;
+  m_cause = cause;
+  if (!m_anchored) m_lastArrivalUs = hostUs;
+}
+
+std::optional<LinkGap> LinkTimeBase::take(std::span<const ImuSample> batch, qint64 arrivalUs,
+                                          double rateHz) {
+  if (batch.empty()) return std::nullopt;
+  if (arrivalUs <= 0) arrivalUs = monotonicUs();
+  for (std::size_t i = 1; i < batch.size(); ++i) {
+    const double dt = batch[i].t - batch[i - 1].t;
+    if (dt > 0) m_periodS = dt;
+  }
+  const double period = rateHz > 0 ? 1.0 / rateHz : m_periodS;
+  const ImuSample& first = batch.front();
+  const double span = batch.back().t - first.t;
+  // The first sample of the batch arrived about `span` before its last byte.
+  const double arrivedS = static_cast<double>(arrivalUs - m_startUs) * 1e-6 - span;
+  std::optional<LinkGap> gap;
+  if (!m_anchored) {
+    m_offset = std::max(arrivedS, 0.0) - first.t;
+    m_anchored = true;
+  } else if (m_down) {
+    LinkGap g;
+    g.fromS = m_lastT;
+    g.cause = m_cause;
+    const double hostGapS = static_cast<double>(arrivalUs - m_lastArrivalUs) * 1e-6 - span;
+    const double moduleGapS = first.t + m_offset - m_lastT;
+    // The module's clock shows the outage (it ran on): kept, exact. It paused
+    // or restarted: t follows the host clock across the outage.
+    if (!(moduleGapS > 0.0) || moduleGapS < 0.5 * hostGapS) {
+      m_offset = m_lastT + std::max(hostGapS, period > 0 ? period : 1e-3) - first.t;
+      g.reanchored = true;
+    }
+    g.toS = first.t + m_offset;
+    g.offsetS = m_offset;
+    const double steps = period > 0 ? (g.toS - g.fromS) / period : 0.0;
+    g.lost = steps > 1.5 ? static_cast<std::uint64_t>(std::llround(steps)) - 1 : 0;
+    if (!g.reanchored && m_lastHasSeq && first.hasSeq && first.seq > m_lastSeq)
+      g.lostBySeq = std::min<std::uint64_t>(g.lost, first.seq - m_lastSeq - 1);
+    gap = g;
+  }
+  m_down = false;
+  m_lastT = batch.back().t + m_offset;
+  m_lastArrivalUs = arrivalUs;
+  m_lastHasSeq = batch.back().hasSeq;
+  m_lastSeq = batch.back().seq;
+  return gap;
+}
+
 Recorder::Recorder(QObject* parent) : QObject(parent), m_flushTimer(this) {
   connect(&m_flushTimer, &QTimer::timeout, this, &Recorder::onFlushTimer);
 }
@@ -81,6 +155,8 @@ bool Recorder::start(const RecorderConfig& cfg) {
   m_counters = {};
   m_headerWritten = false;
   m_startedUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
+  m_startUs = monotonicUs();
+  m_time.start(m_startUs);
   bool ok = true;
   if (!m_cfg.logPath.isEmpty() && !m_log.open(m_cfg.logPath, QStringLiteral("walk log")))
     ok = false;
@@ -89,7 +165,7 @@ bool Recorder::start(const RecorderConfig& cfg) {
       Metadata header{{"format", "FNRAW1"},
                       {"source", m_cfg.sourceName.toStdString()},
                       {"started", m_startedUtc.toStdString()},
-                      {"monotonic_us_at_start", std::to_string(monotonicUs())}};
+                      {"monotonic_us_at_start", std::to_string(m_startUs)}};
       for (const auto& kv : m_cfg.extraMeta) header.push_back(kv);
       m_raw.append(rawFileHeader(header));
     } else {
@@ -129,14 +205,31 @@ void Recorder::appendEvent(const QString& text, qint64 hostTimeUs) {
   m_raw.append(rawRecord(hostTimeUs, text.toUtf8(), true));
 }
 
+void Recorder::connectionChanged(bool connected, const QString& message, qint64 hostTimeUs) {
+  if (!m_running) return;
+  appendEvent(
+      (connected ? QStringLiteral("connected: ") : QStringLiteral("disconnected: ")) + message,
+      hostTimeUs);
+  if (!connected) m_time.disconnected(hostTimeUs, message);
+}
+
 void Recorder::appendSamples(std::span<const ImuSample> samples, const Metadata& deviceInfo,
-                             double rateHz) {
+                             double rateHz, qint64 arrivalUs) {
   if (!m_running || samples.empty()) return;
+  const std::optional<LinkGap> gap = m_time.take(samples, arrivalUs, rateHz);
   if (!m_headerWritten) {
     writeLogHeader(deviceInfo, rateHz, samples.front().hasMag(), samples.front().hasSeq);
   }
-  for (const ImuSample& s : samples) writeRow(s);
+  if (gap) writeGap(*gap);
+  const double offset = m_time.offset();
+  for (const ImuSample& s : samples) writeRow(s, offset);
   m_counters.samples += samples.size();
+}
+
+void Recorder::writeGap(const LinkGap& gap) {
+  m_log.append(formatGapLine(gap));
+  ++m_counters.gaps;
+  m_counters.gapLostSamples += gap.lost;
 }
 
 void Recorder::writeLogHeader(const Metadata& deviceInfo, double rateHz, bool withMag,
@@ -151,6 +244,14 @@ void Recorder::writeLogHeader(const Metadata& deviceInfo, double rateHz, bool wi
   }
   if (!deviceInfo.empty()) h += metaLine("device", joinDeviceInfo(deviceInfo));
   h += metaLine("started", m_startedUtc.toStdString());
+  if (m_time.anchored()) {
+    // t = module time + t_offset_s; t is seconds since the capture's
+    // monotonic_us_at_start (the first sample at its arrival).
+    QByteArray off;
+    appendNumber(off, m_time.offset(), 6, true);
+    h += "# t_offset_s: " + off + '\n';
+    h += metaLine("monotonic_us_at_start", std::to_string(m_startUs));
+  }
   if (!m_cfg.sourceName.isEmpty()) h += metaLine("source", m_cfg.sourceName.toStdString());
   for (const auto& [k, v] : m_cfg.extraMeta) h += metaLine(k, v);
   h += "t,ax,ay,az,gx,gy,gz";
@@ -161,7 +262,9 @@ void Recorder::writeLogHeader(const Metadata& deviceInfo, double rateHz, bool wi
   m_headerWritten = true;
 }
 
-void Recorder::writeRow(const ImuSample& s) { m_log.append(formatLogRow(s, m_withMag, m_withSeq)); }
+void Recorder::writeRow(const ImuSample& s, double offset) {
+  m_log.append(formatLogRow(s, m_withMag, m_withSeq, offset));
+}
 
 void Recorder::flush(bool sync) {
   if (!m_running) return;

@@ -17,6 +17,7 @@
 #include <QTimer>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 
 namespace footnav::link {
@@ -30,6 +31,51 @@ struct RecorderConfig {
   int syncIntervalMs = 1000;  ///< fdatasync cadence
 };
 
+/// One outage of the link as the recorder writes it (docs/link.md "Outages"):
+/// the last sample before it and the first after it, on the log's time base.
+struct LinkGap {
+  double fromS = 0.0;           ///< t of the last sample before the outage
+  double toS = 0.0;             ///< t of the first sample after it
+  std::uint64_t lost = 0;       ///< samples the outage held (from the rate)
+  std::uint64_t lostBySeq = 0;  ///< of which the module's seq jump shows (a decoder counts those)
+  bool reanchored = false;      ///< the module's clock did not show the outage: t re-anchored
+  double offsetS = 0.0;         ///< log t - module t from here on
+  QString cause;                ///< the disconnect's sentence
+};
+
+/// The log's time base (docs/link.md): t = module time + offset, the offset
+/// chosen so that the first sample's t is its arrival on the host clock in
+/// seconds since `startUs` (the raw capture's `monotonic_us_at_start`, so
+/// the log and the capture share one time base). After an outage the module
+/// clock is kept when it shows the outage (it ran on while the cable was
+/// out); when it does not (it paused, or restarted from 0) the offset is set
+/// again so the outage's host duration shows in t, as the nav's gap handling
+/// needs. Used by the recorder, and by the window for its lost count.
+class LinkTimeBase {
+ public:
+  void start(qint64 startUs);
+  /// The link went down at `hostUs` (the next batch resumes after an outage).
+  void disconnected(qint64 hostUs, const QString& cause);
+  /// Takes a batch of decoded samples whose last byte arrived at `arrivalUs`;
+  /// returns the outage it resumes after, if any. `rateHz` <= 0: the period
+  /// is estimated from the samples.
+  std::optional<LinkGap> take(std::span<const ImuSample> batch, qint64 arrivalUs, double rateHz);
+  [[nodiscard]] bool anchored() const { return m_anchored; }
+  [[nodiscard]] double offset() const { return m_offset; }  ///< s, log t - module t
+
+ private:
+  qint64 m_startUs = 0;
+  bool m_anchored = false;
+  double m_offset = 0.0;
+  double m_lastT = 0.0;  ///< log t of the last sample taken
+  qint64 m_lastArrivalUs = 0;
+  std::uint64_t m_lastSeq = 0;
+  bool m_lastHasSeq = false;
+  double m_periodS = 0.0;  ///< last sample interval seen (module clock)
+  bool m_down = false;
+  QString m_cause;
+};
+
 struct RecorderCounters {
   std::uint64_t samples = 0;    ///< rows written to the log
   std::uint64_t rawChunks = 0;  ///< raw records appended
@@ -37,6 +83,8 @@ struct RecorderCounters {
   std::uint64_t flushes = 0;
   std::uint64_t logBytesDropped = 0;
   std::uint64_t rawBytesDropped = 0;
+  std::uint64_t gaps = 0;            ///< outages written as `# gap:` lines
+  std::uint64_t gapLostSamples = 0;  ///< samples those outages held
 };
 
 class Recorder : public QObject {
@@ -56,9 +104,16 @@ class Recorder : public QObject {
   void appendRaw(const QByteArray& data, qint64 hostTimeUs);
   /// An event in the raw capture (connected, disconnected, ...).
   void appendEvent(const QString& text, qint64 hostTimeUs);
+  /// The link came up or went down: an event "connected: ..." or
+  /// "disconnected: ..." in the capture, and after a disconnect the next
+  /// samples resume after a `# gap:` line in the log.
+  void connectionChanged(bool connected, const QString& message, qint64 hostTimeUs);
   /// Decoded samples. The log header is written before the first batch, with
   /// `deviceInfo` as `# device:` and `rateHz` (when > 0) as `# rate_hz:`.
-  void appendSamples(std::span<const ImuSample> samples, const Metadata& deviceInfo, double rateHz);
+  /// `t` is written on the log's time base (LinkTimeBase): `arrivalUs` is when
+  /// the last of them arrived (0: now).
+  void appendSamples(std::span<const ImuSample> samples, const Metadata& deviceInfo, double rateHz,
+                     qint64 arrivalUs = 0);
   /// Flushes both files now (with `sync`, to the disk).
   void flush(bool sync = false);
 
@@ -71,7 +126,8 @@ class Recorder : public QObject {
 
  private:
   void writeLogHeader(const Metadata& deviceInfo, double rateHz, bool withMag, bool withSeq);
-  void writeRow(const ImuSample& s);
+  void writeRow(const ImuSample& s, double offset);
+  void writeGap(const LinkGap& gap);
   void reportErrors();
   void onFlushTimer();
 
@@ -85,6 +141,8 @@ class Recorder : public QObject {
   bool m_withMag = false;
   bool m_withSeq = false;
   QString m_startedUtc;
+  qint64 m_startUs = 0;
+  LinkTimeBase m_time;
   RecorderCounters m_counters;
 };
 
@@ -101,7 +159,10 @@ struct LogRecovery {
 [[nodiscard]] LogRecovery recoverLog(const QString& path);
 
 /// Formats a sample row as the recorder writes it (t with 6 decimals, the rest 9 significant
-/// digits).
-[[nodiscard]] QByteArray formatLogRow(const ImuSample& s, bool withMag, bool withSeq);
+/// digits); `tOffset` is added to t.
+[[nodiscard]] QByteArray formatLogRow(const ImuSample& s, bool withMag, bool withSeq,
+                                      double tOffset = 0.0);
+/// The `# gap: ...` line of an outage (log-format extension, docs/link.md).
+[[nodiscard]] QByteArray formatGapLine(const LinkGap& gap);
 
 }  // namespace footnav::link

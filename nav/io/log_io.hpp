@@ -56,6 +56,9 @@ struct LogStats {
   std::size_t missingRows = 0;        ///< of which rows whose inertial cells are all nan (dropouts)
   std::size_t gaps = 0;               ///< gaps in t larger than 1.5 sample periods
   std::size_t lostSamples = 0;        ///< samples missing in those gaps (estimated from the rate)
+  /// `# gap:` lines (outages the recorder wrote, docs/link.md); the gap they
+  /// precede counts their lost_samples when seq does not show more.
+  std::size_t recordedGaps = 0;
   std::size_t clippedSamples = 0;     ///< accelerometer at the sensor's range (x-IMU3 streams)
   std::vector<std::string> warnings;  ///< first few messages "FILE:LINE: ...", capped
 };

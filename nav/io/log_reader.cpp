@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -271,9 +273,31 @@ class RowParser {
 
 /// Gaps larger than 1.5 sample periods are losses (log-format.md section 1):
 /// counted from `seq` where both rows carry it, else estimated from the rate.
-void countGaps(WalkLog& log, const std::vector<std::size_t>& lines, const std::string& name) {
+/// A recorded outage (`# gap:` line between rows, docs/link.md "Outages").
+struct GapRecord {
+  std::size_t before = 0;  ///< index of the sample the line precedes
+  std::size_t lost = 0;    ///< its lost_samples
+};
+
+/// `# gap: from_s=..., to_s=..., lost_samples=N, ...` -> N; nullopt when
+/// the comment is not a gap record.
+[[nodiscard]] std::optional<std::size_t> gapRecordLost(std::string_view commentBody) {
+  const auto text = trim(commentBody.substr(1));
+  if (text.rfind("gap:", 0) != 0) return std::nullopt;
+  std::size_t lost = 0;
+  const auto key = text.find("lost_samples=");
+  if (key != std::string_view::npos) {
+    const auto digits = text.substr(key + 13);
+    std::from_chars(digits.data(), digits.data() + digits.size(), lost);
+  }
+  return lost;
+}
+
+void countGaps(WalkLog& log, const std::vector<std::size_t>& lines, const std::string& name,
+               const std::vector<GapRecord>& recorded = {}) {
   if (log.rateHz <= 0.0) return;
   const double period = 1.0 / log.rateHz;
+  auto rec = recorded.begin();
   for (std::size_t i = 1; i < log.samples.size(); ++i) {
     const auto& a = log.samples[i - 1];
     const auto& b = log.samples[i];
@@ -286,6 +310,9 @@ void countGaps(WalkLog& log, const std::vector<std::size_t>& lines, const std::s
         lost = static_cast<std::size_t>(detail::lostInGap(dt, period));
       }
     }
+    // A recorded outage: the module's seq may have paused with it, the record has the count.
+    while (rec != recorded.end() && rec->before < i) ++rec;
+    if (rec != recorded.end() && rec->before == i) lost = std::max(lost, rec->lost);
     if (lost == 0) continue;
     ++log.stats.gaps;
     log.stats.lostSamples += lost;
@@ -450,9 +477,17 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
   std::size_t firstDup = 0, firstNonInc = 0, firstMissing = 0, zeroVelRows = 0, zeroVelOn = 0;
   ImuSample s;
   std::string_view line;
+  std::vector<GapRecord> recordedGaps;
   while (lines.next(line)) {
     const auto body = trim(line);
-    if (body.empty() || body.front() == '#') continue;
+    if (body.empty()) continue;
+    if (body.front() == '#') {
+      if (const auto lost = gapRecordLost(body)) {
+        recordedGaps.push_back({log.samples.size(), *lost});
+        ++log.stats.recordedGaps;
+      }
+      continue;
+    }
     ++log.stats.rows;
     detail::splitCells(line, cells);
     double zeroVel = kNaN;
@@ -500,7 +535,7 @@ WalkLog parseLog(std::string_view text, const std::string& name, const ReadOptio
                            [](const ImuSample& x) { return x.hasMag(); });
   finishMeta(log, name, zeroVelRows, zeroVelOn);
   decideRate(log, name);
-  countGaps(log, sampleLines, name);
+  countGaps(log, sampleLines, name, recordedGaps);
   return log;
 }
 

@@ -7,6 +7,7 @@
 #include "app/link/recorder.hpp"
 #include "app/link/virtual_module.hpp"
 #include "nav/io/stream_decoder.hpp"
+#include "nav/pipeline.hpp"
 
 #include <QFile>
 #include <QProcess>
@@ -66,6 +67,8 @@ class TstLinkRecorder : public QObject {
   void diskFullIsSaidAndStreamingContinues();
   void unwritableFolderIsSaidAtOnce();
   void rawCaptureReplaysToTheSameSamples();
+  void outageIsAGapRecordOnTheCaptureTimeBase();
+  void moduleClockIsKeptWhenItShowsTheOutage();
 };
 
 void TstLinkRecorder::filesAreReadableAtEveryFlush() {
@@ -269,6 +272,119 @@ void TstLinkRecorder::rawCaptureReplaysToTheSameSamples() {
   QVERIFY(paced.open());
   QTRY_COMPARE_WITH_TIMEOUT(pacedDone.count(), 1, 5000);
   QVERIFY2(clock.elapsed() >= 180, "a paced replay keeps the recorded pace");
+}
+
+namespace {
+/// Samples of a module whose clock started `t0` s before the recording.
+std::vector<ImuSample> moduleSamples(int n, double t0, std::uint64_t seq0) {
+  std::vector<ImuSample> out = someSamples(n);
+  for (ImuSample& s : out) {
+    s.t += t0;
+    s.seq += seq0;
+    s.acc = Vec3(0.0, 0.0, 9.81);  // still: the pipeline sees stance everywhere
+    s.gyr = Vec3::Zero();
+  }
+  return out;
+}
+
+qint64 captureStartUs(const QString& rawPath) {
+  const RawCapture cap = readRawCapture(rawPath);
+  return std::stoll(metaValue(cap.header, "monotonic_us_at_start"));
+}
+}  // namespace
+
+// Issue 15: an unplug of ~8 s while the module's clock and seq stood still
+// (t ran on without a break and "lost 0"): the log has a `# gap:` line, t
+// jumps by the outage's host time, the reader counts the outage's samples,
+// the pipeline's gap handling sees the gap, and t is on the capture's time
+// base (the recording started 59.74 s into the module's clock; t starts at
+// the first sample's arrival, not at 59.74).
+void TstLinkRecorder::outageIsAGapRecordOnTheCaptureTimeBase() {
+  QTemporaryDir dir;
+  Recorder rec;
+  RecorderConfig cfg;
+  cfg.logPath = dir.filePath("walk.csv");
+  cfg.rawPath = dir.filePath("walk.fnraw");
+  QVERIFY(rec.start(cfg));
+  const qint64 t0 = captureStartUs(cfg.rawPath);
+  const auto before = moduleSamples(100, 59.74, 5974);
+  const auto after = moduleSamples(100, 59.74 + 1.0, 5974 + 100);  // paused: no jump
+  rec.appendSamples(before, {}, 100.0, t0 + 1'500'000);            // the last arrived at 1.5 s
+  rec.connectionChanged(false, QStringLiteral("unplugged"), t0 + 1'600'000);
+  rec.connectionChanged(true, QStringLiteral("plugged in"), t0 + 9'600'000);
+  rec.appendSamples(after, {}, 100.0, t0 + 10'600'000);
+  rec.stop();
+  QCOMPARE(rec.counters().gaps, std::uint64_t(1));
+
+  const io::WalkLog log = io::readLog(cfg.logPath.toStdString());
+  QCOMPARE(log.samples.size(), std::size_t(200));
+  QCOMPARE(log.stats.recordedGaps, std::size_t(1));
+  // One time base: the last sample before the outage at its arrival (1.5 s).
+  QVERIFY2(std::abs(log.samples[99].t - 1.5) < 1e-6,
+           qPrintable(QString::number(log.samples[99].t)));
+  QVERIFY(std::abs(log.samples[0].t - 0.51) < 1e-6);
+  // Across the outage: the host's 8.11 s (10.6 s less the batch's 0.99 s, less 1.5 s).
+  const double jump = log.samples[100].t - log.samples[99].t;
+  QVERIFY2(std::abs(jump - 8.11) < 1e-6, qPrintable(QString::number(jump, 'f', 6)));
+  QCOMPARE(log.stats.gaps, std::size_t(1));
+  QCOMPARE(log.stats.lostSamples, std::size_t(810));  // seq ran on: the record's count
+  QCOMPARE(rec.counters().gapLostSamples, std::uint64_t(810));
+  QFile f(cfg.logPath);
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QByteArray text = f.readAll();
+  QVERIFY2(text.contains("# gap: from_s=1.500000, to_s=9.610000, lost_samples=810, "
+                         "t_offset_s=-51.130000, cause=unplugged\n"),
+           text.left(600).constData());
+  QVERIFY(text.contains("# t_offset_s: -59.230000\n"));
+  // The capture has the outage's events at the same times.
+  const RawCapture cap = readRawCapture(cfg.rawPath);
+  QStringList events;
+  for (const RawRecord& r : cap.records) {
+    if (r.event) {
+      events << QStringLiteral("%1 %2")
+                    .arg(double(r.hostTimeUs - t0) * 1e-6, 0, 'f', 1)
+                    .arg(QString::fromUtf8(r.data));
+    }
+  }
+  QCOMPARE(events, QStringList({QStringLiteral("1.6 disconnected: unplugged"),
+                                QStringLiteral("9.6 connected: plugged in")}));
+  // The navigation's gap handling sees it.
+  Pipeline pipe(PipelineConfig{}, StartPose{}, 100.0);
+  std::vector<NavEpoch> out;
+  pipe.push(std::span<const ImuSample>(log.samples), out);
+  pipe.finish(out);
+  QCOMPARE(pipe.counters().gaps, std::size_t(1));
+  QVERIFY(pipe.counters().gapSeconds > 8.0);
+}
+
+// The virtual module's unplug: its clock and seq run on while the cable is
+// out. The module's times are kept exactly (one offset for the whole file),
+// the gap line is still written, and its count is the seq jump.
+void TstLinkRecorder::moduleClockIsKeptWhenItShowsTheOutage() {
+  QTemporaryDir dir;
+  Recorder rec;
+  RecorderConfig cfg;
+  cfg.logPath = dir.filePath("walk.csv");
+  cfg.rawPath = dir.filePath("walk.fnraw");
+  QVERIFY(rec.start(cfg));
+  const qint64 t0 = captureStartUs(cfg.rawPath);
+  const auto before = moduleSamples(100, 0.0, 0);
+  const auto after = moduleSamples(100, 3.0, 300);  // 2 s of samples missing
+  rec.appendSamples(before, {}, 100.0, t0 + 1'000'000);
+  rec.connectionChanged(false, QStringLiteral("pty closed"), t0 + 1'100'000);
+  rec.connectionChanged(true, QStringLiteral("pty open"), t0 + 2'900'000);
+  rec.appendSamples(after, {}, 100.0, t0 + 4'000'000);
+  rec.stop();
+  const io::WalkLog log = io::readLog(cfg.logPath.toStdString());
+  const double offset = std::stod(metaValue(log.meta, "t_offset_s"));
+  QVERIFY(std::abs(offset - 0.01) < 1e-6);
+  for (std::size_t i = 0; i < 100; ++i) {
+    QVERIFY(std::abs(log.samples[i].t - offset - before[i].t) < 1e-6);
+    QVERIFY(std::abs(log.samples[100 + i].t - offset - after[i].t) < 1e-6);
+  }
+  QCOMPARE(log.stats.recordedGaps, std::size_t(1));
+  QCOMPARE(log.stats.lostSamples, std::size_t(200));
+  QCOMPARE(rec.counters().gapLostSamples, std::uint64_t(200));
 }
 
 QTEST_GUILESS_MAIN(TstLinkRecorder)

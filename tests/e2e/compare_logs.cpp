@@ -47,6 +47,18 @@ bool sameSample(const ImuSample& got, const ImuSample& want, double t0, std::str
   return true;
 }
 
+/// A recorded log's samples on the module's clock: its t less the recorder's
+/// `t_offset_s` (docs/link.md "Time base"; logs without it are unchanged).
+std::vector<ImuSample> moduleClock(const io::WalkLog& log) {
+  std::vector<ImuSample> out = log.samples;
+  for (const auto& [k, v] : log.meta) {
+    if (k != "t_offset_s") continue;
+    const double off = std::atof(v.c_str());
+    for (ImuSample& s : out) s.t -= off;
+  }
+  return out;
+}
+
 int usage() {
   std::fprintf(
       stderr,
@@ -77,7 +89,7 @@ int main(int argc, char** argv) {
       } else if (a == "--ximu3") {
         xImu3 = true;
       } else if (a == "--log" && i + 1 < argc) {
-        expected = io::readLog(argv[++i]).samples;
+        expected = moduleClock(io::readLog(argv[++i]));
       } else if (a == "--prefix") {
         prefix = true;
       } else if (a == "--by-seq") {
@@ -106,8 +118,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-    const io::WalkLog actual = io::readLog(actualPath);
-    const auto& got = actual.samples;
+    const std::vector<ImuSample> got = moduleClock(io::readLog(actualPath));
     if (got.size() < minSamples) {
       std::fprintf(stderr, "%s: %zu samples, expected at least %zu\n", actualPath.c_str(),
                    got.size(), minSamples);

@@ -16,4 +16,8 @@ lost=$(counter "$WORK/rec.err" lost_samples)
 [ "$lost" = "$outage" ] || fail "lost $lost, the outage held $outage"
 [ "$outage" -ge 90 ] || fail "the outage held only $outage samples"
 "$COMPARE" --sim paper 100 3 "$WORK/rec.csv" --by-seq || fail "samples differ"
+# Issue 15: the outage is in the log as a gap record (docs/link.md "Outages").
+gapline=$(grep -c "^# gap: from_s=" "$WORK/rec.csv")
+[ "$gapline" = "1" ] || fail "the log has $gapline gap records, not 1"
+grep "^# gap: " "$WORK/rec.csv" | grep -q "lost_samples=$outage," || fail "the gap record does not count the $outage samples"
 echo "ok: $got samples, $lost lost in the outage"
