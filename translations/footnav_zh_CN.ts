@@ -14,7 +14,7 @@
         <translation>此行走记录没有地理锚点，只能导出本地米制坐标（轨迹 CSV）；请设置平面图的纬度、经度和航向后再导出 GeoJSON、GPX 或 KML。</translation>
     </message>
     <message>
-        <location line="+260"/>
+        <location line="+263"/>
         <source>There is no track to export yet: load or record a walk first.</source>
         <translation>还没有可导出的轨迹：请先加载或录制一段行走记录。</translation>
     </message>
@@ -157,7 +157,12 @@
         <translation>无轨迹。</translation>
     </message>
     <message>
-        <location line="+75"/>
+        <location line="+62"/>
+        <source> (%1 m)</source>
+        <translation> (%1 米)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>%1 m  (grid %2 m)</source>
         <translation>%1 m  （网格 %2 m）</translation>
     </message>
@@ -407,6 +412,29 @@
     </message>
 </context>
 <context>
+    <name>WidgetSvgText</name>
+    <message>
+        <location filename="../ui/widget_svg.cpp" line="+179"/>
+        <source>There is nothing to export: the panel has no size.</source>
+        <translation>没有可导出的内容：该面板没有尺寸。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>footnav %1</source>
+        <translation>footnav %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Could not write %1: %2.</source>
+        <translation>无法写入 %1：%2。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Saved %1.</source>
+        <translation>已保存 %1。</translation>
+    </message>
+</context>
+<context>
     <name>footnav::app::Worker</name>
     <message>
         <location filename="../app/worker.cpp" line="+246"/>
@@ -481,7 +509,7 @@
         <translation>重新运行已取消。</translation>
     </message>
     <message>
-        <location line="+236"/>
+        <location line="+245"/>
         <source>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</source>
         <translation>链路上有错误数据：迄今 %1 个 CRC 错误，%2 行无法解析，%3 个样本被拒绝。请检查波特率和编码。</translation>
     </message>
@@ -604,7 +632,7 @@
 <context>
     <name>footnav::ui::AttitudeIndicator</name>
     <message>
-        <location filename="../ui/attitude_indicator.cpp" line="+38"/>
+        <location filename="../ui/attitude_indicator.cpp" line="+39"/>
         <source>roll %1°  pitch %2°</source>
         <translation>横滚 %1°  俯仰 %2°</translation>
     </message>
@@ -820,22 +848,12 @@
         <translation>无真值：随时间变化的误差需要带时间的参考</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>OEKF internals</source>
-        <translation>OEKF 内部量</translation>
+        <location line="+7"/>
+        <source>OEKF internals: weights f and fading μ (left), √R in mm/s (right)</source>
+        <translation>OEKF 内部量：权重 f 与渐消因子 μ（左），√R，单位 mm/s（右）</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>weight, μ</source>
-        <translation>权重, μ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>√R (mm/s)</source>
-        <translation>√R (mm/s)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>f x</source>
         <translation>f x</translation>
     </message>
@@ -865,7 +883,7 @@
         <translation>尚无 OEKF 更新</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>E min, max (m)</source>
         <translation>东向最小、最大 (m)</translation>
     </message>
@@ -1067,12 +1085,13 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+125"/>
+        <location filename="../ui/main_window.cpp" line="+124"/>
+        <location line="+884"/>
         <source>Messages</source>
         <translation>消息</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+28"/>
         <source>Raw sensors</source>
         <translation>原始传感器</translation>
     </message>
@@ -1087,17 +1106,17 @@
         <translation>零速检测 (ZUPT)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Floor plan</source>
         <translation>平面图</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Errors and OEKF internals</source>
         <translation>误差与 OEKF 内部量</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="-763"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1115,6 +1134,16 @@
         <location line="+3"/>
         <source>Start the &amp;demo</source>
         <translation>启动演示(&amp;D)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Rena&amp;me the last recording…</source>
+        <translation>重命名上一次录制(&amp;M)…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Rename the recording</source>
+        <translation>重命名录制文件</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -1182,7 +1211,79 @@
         <translation>&lt;b&gt;footnav&lt;/b&gt; %1&lt;br&gt;足部惯性导航地面站：INS、KF 与 OEKF 并列对比。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+137"/>
+        <source>Recorded to %1. File ▸ Rename the last recording… gives it another name.</source>
+        <translation>已录制到 %1。可用 文件 ▸ 重命名上一次录制… 改名。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot record: the folder %1 cannot be made.</source>
+        <translation>无法录制：无法创建文件夹 %1。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Recording to %1 (and its raw bytes beside it); rename it once stopped.</source>
+        <translation>正在录制到 %1（原始字节保存在其旁）；停止后可重命名。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>There is no finished recording to rename (stop the recording first).</source>
+        <translation>没有已完成的录制可重命名（请先停止录制）。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Not renamed: %1 exists already.</source>
+        <translation>未重命名：%1 已存在。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Could not rename %1 to %2.</source>
+        <translation>无法将 %1 重命名为 %2。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The log is now %1, but its raw capture %2 could not be renamed.</source>
+        <translation>日志现为 %1，但其原始捕获 %2 无法重命名。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The recording is now %1</source>
+        <translation>录制文件现为 %1</translation>
+    </message>
+    <message>
+        <location line="+176"/>
+        <source>Unsaved checkpoints</source>
+        <translation>未保存的检查点</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n checkpoint(s) placed on the plan are not saved. Save them before quitting?</source>
+        <translation>
+            <numerusform>平面图上放置的 %n 个检查点尚未保存。退出前保存吗？</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+78"/>
+        <source>open a floor plan (File ▸ Open floor plan…), then in File ▸ Calibrate floor plan… tick &quot;Anchor on the globe&quot; and type the latitude and longitude of its origin</source>
+        <translation>先打开平面图（文件 ▸ 打开平面图…），再在 文件 ▸ 标定平面图… 中勾选“地理锚点”并输入其原点的纬度和经度</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>in File ▸ Calibrate floor plan… tick &quot;Anchor on the globe&quot; and type the latitude and longitude of the plan&apos;s origin</source>
+        <translation>在 文件 ▸ 标定平面图… 中勾选“地理锚点”并输入平面图原点的纬度和经度</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 needs the plan&apos;s place on the globe, and there is none: %2. The track CSV needs no anchor.</source>
+        <translation>%1 需要平面图在地球上的位置，但尚未设置：%2。轨迹 CSV 不需要锚点。</translation>
+    </message>
+    <message>
+        <location line="+230"/>
+        <source>Language changed. The connection bar, the timeline and the floor plan&apos;s toolbar change when footnav starts again.</source>
+        <translation>语言已切换。连接栏、时间轴和平面图工具栏在 footnav 重新启动后切换。</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>Source</source>
         <translation>数据源</translation>
     </message>
@@ -1212,12 +1313,12 @@
         <translation>处于支撑相的历元比例（实时为最近 10 s，回放为整段行走）</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+1"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="-661"/>
         <source>no walk</source>
         <translation>无行走记录</translation>
     </message>
@@ -1242,22 +1343,17 @@
         <translation>读取中 %p%</translation>
     </message>
     <message>
-        <location line="+47"/>
-        <source>Record the walk to</source>
-        <translation>将行走录制到</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="-125"/>
         <source>footnav walk log (*.csv)</source>
         <translation>footnav 行走日志 (*.csv)</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+278"/>
         <source>%1 %p%</source>
         <translation>%1 %p%</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+104"/>
         <source>No source</source>
         <translation>无数据源</translation>
     </message>
@@ -1277,44 +1373,44 @@
         <translation>回放：%1</translation>
     </message>
     <message>
-        <location line="-247"/>
-        <location line="+250"/>
+        <location line="-311"/>
+        <location line="+314"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location line="-249"/>
-        <location line="+250"/>
+        <location line="-313"/>
+        <location line="+314"/>
         <source>%1 samples</source>
         <translation>%1 个样本</translation>
     </message>
     <message>
-        <location line="-249"/>
-        <location line="+253"/>
+        <location line="+4"/>
         <source>lost %1</source>
         <translation>丢失 %1</translation>
     </message>
     <message>
-        <location line="-252"/>
-        <location line="+253"/>
+        <location line="-316"/>
+        <location line="+317"/>
         <source>CRC errors %1</source>
         <translation>CRC 错误 %1</translation>
     </message>
     <message>
-        <location line="-252"/>
-        <location line="+254"/>
+        <location line="-316"/>
+        <location line="+318"/>
         <source>stance %1 %</source>
         <translation>支撑相 %1 %</translation>
     </message>
     <message numerus="yes">
-        <location line="-5"/>
+        <location line="-320"/>
+        <location line="+315"/>
         <source>lost %1, %n gap(s) held</source>
         <translation>
             <numerusform>丢失 %1，%n 处间断已保持</numerusform>
         </translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+67"/>
         <source>&amp;Export</source>
         <translation>导出(&amp;E)</translation>
     </message>
@@ -1379,7 +1475,7 @@
         <translation>面板截图</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+31"/>
         <source>Folder for the track files</source>
         <translation>轨迹文件的保存文件夹</translation>
     </message>
@@ -1409,8 +1505,9 @@
         <translation>正在导出…</translation>
     </message>
     <message>
+        <location line="-51"/>
+        <location line="+66"/>
         <location line="+15"/>
-        <location line="+14"/>
         <location line="+26"/>
         <source>There is no walk to export.</source>
         <translation>没有可导出的行走记录。</translation>
@@ -1433,7 +1530,7 @@
         <translation>论文图表未生成：%1</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+29"/>
         <source>The saved parameters could not be read (%1); the defaults are used.</source>
         <translation>无法读取已保存的参数（%1）；将使用默认值。</translation>
     </message>
@@ -1448,12 +1545,7 @@
         <translation>重新运行中 %p%</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <source>The language applies when footnav starts again.</source>
-        <translation>语言设置将在 footnav 重新启动后生效。</translation>
-    </message>
-    <message>
-        <location line="+13"/>
+        <location line="+101"/>
         <source>Open &amp;floor plan…</source>
         <translation>打开平面图(&amp;F)…</translation>
     </message>
@@ -1498,12 +1590,14 @@
         <translation>保存…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-363"/>
+        <location line="+364"/>
         <source>Save checkpoints</source>
         <translation>保存检查点</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-363"/>
+        <location line="+364"/>
         <source>Checkpoints (*.csv)</source>
         <translation>检查点 (*.csv)</translation>
     </message>
@@ -1553,7 +1647,7 @@
 <context>
     <name>footnav::ui::PlanCalibrationDialog</name>
     <message>
-        <location filename="../ui/plan_calibration.cpp" line="+91"/>
+        <location filename="../ui/plan_calibration.cpp" line="+95"/>
         <source>unknown key &apos;%1&apos; in the plan calibration</source>
         <translation>平面图标定中有未知键“%1”</translation>
     </message>
@@ -1608,7 +1702,7 @@
         <translation>%1：不是 JSON 对象（%2）</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+109"/>
         <source>Could not save the checkpoints to %1: %2</source>
         <translation>无法将检查点保存到 %1：%2</translation>
     </message>
@@ -1704,7 +1798,12 @@
         <translation>椭球高：</translation>
     </message>
     <message>
-        <location line="+121"/>
+        <location line="+131"/>
+        <source>Type the latitude and longitude of the origin: the anchor is saved once they are set (0 N, 0 E counts as not set).</source>
+        <translation>请输入原点的纬度和经度：设置后才保存锚点（0°N、0°E 视为未设置）。</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>Click point %1 of 2.</source>
         <translation>请单击第 %1 个点（共 2 个）。</translation>
     </message>
@@ -1797,7 +1896,7 @@
         <translation>此行走记录没有磁力计数据</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+50"/>
         <source>t %1 s  a %2 %3 %4  ω %5 %6 %7</source>
         <translation>t %1 s  a %2 %3 %4  ω %5 %6 %7</translation>
     </message>
@@ -3327,7 +3426,7 @@ Profile key: %4</source>
         <translation>自适应 T ω</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>Detector</source>
         <translation>检测器</translation>
     </message>
