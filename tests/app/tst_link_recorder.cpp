@@ -287,9 +287,38 @@ std::vector<ImuSample> moduleSamples(int n, double t0, std::uint64_t seq0) {
   return out;
 }
 
-qint64 captureStartUs(const QString& rawPath) {
-  const RawCapture cap = readRawCapture(rawPath);
-  return std::stoll(metaValue(cap.header, "monotonic_us_at_start"));
+struct OutageRun {
+  io::WalkLog log;
+  RecorderCounters counters;
+  QByteArray text;  ///< the log file
+  RawCapture capture;
+  qint64 startUs = 0;  ///< the capture's monotonic_us_at_start
+};
+
+/// Records `before`, an outage (down at `downS`, up at `upS`) and `after`;
+/// the batches' last bytes arrive at `beforeS` and `afterS` (s from the start).
+OutageRun recordOutage(const std::vector<ImuSample>& before, const std::vector<ImuSample>& after,
+                       double beforeS, double downS, double upS, double afterS) {
+  QTemporaryDir dir;
+  Recorder rec;
+  RecorderConfig cfg;
+  cfg.logPath = dir.filePath("walk.csv");
+  cfg.rawPath = dir.filePath("walk.fnraw");
+  OutageRun r;
+  if (!rec.start(cfg)) return r;
+  r.startUs = std::stoll(metaValue(readRawCapture(cfg.rawPath).header, "monotonic_us_at_start"));
+  auto at = [&](double s) { return r.startUs + static_cast<qint64>(std::llround(s * 1e6)); };
+  rec.appendSamples(before, {}, 100.0, at(beforeS));
+  rec.connectionChanged(false, QStringLiteral("unplugged"), at(downS));
+  rec.connectionChanged(true, QStringLiteral("plugged in"), at(upS));
+  rec.appendSamples(after, {}, 100.0, at(afterS));
+  rec.stop();
+  r.counters = rec.counters();
+  r.log = io::readLog(cfg.logPath.toStdString());
+  QFile f(cfg.logPath);
+  if (f.open(QIODevice::ReadOnly)) r.text = f.readAll();
+  r.capture = readRawCapture(cfg.rawPath);
+  return r;
 }
 }  // namespace
 
@@ -300,23 +329,12 @@ qint64 captureStartUs(const QString& rawPath) {
 // base (the recording started 59.74 s into the module's clock; t starts at
 // the first sample's arrival, not at 59.74).
 void TstLinkRecorder::outageIsAGapRecordOnTheCaptureTimeBase() {
-  QTemporaryDir dir;
-  Recorder rec;
-  RecorderConfig cfg;
-  cfg.logPath = dir.filePath("walk.csv");
-  cfg.rawPath = dir.filePath("walk.fnraw");
-  QVERIFY(rec.start(cfg));
-  const qint64 t0 = captureStartUs(cfg.rawPath);
   const auto before = moduleSamples(100, 59.74, 5974);
   const auto after = moduleSamples(100, 59.74 + 1.0, 5974 + 100);  // paused: no jump
-  rec.appendSamples(before, {}, 100.0, t0 + 1'500'000);            // the last arrived at 1.5 s
-  rec.connectionChanged(false, QStringLiteral("unplugged"), t0 + 1'600'000);
-  rec.connectionChanged(true, QStringLiteral("plugged in"), t0 + 9'600'000);
-  rec.appendSamples(after, {}, 100.0, t0 + 10'600'000);
-  rec.stop();
-  QCOMPARE(rec.counters().gaps, std::uint64_t(1));
-
-  const io::WalkLog log = io::readLog(cfg.logPath.toStdString());
+  // The last sample before arrived at 1.5 s; unplugged at 1.6 s, back at 9.6 s.
+  const OutageRun run = recordOutage(before, after, 1.5, 1.6, 9.6, 10.6);
+  QCOMPARE(run.counters.gaps, std::uint64_t(1));
+  const io::WalkLog& log = run.log;
   QCOMPARE(log.samples.size(), std::size_t(200));
   QCOMPARE(log.stats.recordedGaps, std::size_t(1));
   // One time base: the last sample before the outage at its arrival (1.5 s).
@@ -328,21 +346,17 @@ void TstLinkRecorder::outageIsAGapRecordOnTheCaptureTimeBase() {
   QVERIFY2(std::abs(jump - 8.11) < 1e-6, qPrintable(QString::number(jump, 'f', 6)));
   QCOMPARE(log.stats.gaps, std::size_t(1));
   QCOMPARE(log.stats.lostSamples, std::size_t(810));  // seq ran on: the record's count
-  QCOMPARE(rec.counters().gapLostSamples, std::uint64_t(810));
-  QFile f(cfg.logPath);
-  QVERIFY(f.open(QIODevice::ReadOnly));
-  const QByteArray text = f.readAll();
-  QVERIFY2(text.contains("# gap: from_s=1.500000, to_s=9.610000, lost_samples=810, "
-                         "t_offset_s=-51.130000, cause=unplugged\n"),
-           text.left(600).constData());
-  QVERIFY(text.contains("# t_offset_s: -59.230000\n"));
+  QCOMPARE(run.counters.gapLostSamples, std::uint64_t(810));
+  QVERIFY2(run.text.contains("# gap: from_s=1.500000, to_s=9.610000, lost_samples=810, "
+                             "t_offset_s=-51.130000, cause=unplugged\n"),
+           run.text.left(600).constData());
+  QVERIFY(run.text.contains("# t_offset_s: -59.230000\n"));
   // The capture has the outage's events at the same times.
-  const RawCapture cap = readRawCapture(cfg.rawPath);
   QStringList events;
-  for (const RawRecord& r : cap.records) {
+  for (const RawRecord& r : run.capture.records) {
     if (r.event) {
       events << QStringLiteral("%1 %2")
-                    .arg(double(r.hostTimeUs - t0) * 1e-6, 0, 'f', 1)
+                    .arg(double(r.hostTimeUs - run.startUs) * 1e-6, 0, 'f', 1)
                     .arg(QString::fromUtf8(r.data));
     }
   }
@@ -361,30 +375,21 @@ void TstLinkRecorder::outageIsAGapRecordOnTheCaptureTimeBase() {
 // out. The module's times are kept exactly (one offset for the whole file),
 // the gap line is still written, and its count is the seq jump.
 void TstLinkRecorder::moduleClockIsKeptWhenItShowsTheOutage() {
-  QTemporaryDir dir;
-  Recorder rec;
-  RecorderConfig cfg;
-  cfg.logPath = dir.filePath("walk.csv");
-  cfg.rawPath = dir.filePath("walk.fnraw");
-  QVERIFY(rec.start(cfg));
-  const qint64 t0 = captureStartUs(cfg.rawPath);
   const auto before = moduleSamples(100, 0.0, 0);
   const auto after = moduleSamples(100, 3.0, 300);  // 2 s of samples missing
-  rec.appendSamples(before, {}, 100.0, t0 + 1'000'000);
-  rec.connectionChanged(false, QStringLiteral("pty closed"), t0 + 1'100'000);
-  rec.connectionChanged(true, QStringLiteral("pty open"), t0 + 2'900'000);
-  rec.appendSamples(after, {}, 100.0, t0 + 4'000'000);
-  rec.stop();
-  const io::WalkLog log = io::readLog(cfg.logPath.toStdString());
+  const OutageRun run = recordOutage(before, after, 1.0, 1.1, 2.9, 4.0);
+  const io::WalkLog& log = run.log;
+  QCOMPARE(log.samples.size(), std::size_t(200));
   const double offset = std::stod(metaValue(log.meta, "t_offset_s"));
   QVERIFY(std::abs(offset - 0.01) < 1e-6);
   for (std::size_t i = 0; i < 100; ++i) {
     QVERIFY(std::abs(log.samples[i].t - offset - before[i].t) < 1e-6);
     QVERIFY(std::abs(log.samples[100 + i].t - offset - after[i].t) < 1e-6);
   }
+  QVERIFY(!run.text.contains("t_offset_s="));  // the module's clock is kept: no new offset
   QCOMPARE(log.stats.recordedGaps, std::size_t(1));
   QCOMPARE(log.stats.lostSamples, std::size_t(200));
-  QCOMPARE(rec.counters().gapLostSamples, std::uint64_t(200));
+  QCOMPARE(run.counters.gapLostSamples, std::uint64_t(200));
 }
 
 QTEST_GUILESS_MAIN(TstLinkRecorder)

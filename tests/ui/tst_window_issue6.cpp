@@ -9,6 +9,7 @@
 #include "ui/i18n.hpp"
 #include "ui/main_window.hpp"
 #include "ui/settings_dialog.hpp"
+#include "window_test_util.hpp"
 
 #include <QDialogButtonBox>
 #include <QDir>
@@ -33,6 +34,9 @@
 
 using namespace footnav;
 using namespace footnav::ui;
+using footnav::ui::testing::makeWindow;
+using footnav::ui::testing::waitExport;
+using footnav::ui::testing::xmlCount;
 
 namespace {
 
@@ -41,42 +45,7 @@ const QString kWalk = QStringLiteral(FOOTNAV_TEST_DATA "/xio-gait-tracking/short
 /// The window's store (as app::AppSettings: organization and application "footnav").
 QSettings store() { return QSettings(QStringLiteral("footnav"), QStringLiteral("footnav")); }
 
-QList<link::PortInfo> noPorts() { return {}; }
-
-std::unique_ptr<MainWindow> makeWindow() {
-  auto w = std::make_unique<MainWindow>(app::defaultSourceFactory(), noPorts);
-  w->resize(1400, 900);
-  w->show();
-  return w;
-}
-
-bool loadWalk(MainWindow& w) {
-  QSignalSpy loaded(&w, &MainWindow::loadFinished);
-  w.openFile(kWalk);
-  if (!loaded.wait(60000) || !loaded.at(0).at(0).toBool()) return false;
-  w.refreshNow();
-  return true;
-}
-
-/// Runs an export and returns (ok, message) of exportFinished.
-std::pair<bool, QString> waitExport(MainWindow& w, const std::function<void()>& start) {
-  QSignalSpy done(&w, &MainWindow::exportFinished);
-  start();
-  if (done.isEmpty() && !done.wait(30000)) return {false, QStringLiteral("timeout")};
-  return {done.at(0).at(0).toBool(), done.at(0).at(1).toString()};
-}
-
-/// Elements named `name` in an XML document, or -1 when it does not parse.
-int xmlCount(const QString& path, const QString& name) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return -1;
-  QXmlStreamReader xml(&f);
-  int n = 0;
-  while (!xml.atEnd()) {
-    if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == name) ++n;
-  }
-  return xml.hasError() ? -1 : n;
-}
+bool loadWalk(MainWindow& w) { return footnav::ui::testing::loadWalk(w, kWalk); }
 
 QPointF finalOekf(const MainWindow& w) {
   const auto run = w.run();

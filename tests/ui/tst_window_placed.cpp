@@ -14,6 +14,7 @@
 #include "ui/main_window.hpp"
 #include "ui/raw_panel.hpp"
 #include "ui/time_chart.hpp"
+#include "window_test_util.hpp"
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -45,35 +46,12 @@
 
 using namespace footnav;
 using namespace footnav::ui;
+using namespace footnav::ui::testing;
 
 namespace {
 
 const QString kWalk = QStringLiteral(FOOTNAV_TEST_DATA "/xio-gait-tracking/short_walk.csv");
 const QString kPlan = QStringLiteral(FOOTNAV_TEST_DATA "/../../resources/floorplan_demo.svg");
-
-QList<link::PortInfo> noPorts() { return {}; }
-
-std::unique_ptr<MainWindow> makeWindow() {
-  auto w = std::make_unique<MainWindow>(app::defaultSourceFactory(), noPorts);
-  w->resize(1400, 900);
-  w->show();
-  return w;
-}
-
-bool load(MainWindow& w, const QString& path) {
-  QSignalSpy loaded(&w, &MainWindow::loadFinished);
-  w.openFile(path);
-  if (!loaded.wait(60000) || !loaded.at(0).at(0).toBool()) return false;
-  w.refreshNow();
-  return true;
-}
-
-std::pair<bool, QString> waitExport(MainWindow& w, const std::function<void()>& start) {
-  QSignalSpy done(&w, &MainWindow::exportFinished);
-  start();
-  if (done.isEmpty() && !done.wait(30000)) return {false, QStringLiteral("timeout")};
-  return {done.at(0).at(0).toBool(), done.at(0).at(1).toString()};
-}
 
 /// The names of the GeoJSON's checkpoint features.
 QStringList geoJsonCheckpoints(const QString& path) {
@@ -85,17 +63,6 @@ QStringList geoJsonCheckpoints(const QString& path) {
     if (p["role"].toString() == QLatin1String("checkpoint")) names << p["name"].toString();
   }
   return names;
-}
-
-int xmlCount(const QString& path, const QString& name) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return -1;
-  QXmlStreamReader xml(&f);
-  int n = 0;
-  while (!xml.atEnd()) {
-    if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == name) ++n;
-  }
-  return xml.hasError() ? -1 : n;
 }
 
 /// Presses `button` of the next message box that opens (within 5 s).
@@ -132,9 +99,8 @@ class TstWindowPlaced : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
     QVERIFY(m_settings.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_settings.path());
+    useSettingsIn(m_settings.path());
   }
   void placedCheckpointsAreExported();
   void screenCheckpointsReplaceTheFilesOnes();
@@ -153,7 +119,7 @@ class TstWindowPlaced : public QObject {
 void TstWindowPlaced::placedCheckpointsAreExported() {
   QTemporaryDir dir;
   auto w = makeWindow();
-  QVERIFY(load(*w, kWalk));
+  QVERIFY(loadWalk(*w, kWalk));
   QVERIFY(w->checkpointEditor().checkpoints().empty());  // the x-io walk has none
   w->editCheckpointAt({0.5, 0.5}, false);
   w->editCheckpointAt({1.5, -0.5}, false);
@@ -205,7 +171,7 @@ void TstWindowPlaced::screenCheckpointsReplaceTheFilesOnes() {
     f.write("x,y,label\n0,0,start\n5,5,far\n-5,5,other\n");
   }
   auto w = makeWindow();
-  QVERIFY(load(*w, walk));
+  QVERIFY(loadWalk(*w, walk));
   QCOMPARE(w->walk()->checkpoints.size(), std::size_t(3));
   QCOMPARE(w->checkpointEditor().checkpoints().size(), std::size_t(3));
   w->editCheckpointAt({5.0, 5.0}, true);  // Ctrl+Shift+click removes "far"
@@ -222,7 +188,7 @@ void TstWindowPlaced::screenCheckpointsReplaceTheFilesOnes() {
 
 void TstWindowPlaced::geoExportRefusesBeforeTheFileDialog() {
   auto w = makeWindow();
-  QVERIFY(load(*w, kWalk));
+  QVERIFY(loadWalk(*w, kWalk));
   for (app::TrackFormat f :
        {app::TrackFormat::GeoJson, app::TrackFormat::Gpx, app::TrackFormat::Kml}) {
     // A file dialog would be modal: close it and fail if one comes.
@@ -353,7 +319,7 @@ void TstWindowPlaced::checkpointDistancesFollowALiveWalk() {
 
 void TstWindowPlaced::stackedPlotsShareTheirEdges() {
   auto w = makeWindow();
-  QVERIFY(load(*w, kWalk));
+  QVERIFY(loadWalk(*w, kWalk));
   QTest::qWait(300);
   w->refreshNow();
   QTest::qWait(300);
@@ -384,7 +350,7 @@ void TstWindowPlaced::stackedPlotsShareTheirEdges() {
 
 void TstWindowPlaced::languageChangesAtOnce() {
   auto w = makeWindow();
-  QVERIFY(load(*w, kWalk));
+  QVERIFY(loadWalk(*w, kWalk));
   const QString fileEn = w->menuBar()->actions().front()->text();
   QCOMPARE(w->rawPanel()->chart(0)->chart()->title(), QStringLiteral("Accelerometer"));
   QVERIFY(installTranslations(*QCoreApplication::instance(), QStringLiteral("zh_CN")));

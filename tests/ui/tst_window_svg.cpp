@@ -7,6 +7,7 @@
 // a missing line of text does not). The menu text is there as SVG text.
 #include "ui/main_window.hpp"
 #include "ui/widget_svg.hpp"
+#include "window_test_util.hpp"
 
 #include <QDir>
 #include <QDockWidget>
@@ -26,12 +27,11 @@
 
 using namespace footnav;
 using namespace footnav::ui;
+using namespace footnav::ui::testing;
 
 namespace {
 
 const QString kWalk = QStringLiteral(FOOTNAV_TEST_DATA "/xio-gait-tracking/short_walk.csv");
-
-QList<link::PortInfo> noPorts() { return {}; }
 
 struct Difference {
   double meanAbs = 0.0;   ///< mean |difference| over the cells and channels, 0..255
@@ -81,9 +81,8 @@ class TstWindowSvg : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
     QVERIFY(m_settings.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_settings.path());
+    useSettingsIn(m_settings.path());
   }
   void svgLooksLikePng_data();
   void svgLooksLikePng();
@@ -103,13 +102,8 @@ void TstWindowSvg::svgLooksLikePng() {
   QFETCH(int, what);
   static std::unique_ptr<MainWindow> w;
   if (!w) {
-    w = std::make_unique<MainWindow>(app::defaultSourceFactory(), noPorts);
-    w->resize(1400, 900);
-    w->show();
-    QSignalSpy loaded(w.get(), &MainWindow::loadFinished);
-    w->openFile(kWalk);
-    QVERIFY(loaded.wait(60000));
-    QVERIFY(loaded.at(0).at(0).toBool());
+    w = makeWindow();
+    QVERIFY(loadWalk(*w, kWalk));
     w->setCursorTime(w->walk()->samples[w->walk()->samples.size() / 2].t);
     QTest::qWait(200);
     w->refreshNow();
