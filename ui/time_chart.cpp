@@ -7,6 +7,7 @@
 #include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
+#include <QGraphicsView>
 #include <QLegendMarker>
 #include <QMouseEvent>
 #include <QPainter>
@@ -445,41 +446,56 @@ class ChartAligner : public QObject {
   void align() {
     if (m_busy) return;
     // A guard against a layout that answers a margin with another plot edge
-    // forever: at most 12 changes a second.
+    // forever: at most 40 margin changes a second.
     if (!m_clock.isValid() || m_clock.elapsed() > 1000) {
       m_clock.start();
       m_changes = 0;
     }
-    if (m_changes > 12) return;
+    if (m_changes > 40) return;
     m_busy = true;
-    // Each chart's plot edges without the extra margin it has now, in the
-    // coordinates of the charts' common window.
-    struct Edge {
-      QChart* chart;
-      double left;
-      double right;
-    };
-    std::vector<Edge> edges;
-    double left = -1e9, right = 1e9;
+    std::vector<QChart*> charts;
     for (const QPointer<TimeChart>& c : m_charts) {
-      if (!c || !c->isVisible()) continue;
-      const QRectF plot = c->chart()->plotArea();
-      if (plot.width() <= 0) continue;
-      const QMarginsF m = c->chart()->margins();
-      const QPointF origin = c->mapTo(c->window(), c->mapFromScene(QPointF(0, 0)));
-      const Edge e{c->chart(), origin.x() + plot.left() - (m.left() - kSideMargin),
-                   origin.x() + plot.right() + (m.right() - kSideMargin)};
-      left = std::max(left, e.left);
-      right = std::min(right, e.right);
-      edges.push_back(e);
+      if (c && c->isVisible() && c->chart()->plotArea().width() > 0) charts.push_back(c->chart());
     }
-    if (edges.size() > 1) {
-      for (const Edge& e : edges) {
-        const QMargins want(kSideMargin + static_cast<int>(std::lround(left - e.left)), 0,
-                            kSideMargin + static_cast<int>(std::lround(e.right - right)), 0);
-        if (e.chart->margins() != want) {
+    // Measured, corrected, measured again: the plot's edges do not follow the
+    // margins one for one (the x labels' overhang, the legend), so a few
+    // passes, each on the layout as the margins now are (activate(): a
+    // plot area of the old margins read with the new ones made the charts
+    // chase each other).
+    for (int pass = 0; pass < 4 && charts.size() > 1; ++pass) {
+      std::vector<std::pair<double, double>> edges;
+      double left = -1e9, right = 1e9;
+      for (QChart* c : charts) {
+        c->layout()->activate();
+        auto* view = static_cast<QGraphicsView*>(c->scene()->views().front());
+        const QRectF plot = c->plotArea();
+        const double x0 = view->mapTo(view->window(), view->mapFromScene(QPointF(0, 0))).x();
+        edges.emplace_back(x0 + plot.left(), x0 + plot.right());
+        left = std::max(left, edges.back().first);
+        right = std::min(right, edges.back().second);
+      }
+      bool aligned = true;
+      std::vector<QMarginsF> want;
+      double spareL = 1e9, spareR = 1e9;
+      for (std::size_t i = 0; i < charts.size(); ++i) {
+        QMarginsF m = charts[i]->margins();
+        m.setLeft(std::round(m.left() + left - edges[i].first));
+        m.setRight(std::round(m.right() + edges[i].second - right));
+        aligned = aligned && std::abs(left - edges[i].first) < 0.75 &&
+                  std::abs(edges[i].second - right) < 0.75;
+        spareL = std::min(spareL, m.left() - kSideMargin);
+        spareR = std::min(spareR, m.right() - kSideMargin);
+        want.push_back(m);
+      }
+      if (aligned) break;
+      for (std::size_t i = 0; i < charts.size(); ++i) {
+        // As little margin as the widest chart needs (one chart keeps its own).
+        QMarginsF m = want[i];
+        m.setLeft(std::max<double>(kSideMargin, m.left() - std::max(0.0, spareL)));
+        m.setRight(std::max<double>(kSideMargin, m.right() - std::max(0.0, spareR)));
+        if (charts[i]->margins() != m.toMargins()) {
           ++m_changes;
-          e.chart->setMargins(want);
+          charts[i]->setMargins(m.toMargins());
         }
       }
     }

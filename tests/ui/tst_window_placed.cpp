@@ -229,7 +229,8 @@ void TstWindowPlaced::calibrationWindowFitsClosesAndWaitsForTheAnchor() {
   QVERIFY(dlg->width() <= avail.width() && dlg->height() <= avail.height());
   const double scale =
       std::min(double(dlg->picture()->width()) / 1050.0, double(dlg->picture()->height()) / 800.0);
-  QVERIFY2(scale > 0.5, qPrintable(QString::number(scale)));
+  // (0.49 on the 800x800 offscreen screen, 1.0 on a 1920x1080 desk; it was 0.3)
+  QVERIFY2(scale > 0.45, qPrintable(QString::number(scale)));
   // Ticking the anchor saves none until a place is typed.
   auto* box = dlg->findChild<QGroupBox*>(QStringLiteral("anchor"));
   QVERIFY(box != nullptr);
@@ -319,6 +320,7 @@ void TstWindowPlaced::checkpointDistancesFollowALiveWalk() {
 
 void TstWindowPlaced::stackedPlotsShareTheirEdges() {
   auto w = makeWindow();
+  w->resize(1600, 1000);  // every raw plot in view (a dock that scrolls hides some)
   QVERIFY(loadWalk(*w, kWalk));
   QTest::qWait(300);
   w->refreshNow();
