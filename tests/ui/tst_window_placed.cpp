@@ -215,8 +215,12 @@ void TstWindowPlaced::geoExportRefusesBeforeTheFileDialog() {
 }
 
 void TstWindowPlaced::calibrationWindowFitsClosesAndWaitsForTheAnchor() {
+  // A copy: the calibration is saved beside the plan, never in the source tree.
+  QTemporaryDir dir;
+  const QString plan = dir.filePath(QStringLiteral("plan.svg"));
+  QVERIFY(QFile::copy(kPlan, plan));
   auto w = makeWindow();
-  QVERIFY(w->openPlan(kPlan));
+  QVERIFY(w->openPlan(plan));
   PlanCalibrationDialog* dlg = w->calibratePlan();
   QVERIFY(dlg != nullptr);
   QVERIFY(QTest::qWaitForWindowExposed(dlg));
