@@ -2,26 +2,22 @@
 
 #include "app/link/serial_source.hpp"
 #include "app/link/virtual_module.hpp"
+#include "nav/map/scenario.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace footnav::app {
 
-sim::SimConfig demoSimConfig(double rateHz) {
-  sim::SimConfig cfg;
-  cfg.route = "paper";
-  cfg.rateHz = rateHz;
-  cfg.seed = 1;
-  // Back and forth along the open route (an even number of laps) for about 15
-  // minutes at 100 Hz before the demo loops, so the module rarely jumps from
-  // the route's end to its start. The walk is simulated up front, so at higher
-  // rates it gets fewer laps and stays near 90 000 samples: a 1 kHz demo loops
-  // after 90 s instead of holding 900 000 samples (~300 MB at its peak).
-  const double laps = 40.0 * 100.0 / std::max(rateHz, 1.0);
-  cfg.laps = std::clamp(2 * static_cast<int>(std::lround(laps / 2.0)), 2, 40);
-  return cfg;
+map::SimFloor demoFloor(double rateHz) {
+  // 1000 m at 100 Hz; the walk is simulated up front, so higher rates get a
+  // shorter route (a 1 kHz demo loops after about 80 s instead of holding
+  // 800 000 samples).
+  const double metres = std::clamp(1000.0 * 100.0 / std::max(rateHz, 1.0), 100.0, 1000.0);
+  return map::makeFloor("office", 1, metres);
 }
+
+sim::SimConfig demoSimConfig(double rateHz) { return map::floorWalk(demoFloor(rateHz), 1, rateHz); }
 
 SourceFactory defaultSourceFactory() {
   return [](const SourceSpec& spec) -> std::unique_ptr<link::ByteSource> {
@@ -32,14 +28,13 @@ SourceFactory defaultSourceFactory() {
       return std::make_unique<link::SerialSource>(s);
     }
     link::VirtualModuleConfig cfg;
+    cfg.sourceName = "floor:office";
     cfg.loop = spec.demoLoop;
     cfg.encoding = spec.encoding == io::Encoding::Text || spec.encoding == io::Encoding::XImu3
                        ? spec.encoding
                        : io::Encoding::Binary;
-    const sim::SimConfig sim = demoSimConfig(spec.demoRateHz);
     return std::make_unique<link::VirtualModuleSource>(
-        link::VirtualModule::simulatedWalk(sim.route, sim.rateHz, sim.seed, sim.laps), cfg,
-        spec.demoSpeed);
+        sim::simulate(demoSimConfig(spec.demoRateHz)).log, cfg, spec.demoSpeed);
   };
 }
 

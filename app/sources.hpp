@@ -8,6 +8,7 @@
 #include "app/link/serial_source.hpp"
 #include "app/link/ximu3_host.hpp"
 #include "nav/io/stream_decoder.hpp"
+#include "nav/map/floor_gen.hpp"
 #include "nav/sim/simulator.hpp"
 
 #include <QList>
@@ -30,7 +31,14 @@ struct SourceSpec {
   double demoSpeed = 1.0;                      ///< real time = 1 (Demo)
 };
 
-/// The simulator configuration of the demo: the paper's route at `rateHz`.
+/// The demo's floor (issue 14): a simulated office (nav/map/floor_gen, seed 1,
+/// as `footnav-cli simulate --floor office`) whose route the virtual module
+/// walks, about 13 minutes at 100 Hz (shorter at higher rates, so the
+/// simulated walk stays near 80 000 samples).
+[[nodiscard]] map::SimFloor demoFloor(double rateHz);
+/// The simulator configuration of the demo: demoFloor's route at `rateHz`,
+/// with a consumer gyro and no magnetometer (map::floorWalk), so the heading
+/// drifts and the map estimator has something to hold.
 [[nodiscard]] sim::SimConfig demoSimConfig(double rateHz);
 
 /// Makes the byte source for a spec (in the calling thread).

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "app/chunked_store.hpp"
+#include "app/map_track.hpp"
 #include "nav/config.hpp"
 #include "nav/pipeline.hpp"
 #include "nav/types.hpp"
@@ -122,6 +123,7 @@ class Run {
   ChunkedStore<EpochRec> epochs;
   ChunkedStore<ErrorRec> errors;  ///< parallel to epochs when a timed reference exists
   ChunkedStore<StanceRec> stances;
+  MapTrack map;  ///< the map estimator's track (issue 14, app/map_stage.hpp), when it runs
 
   /// Summary: written by the worker at a few Hz, read by the GUI; small, so a mutex.
   void setSummary(RunSummary s);
@@ -132,7 +134,7 @@ class Run {
   std::atomic<bool> complete{false};
 
   [[nodiscard]] std::size_t bytes() const {
-    return epochs.bytes() + errors.bytes() + stances.bytes();
+    return epochs.bytes() + errors.bytes() + stances.bytes() + map.bytes();
   }
 
  private:

@@ -67,12 +67,13 @@ ReceiverCounters toCounters(const io::DecoderCounters& c) {
 
 class Worker::Processor {
  public:
-  Processor(const Walk& walk, std::shared_ptr<Run> run, double rateHz)
+  Processor(const Walk& walk, std::shared_ptr<Run> run, double rateHz, const MapSetup& map)
       : m_walk(walk),
         m_run(std::move(run)),
         m_pipeline(m_run->config(), walk.start, rateHz),
         m_aligner(needsHeadingAlignment(walk), &walk.truth),
-        m_truth(&walk.truth, walk.truthPeriod) {}
+        m_truth(&walk.truth, walk.truthPeriod),
+        m_map(MapStage::make(map, walk, m_run)) {}
 
   void push(const ImuSample& s) {
     m_out.clear();
@@ -106,6 +107,7 @@ class Worker::Processor {
     m_out.clear();
     m_pipeline.finish(m_out);
     consume(m_out);
+    if (m_map) m_map->finish(m_walk.origin() == Walk::Origin::File);  // map estimator (issue 14)
     m_final.clear();
     m_aligner.finish(m_final);
     store();
@@ -124,6 +126,7 @@ class Worker::Processor {
 
  private:
   void consume(const std::vector<NavEpoch>& out) {
+    if (m_map) m_map->push(out);  // map estimator (issue 14): the raw epochs, as the CLI
     m_final.clear();
     for (const NavEpoch& e : out) m_aligner.push(toRecord(e), m_final);
     store();
@@ -165,6 +168,7 @@ class Worker::Processor {
   Pipeline m_pipeline;
   HeadingAligner m_aligner;
   TruthInterpolator m_truth;
+  std::unique_ptr<MapStage> m_map;  ///< map estimator (issue 14); null when off
   std::vector<NavEpoch> m_out;
   std::vector<EpochRec> m_final;
   bool m_inStance = false;
@@ -399,7 +403,7 @@ void Worker::openFile(const LoadRequest& req) {
 
 bool Worker::processStored(std::size_t count, double from, double to, const QString& stage) {
   const double rate = m_walk->rateHz > 0 ? m_walk->rateHz : 100.0;
-  m_processor = std::make_unique<Processor>(*m_walk, m_run, rate);
+  m_processor = std::make_unique<Processor>(*m_walk, m_run, rate, m_mapSetup);
   const bool done = m_processor->pushStored(m_walk->samples, count, [&](std::size_t i) {
     if (m_cancel.load()) return false;
     publishLoadProgress(from + (to - from) * double(i) / double(count), stage);
@@ -551,7 +555,7 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
     if (rate <= 0) return;
     m_walk->rateHz = rate;
     startRun(m_config);
-    m_processor = std::make_unique<Processor>(*m_walk, m_run, rate);
+    m_processor = std::make_unique<Processor>(*m_walk, m_run, rate, m_mapSetup);
     for (std::size_t i = 0; i < n; ++i) m_processor->push(toSample(m_walk->samples[i]));
     return;
   }
@@ -848,6 +852,11 @@ quint64 WorkerHost::seek(double t) {
 void WorkerHost::startRecording(const QString& path) {
   QMetaObject::invokeMethod(
       m_worker, [w = m_worker, path] { w->startRecording(path); }, Qt::QueuedConnection);
+}
+
+void WorkerHost::setMapSetup(const MapSetup& setup) {
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, setup] { w->setMapSetup(setup); }, Qt::QueuedConnection);
 }
 
 void WorkerHost::stopRecording() {

@@ -7,6 +7,7 @@
 
 #include "app/link/recorder.hpp"
 #include "app/link/ximu3_host.hpp"
+#include "app/map_stage.hpp"
 #include "app/replay_source.hpp"
 #include "app/sources.hpp"
 #include "app/walk.hpp"
@@ -110,6 +111,9 @@ class Worker : public QObject {
   void stopRecording();
   /// Stops everything; called before the thread quits.
   void shutdown();
+  /// Map estimator (issue 14, app/map_stage.hpp): the plan's walls and start
+  /// pose; every run started after this uses it.
+  void setMapSetup(const footnav::app::MapSetup& setup) { m_mapSetup = setup; }
 
  signals:
   void walkStarted(std::shared_ptr<footnav::app::Walk> walk);
@@ -164,6 +168,7 @@ class Worker : public QObject {
   qint64 m_lastSummaryMs = 0;
   std::unique_ptr<link::Recorder> m_recorder;
   QElapsedTimer m_recordingClock;
+  MapSetup m_mapSetup;  ///< map estimator (issue 14)
 };
 
 /// Owns the worker's thread; calls into the worker queued. Lives in the GUI thread.
@@ -188,6 +193,8 @@ class WorkerHost : public QObject {
   void startRecording(const QString& path);
   void stopRecording();
   void cancel() { m_worker->requestCancel(); }
+  /// Worker::setMapSetup, queued (before the openFile / startLive / rerun it is for).
+  void setMapSetup(const MapSetup& setup);
 
  private:
   QThread m_thread;

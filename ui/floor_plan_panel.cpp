@@ -3,6 +3,7 @@
 #include "ui/theme.hpp"
 
 #include <QHBoxLayout>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 namespace footnav::ui {
@@ -71,6 +72,48 @@ FloorPlanPanel::FloorPlanPanel(QWidget* parent) : Panel(parent) {
   bar->addWidget(m_follow);
   bar->addWidget(fit);
   layout->addLayout(bar);
+  // The map estimator's row (issue 14).
+  auto* mapBar = new QHBoxLayout;
+  mapBar->setSpacing(10);
+  m_mapBox = new QCheckBox(tr("Map"));
+  m_mapBox->setChecked(true);
+  m_mapBox->setStyleSheet(swatchStyle(theme::mapColor()));
+  m_mapBox->setToolTip(tr("Show the map estimator's track (held on the plan by its walls)"));
+  connect(m_mapBox, &QCheckBox::toggled, m_view, &FloorPlanView::setMapVisible);
+  m_walls = new QCheckBox(tr("Walls"));
+  m_walls->setToolTip(
+      tr("Show the walls the map estimator uses (plan pixels darker than the "
+         "threshold)"));
+  connect(m_walls, &QCheckBox::toggled, m_view, &FloorPlanView::setWallsVisible);
+  m_threshold = new QSpinBox;
+  m_threshold->setRange(1, 255);
+  m_threshold->setValue(128);
+  m_threshold->setPrefix(tr("below "));
+  m_threshold->setToolTip(tr("Wall threshold: plan pixels with a grey level below this are walls"));
+  m_threshold->setKeyboardTracking(false);
+  connect(m_threshold, &QSpinBox::valueChanged, this, [this](int v) {
+    m_walls->setChecked(true);  // show what the new threshold makes walls
+    emit wallThresholdChanged(v);
+  });
+  m_setStart = new QToolButton;
+  m_setStart->setObjectName(QStringLiteral("setStart"));
+  m_setStart->setText(tr("Set start"));
+  m_setStart->setCheckable(true);
+  m_setStart->setToolTip(
+      tr("Press where the walk starts on the plan and drag its walking "
+         "direction (Escape cancels)"));
+  connect(m_setStart, &QToolButton::toggled, m_view, &FloorPlanView::setStartMode);
+  connect(m_view, &FloorPlanView::startModeChanged, m_setStart, &QToolButton::setChecked);
+  m_mapReadout = new QLabel;
+  m_mapReadout->setObjectName(QStringLiteral("mapReadout"));
+  m_mapReadout->setStyleSheet(QStringLiteral("color:#555; font-family:monospace;"));
+  mapBar->addWidget(m_mapBox);
+  mapBar->addWidget(m_walls);
+  mapBar->addWidget(m_threshold);
+  mapBar->addWidget(m_setStart);
+  mapBar->addStretch(1);
+  mapBar->addWidget(m_mapReadout);
+  layout->addLayout(mapBar);
   layout->addWidget(m_view, 1);
   connect(m_view, &FloorPlanView::cursorRequested, this, &Panel::cursorRequested);
 }
@@ -85,6 +128,29 @@ void FloorPlanPanel::dismissBefore() {
   emit beforeDismissed();
 }
 
+void FloorPlanPanel::setWallThreshold(int threshold) {
+  const QSignalBlocker block(m_threshold);
+  m_threshold->setValue(threshold);
+}
+
+void FloorPlanPanel::updateMapReadout() {
+  const std::optional<app::MapRec> r = m_view->mapAtCursor();
+  if (!r) {
+    m_mapReadout->setText(m_state.run && m_state.run->map.active.load()
+                              ? tr("map: waiting for the first stride")
+                              : QString());
+    return;
+  }
+  const app::MapSnapshot& s = m_view->mapSnapshot();
+  QString text = tr("map %1  ±%2 m  %3/%4 particles")
+                     .arg(m_view->mapSmoothed() ? tr("(smoothed)") : tr("(live)"))
+                     .arg(r->spread, 0, 'f', 2)
+                     .arg(r->alive)
+                     .arg(s.total);
+  if (s.reinits > 0) text += tr("  lost %n×", "", static_cast<int>(s.reinits));
+  m_mapReadout->setText(text);
+}
+
 void FloorPlanPanel::refresh(const ViewState& state) {
   m_state = state;
   m_view->setState(state);
@@ -93,6 +159,7 @@ void FloorPlanPanel::refresh(const ViewState& state) {
 
 void FloorPlanPanel::setCursorTime(double t) {
   m_view->setCursorTime(t);
+  updateMapReadout();
   if (!m_state.run || m_state.epochs == 0) {
     m_position->clear();
     return;

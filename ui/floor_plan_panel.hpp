@@ -7,6 +7,7 @@
 
 #include <QCheckBox>
 #include <QLabel>
+#include <QSpinBox>
 #include <QToolButton>
 
 #include <array>
@@ -25,8 +26,20 @@ class FloorPlanPanel : public Panel {
   void setBeforeTracks(const std::array<QPolygonF, kEstimatorCount>& tracks);
   void dismissBefore();
 
+  // ----- The map estimator (issue 14): its toggle, the walls and their
+  // threshold, "Set start", and the confidence readout.
+  [[nodiscard]] QCheckBox* mapToggle() const { return m_mapBox; }
+  [[nodiscard]] QCheckBox* wallsToggle() const { return m_walls; }
+  [[nodiscard]] QSpinBox* wallThreshold() const { return m_threshold; }
+  [[nodiscard]] QToolButton* setStartButton() const { return m_setStart; }
+  [[nodiscard]] QLabel* mapReadout() const { return m_mapReadout; }
+  /// Shows `threshold` without emitting wallThresholdChanged.
+  void setWallThreshold(int threshold);
+
  signals:
   void beforeDismissed();
+  /// The user changed the wall threshold (grey level below which a pixel is a wall).
+  void wallThresholdChanged(int threshold);
 
  private:
   FloorPlanView* m_view;
@@ -37,6 +50,12 @@ class FloorPlanPanel : public Panel {
   QToolButton* m_follow;
   QToolButton* m_dismissBefore = nullptr;
   QLabel* m_position;
+  QCheckBox* m_mapBox = nullptr;
+  QCheckBox* m_walls = nullptr;
+  QSpinBox* m_threshold = nullptr;
+  QToolButton* m_setStart = nullptr;
+  QLabel* m_mapReadout = nullptr;
+  void updateMapReadout();
   ViewState m_state;
 };
 

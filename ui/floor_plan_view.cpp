@@ -1,7 +1,9 @@
 #include "ui/floor_plan_view.hpp"
 
+#include "ui/plan_calibration.hpp"
 #include "ui/theme.hpp"
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -52,6 +54,7 @@ QPointF FloorPlanView::screenToWorld(QPointF s) const { return transform().inver
 
 void FloorPlanView::resetTracks() {
   for (Track& t : m_tracks) t = Track{};
+  m_map = Track{};
   m_tolerance = kTolerancePx / m_scale;
 }
 
@@ -117,16 +120,59 @@ void FloorPlanView::extendTracks() {
   for (Track& tr : m_tracks) tr.consumed = std::max(tr.consumed, n);
 }
 
+void FloorPlanView::extendMapTrack() {
+  if (!m_state.run || m_mapCount <= m_map.consumed) return;
+  const auto& recs = m_state.run->map.best();
+  const double tol2 = m_tolerance * m_tolerance;
+  Track& tr = m_map;
+  std::size_t i = tr.consumed;
+  forEachSpan(recs, tr.consumed, m_mapCount, [&](const app::MapRec* rec, std::size_t count) {
+    for (const app::MapRec* end = rec + count; rec != end; ++rec, ++i) {
+      const QPointF p(rec->x, rec->y);
+      if (tr.world.isEmpty()) {
+        tr.minX = tr.maxX = p.x();
+        tr.minY = tr.maxY = p.y();
+      } else {
+        const QPointF last = tr.world.last();
+        const double dx = p.x() - last.x(), dy = p.y() - last.y();
+        // A restart at the start pose (the demo's loop) is a jump, not a line.
+        if (rec->has(app::kMapRestart)) {
+          tr.breaks.push_back(tr.world.size());
+        } else if (dx * dx + dy * dy < tol2) {
+          continue;
+        }
+        tr.minX = std::min(tr.minX, p.x());
+        tr.maxX = std::max(tr.maxX, p.x());
+        tr.minY = std::min(tr.minY, p.y());
+        tr.maxY = std::max(tr.maxY, p.y());
+      }
+      tr.world.append(static_cast<float>(rec->x), static_cast<float>(rec->y));
+      tr.index.push_back(static_cast<std::uint32_t>(i));
+    }
+  });
+  tr.consumed = m_mapCount;
+}
+
 void FloorPlanView::setState(const ViewState& state) {
   const bool newRun = state.run.get() != m_run;
   const bool newWalk = state.walk.get() != m_state.walk.get();
   m_state = state;
+  const bool smoothed = state.run && state.run->map.smoothedReady.load(std::memory_order_acquire);
   if (newRun || newWalk) {
     m_run = state.run.get();
     resetTracks();
     if (newWalk) m_userView = false;
+  } else if (smoothed != m_mapSmoothed) {
+    m_map = Track{};  // the smoothed track replaces the live one
   }
+  m_mapSmoothed = smoothed;
+  m_mapCount = state.run && state.run->map.active.load() ? state.run->map.best().size() : 0;
+  if (state.run && state.run->map.active.load())
+    m_mapSnap = state.run->map.snapshot();
+  else
+    m_mapSnap = app::MapSnapshot{};
   extendTracks();
+  extendMapTrack();
   if (!m_userView && !m_follow) fitAll();
   if (m_follow) followCursor();
   update();
@@ -237,6 +283,10 @@ QRectF FloorPlanView::dataBounds() {
     add({tr.minX, tr.minY});
     add({tr.maxX, tr.maxY});
   }
+  if (m_mapVisible && !m_map.world.isEmpty()) {
+    add({m_map.minX, m_map.minY});
+    add({m_map.maxX, m_map.maxY});
+  }
   if (m_state.walk) {
     const auto& truth = m_state.walk->truth;
     if (m_truthBoundsWalk.lock() != m_state.walk || m_truthBoundsCount != truth.size()) {
@@ -285,6 +335,7 @@ void FloorPlanView::prepareForWalk() {
   const QSize device = size() * devicePixelRatioF();
   m_trackRaster.prepare(device.width(), device.height());
   for (PixelSets& sets : m_layerDrawn) sets.prepare(width(), height());
+  m_layerMapDrawn.prepare(width(), height());
 }
 
 int FloorPlanView::trackPoints(std::size_t e) const {
@@ -296,12 +347,153 @@ QPointF FloorPlanView::markerPosition(std::size_t e) const {
   return worldPos(m_state.run->epochs[m_state.epochAt(m_cursor)].est[e]);
 }
 
+// ----- The map estimator (issue 14) --------------------------------------------
+
+bool FloorPlanView::setPlanImage(const QImage& image, const QTransform& imageToWorld) {
+  if (image.isNull()) return false;
+  m_svg.reset();
+  m_raster = image;
+  m_imageToWorld = imageToWorld;
+  m_imageWorld = imageToWorld.mapRect(QRectF(QPointF(0, 0), QSizeF(image.size())));
+  ++m_imageId;
+  update();
+  return true;
+}
+
+void FloorPlanView::setMapVisible(bool visible) {
+  m_mapVisible = visible;
+  update();
+}
+
+void FloorPlanView::setWalls(std::shared_ptr<const map::WallGrid> walls) {
+  m_walls = std::move(walls);
+  m_wallImage = QImage();
+  if (m_walls && !m_walls->empty()) {
+    // One pixel per wall cell, translucent red: exactly the cells the filter tests.
+    m_wallImage = QImage(m_walls->width(), m_walls->height(), QImage::Format_ARGB32_Premultiplied);
+    m_wallImage.fill(Qt::transparent);
+    const QRgb wall = qPremultiply(qRgba(0xE0, 0x20, 0x20, 150));
+    for (int j = 0; j < m_walls->height(); ++j) {
+      auto* row = reinterpret_cast<QRgb*>(m_wallImage.scanLine(j));
+      for (int i = 0; i < m_walls->width(); ++i) {
+        if (m_walls->cell(i, j)) row[i] = wall;
+      }
+    }
+    // Cell (i, j) covers pixel (i, j) of the plan: the plan's calibration.
+    const map::PlanFrame& f = m_walls->frame();
+    PlanCalibration cal;
+    cal.metresPerPixel = f.metresPerPixel;
+    cal.originPx = QPointF(f.originU, f.originV);
+    cal.rotationDeg = f.rotationDeg;
+    m_wallToWorld = cal.imageToLocal();
+  }
+  ++m_imageId;
+  update();
+}
+
+void FloorPlanView::setWallsVisible(bool visible) {
+  m_wallsVisible = visible;
+  update();
+}
+
+void FloorPlanView::setStartPose(std::optional<map::MapStart> start) {
+  m_startPose = start;
+  update();
+}
+
+void FloorPlanView::setStartMode(bool on) {
+  if (on == m_startMode) return;
+  m_startMode = on;
+  m_startDragging = false;
+  setCursor(on ? Qt::CrossCursor : Qt::OpenHandCursor);
+  if (on) setFocus(Qt::OtherFocusReason);
+  emit startModeChanged(on);
+  update();
+}
+
+std::optional<app::MapRec> FloorPlanView::mapAtCursor() const {
+  if (!m_state.run || m_mapCount == 0 || m_state.epochs == 0) return std::nullopt;
+  // One record per epoch, in the same order (app/map_stage.cpp).
+  const std::size_t i = std::min(m_state.epochAt(m_cursor), m_mapCount - 1);
+  return m_state.run->map.best()[i];
+}
+
+void FloorPlanView::paintMapMarkers(QPainter& p) const {
+  if (!m_mapVisible) return;
+  const std::optional<app::MapRec> r = mapAtCursor();
+  if (!r) return;
+  const QColor c = theme::mapColor();
+  // Live at the newest epoch: the particle cloud; elsewhere its spread.
+  const bool atHead = std::abs(m_mapSnap.t - r->t) < 0.5 && !m_mapSnap.particles.empty();
+  if (atHead) {
+    QColor dot = c;
+    dot.setAlpha(150);
+    p.setPen(QPen(dot, 2.5, Qt::SolidLine, Qt::RoundCap));
+    QPolygonF pts;
+    pts.reserve(static_cast<qsizetype>(m_mapSnap.particles.size()));
+    for (const auto& q : m_mapSnap.particles) pts.append(worldToScreen({q[0], q[1]}));
+    p.drawPoints(pts);
+  }
+  const QPointF s = worldToScreen({r->x, r->y});
+  const double radius = std::max(3.0, double(r->spread) * m_scale);
+  QColor fill = c;
+  fill.setAlpha(40);
+  p.setPen(QPen(c, 1.2, Qt::DashLine));
+  p.setBrush(fill);
+  p.drawEllipse(s, radius, radius);
+  const double yaw = r->yawDeg * kDegToRad;
+  const QPointF dir(std::cos(yaw), -std::sin(yaw));
+  const QPointF tip = s + dir * 26.0;
+  p.setPen(QPen(c.darker(140), 2.0, Qt::SolidLine, Qt::RoundCap));
+  p.drawLine(s, tip);
+  const QPointF side(-dir.y(), dir.x());
+  const QPointF head[3] = {tip + dir * 4, tip - dir * 5 + side * 4.5, tip - dir * 5 - side * 4.5};
+  p.setBrush(c.darker(140));
+  p.drawPolygon(head, 3);
+  p.setPen(QPen(Qt::white, 2.0));
+  p.setBrush(c);
+  p.drawRect(QRectF(s.x() - 6, s.y() - 6, 12, 12));
+}
+
+void FloorPlanView::paintStartPose(QPainter& p) const {
+  std::optional<map::MapStart> start = m_startPose;
+  if (!start && m_state.run && m_state.run->map.active.load()) start = m_mapSnap.start;
+  QPointF at;
+  double yawDeg = 0.0;
+  if (m_startMode && m_startDragging) {
+    at = m_startPress;
+    const QPointF d = m_startNow - m_startPress;
+    yawDeg = std::hypot(d.x(), d.y()) > 1e-9 ? std::atan2(d.y(), d.x()) * kRadToDeg
+                                             : (start ? start->yawDeg : 0.0);
+  } else if (start) {
+    at = QPointF(start->position.x(), start->position.y());
+    yawDeg = start->yawDeg;
+  } else {
+    return;
+  }
+  const QPointF s = worldToScreen(at);
+  const double yaw = yawDeg * kDegToRad;
+  const QPointF dir(std::cos(yaw), -std::sin(yaw));
+  const QPointF side(-dir.y(), dir.x());
+  const QColor c = theme::mapColor().darker(130);
+  p.setPen(QPen(c, 2.0));
+  p.setBrush(QColor(255, 255, 255, 220));
+  p.drawEllipse(s, 8.0, 8.0);
+  const QPointF tip = s + dir * 34.0;
+  p.drawLine(s + dir * 8.0, tip);
+  const QPointF head[3] = {tip + dir * 5, tip - dir * 6 + side * 5.5, tip - dir * 6 - side * 5.5};
+  p.setBrush(c);
+  p.drawPolygon(head, 3);
+  p.drawText(s + QPointF(10, 16), tr("start %1°").arg(yawDeg, 0, 'f', 0));
+}
+
 // ----- Painting --------------------------------------------------------------
 
 void FloorPlanView::updateLayer() {
   const qreal dpr = devicePixelRatioF();
-  LayerKey key{m_center,  m_scale,        size(),      m_state.run.get(), m_state.walk.get(),
-               m_visible, m_truthVisible, m_footfalls, m_imageVisible,    m_imageId};
+  LayerKey key{m_center,     m_scale,        size(),        m_state.run.get(), m_state.walk.get(),
+               m_visible,    m_truthVisible, m_footfalls,   m_imageVisible,    m_imageId,
+               m_mapVisible, m_mapSmoothed,  m_wallsVisible};
   const bool rebuild = !(key == m_layerKey) || m_layer.isNull();
   if (rebuild) {
     m_layerKey = key;
@@ -313,7 +505,9 @@ void FloorPlanView::updateLayer() {
     }
     m_layerPoints.fill(0);
     m_layerStances = 0;
+    m_layerMapPoints = 0;
     for (PixelSets& sets : m_layerDrawn) sets.reset(width(), height());
+    m_layerMapDrawn.reset(width(), height());
   }
   if (rebuild) {
     QPainter p(&m_layer);
@@ -327,6 +521,12 @@ void FloorPlanView::updateLayer() {
   // The tracks go straight into the layer's pixels, with no painter on it.
   paintTracks(m_layerPoints);
   for (std::size_t e = 0; e < kEstimatorCount; ++e) m_layerPoints[e] = m_tracks[e].world.size();
+  if (m_mapVisible) {  // the map track above the three filters
+    m_trackRaster.begin(&m_layer);
+    paintTrack(m_map, m_layerMapPoints, m_layerMapDrawn, theme::mapColor(),
+               2.6 * m_layer.devicePixelRatio());
+  }
+  m_layerMapPoints = m_map.world.size();
   const std::size_t stances = m_state.stances;
   if (m_footfalls) paintFootfalls(m_layerStances, stances);
   m_layerStances = stances;
@@ -338,11 +538,19 @@ void FloorPlanView::paintEvent(QPaintEvent*) {
   p.drawImage(0, 0, m_layer);
   p.setRenderHint(QPainter::Antialiasing, true);
   paintMarkers(p);
+  paintMapMarkers(p);
+  paintStartPose(p);
   paintOverlay(p);
 }
 
 void FloorPlanView::paintBackground(QPainter& p) const {
   paintPlanImage(p);
+  if (m_wallsVisible && !m_wallImage.isNull()) {  // the walls the map estimator uses
+    p.save();
+    p.setTransform(m_wallToWorld * transform(), true);
+    p.drawImage(QPointF(0, 0), m_wallImage);
+    p.restore();
+  }
   // The previous run, faint, so a user sees what a parameter change did.
   p.save();
   p.setTransform(transform(), true);
@@ -507,47 +715,51 @@ std::uint64_t segmentKey(std::uint64_t a, std::uint64_t b) {
 
 void FloorPlanView::paintTracks(const std::array<qsizetype, kEstimatorCount>& from) {
   if (!m_state.run) return;
-  const QTransform t = transform();
-  const double dpr = m_layer.devicePixelRatio();
   m_trackRaster.begin(&m_layer);
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
-    const Track& tr = m_tracks[e];
-    const qsizetype start = std::max<qsizetype>(0, from[e] - 1);  // join the drawn part
-    if (!m_visible[e] || tr.world.size() - start < 2) continue;
+    if (!m_visible[e]) continue;
     // Round caps and joins, antialiased (TrackRaster): the look of a QPen
     // of this width with Qt::RoundCap and Qt::RoundJoin.
-    const double width = (e == 2 ? 2.4 : 1.8) * dpr;
-    // Runs of segments not yet on the layer, in screen coordinates; a
-    // segment between two pixels already joined is skipped and ends a run.
-    PixelSets& drawn = m_layerDrawn[e];
-    // t is a scale and a translation: QTransform::map's arithmetic, inline.
-    const double m11 = t.m11(), m22 = t.m22(), tdx = t.dx(), tdy = t.dy();
-    const bool scaleOnly = t.type() <= QTransform::TxScale;
-    auto map = [&](const QPointF& w) {
-      return scaleOnly ? QPointF(w.x() * m11 + tdx, w.y() * m22 + tdy) : t.map(w);
-    };
-    QPointF prev = map(tr.world[start]);
-    int prevX = pixelOf(prev.x()), prevY = pixelOf(prev.y());
-    auto nextBreak = std::upper_bound(tr.breaks.begin(), tr.breaks.end(), start);
-    for (qsizetype i = start + 1; i < tr.world.size(); ++i) {
-      const QPointF s = map(tr.world[i]);
-      const int x = pixelOf(s.x()), y = pixelOf(s.y());
-      if (nextBreak != tr.breaks.end() && *nextBreak == i) {  // no line across a gap
-        ++nextBreak;
-        m_trackRaster.endRun();
-      } else if ((x == prevX && y == prevY) ||
-                 drawn.insertStep(prevX, prevY, x, y,
-                                  segmentKey(pixelKey(prevX, prevY), pixelKey(x, y)))) {
-        m_trackRaster.segment(prev * dpr, s * dpr, width);
-      } else {
-        m_trackRaster.endRun();  // this pixel step is on the layer already
-      }
-      prev = s;
-      prevX = x;
-      prevY = y;
-    }
-    m_trackRaster.flush(theme::estimatorColor(e));
+    const double width = (e == 2 ? 2.4 : 1.8) * m_layer.devicePixelRatio();
+    paintTrack(m_tracks[e], from[e], m_layerDrawn[e], theme::estimatorColor(e), width);
   }
+}
+
+void FloorPlanView::paintTrack(const Track& tr, qsizetype from, PixelSets& drawn,
+                               const QColor& color, double width) {
+  const qsizetype start = std::max<qsizetype>(0, from - 1);  // join the drawn part
+  if (tr.world.size() - start < 2) return;
+  const QTransform t = transform();
+  const double dpr = m_layer.devicePixelRatio();
+  // Runs of segments not yet on the layer, in screen coordinates; a segment
+  // between two pixels already joined is skipped and ends a run.
+  // t is a scale and a translation: QTransform::map's arithmetic, inline.
+  const double m11 = t.m11(), m22 = t.m22(), tdx = t.dx(), tdy = t.dy();
+  const bool scaleOnly = t.type() <= QTransform::TxScale;
+  auto map = [&](const QPointF& w) {
+    return scaleOnly ? QPointF(w.x() * m11 + tdx, w.y() * m22 + tdy) : t.map(w);
+  };
+  QPointF prev = map(tr.world[start]);
+  int prevX = pixelOf(prev.x()), prevY = pixelOf(prev.y());
+  auto nextBreak = std::upper_bound(tr.breaks.begin(), tr.breaks.end(), start);
+  for (qsizetype i = start + 1; i < tr.world.size(); ++i) {
+    const QPointF s = map(tr.world[i]);
+    const int x = pixelOf(s.x()), y = pixelOf(s.y());
+    if (nextBreak != tr.breaks.end() && *nextBreak == i) {  // no line across a gap
+      ++nextBreak;
+      m_trackRaster.endRun();
+    } else if ((x == prevX && y == prevY) ||
+               drawn.insertStep(prevX, prevY, x, y,
+                                segmentKey(pixelKey(prevX, prevY), pixelKey(x, y)))) {
+      m_trackRaster.segment(prev * dpr, s * dpr, width);
+    } else {
+      m_trackRaster.endRun();  // this pixel step is on the layer already
+    }
+    prev = s;
+    prevX = x;
+    prevY = y;
+  }
+  m_trackRaster.flush(color);
 }
 
 void FloorPlanView::paintFootfalls(std::size_t from, std::size_t to) {
@@ -649,6 +861,12 @@ void FloorPlanView::paintOverlay(QPainter& p) const {
 
 void FloorPlanView::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton) return;
+  if (m_startMode) {
+    m_startDragging = true;
+    m_startPress = m_startNow = screenToWorld(event->position());
+    update();
+    return;
+  }
   m_dragging = true;
   m_dragMoved = false;
   m_dragStart = event->position().toPoint();
@@ -659,7 +877,9 @@ void FloorPlanView::mousePressEvent(QMouseEvent* event) {
 void FloorPlanView::mouseMoveEvent(QMouseEvent* event) {
   m_mouseWorld = screenToWorld(event->position());
   m_mouseInside = true;
-  if (m_dragging) {
+  if (m_startDragging) {
+    m_startNow = m_mouseWorld;
+  } else if (m_dragging) {
     const QPoint d = event->position().toPoint() - m_dragStart;
     if (d.manhattanLength() > 3) m_dragMoved = true;
     if (m_dragMoved) {
@@ -673,6 +893,24 @@ void FloorPlanView::mouseMoveEvent(QMouseEvent* event) {
 
 void FloorPlanView::mouseReleaseEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton) return;
+  if (m_startDragging) {
+    // A drag shorter than 6 px keeps the heading the start had (or east).
+    m_startNow = screenToWorld(event->position());
+    const QPointF d = worldToScreen(m_startNow) - worldToScreen(m_startPress);
+    double yawDeg =
+        m_startPose
+            ? m_startPose->yawDeg
+            : (m_state.run && m_state.run->map.active.load() ? m_mapSnap.start.yawDeg : 0.0);
+    if (std::hypot(d.x(), d.y()) >= 6.0) {
+      const QPointF w = m_startNow - m_startPress;
+      yawDeg = std::atan2(w.y(), w.x()) * kRadToDeg;
+    }
+    m_startDragging = false;
+    const QPointF at = m_startPress;
+    setStartMode(false);
+    emit startPoseChosen(at, yawDeg);
+    return;
+  }
   m_dragging = false;
   setCursor(Qt::OpenHandCursor);
   if (!m_dragMoved && (event->modifiers() & Qt::ControlModifier)) {
@@ -683,9 +921,10 @@ void FloorPlanView::mouseReleaseEvent(QMouseEvent* event) {
   // A click near a track moves the time cursor to the nearest epoch there.
   double best = 12.0;
   std::size_t bestIndex = SIZE_MAX;
-  for (std::size_t e = 0; e < kEstimatorCount; ++e) {
-    if (!m_visible[e]) continue;
-    const Track& tr = m_tracks[e];
+  for (std::size_t e = 0; e <= kEstimatorCount; ++e) {
+    const bool isMap = e == kEstimatorCount;
+    if (isMap ? !m_mapVisible : !m_visible[e]) continue;
+    const Track& tr = isMap ? m_map : m_tracks[e];
     for (qsizetype i = 0; i < tr.world.size(); ++i) {
       const QPointF d = worldToScreen(tr.world[i]) - event->position();
       const double dist = std::hypot(d.x(), d.y());
@@ -698,6 +937,14 @@ void FloorPlanView::mouseReleaseEvent(QMouseEvent* event) {
   if (bestIndex != SIZE_MAX && bestIndex < m_state.epochs) {
     emit cursorRequested(m_state.run->epochs[bestIndex].t);
   }
+}
+
+void FloorPlanView::keyPressEvent(QKeyEvent* event) {
+  if (m_startMode && event->key() == Qt::Key_Escape) {
+    setStartMode(false);
+    return;
+  }
+  QWidget::keyPressEvent(event);
 }
 
 void FloorPlanView::mouseDoubleClickEvent(QMouseEvent*) {

@@ -7,6 +7,8 @@
 // cost a repaint, not a rebuild.
 #pragma once
 
+#include "app/map_track.hpp"
+#include "nav/map/wall_grid.hpp"
 #include "ui/panel.hpp"
 #include "ui/pixel_sets.hpp"
 #include "ui/track_raster.hpp"
@@ -56,6 +58,29 @@ class FloorPlanView : public QWidget {
   /// Fits tracks, truth, checkpoints (and the plan image) into view.
   void fitAll();
 
+  // ----- The map estimator (issue 14) -------------------------------------
+  /// The plan as an image already in memory (the demo's generated office).
+  bool setPlanImage(const QImage& image, const QTransform& imageToWorld);
+  void setMapVisible(bool visible);
+  [[nodiscard]] bool mapVisible() const { return m_mapVisible; }
+  /// The walls the map estimator uses, drawn over the plan (null: none).
+  void setWalls(std::shared_ptr<const map::WallGrid> walls);
+  void setWallsVisible(bool visible);
+  [[nodiscard]] bool wallsVisible() const { return m_wallsVisible; }
+  /// The start pose to draw (the chosen one; none: the one the run used).
+  void setStartPose(std::optional<map::MapStart> start);
+  /// "Set start": press where the walk starts, drag the walking direction,
+  /// release; startPoseChosen then, and the mode ends. Escape cancels.
+  void setStartMode(bool on);
+  [[nodiscard]] bool startMode() const { return m_startMode; }
+  /// Points of the decimated map track (tests).
+  [[nodiscard]] int mapTrackPoints() const { return static_cast<int>(m_map.world.size()); }
+  /// Whether the map track shown is the smoothed (forward-backward) one.
+  [[nodiscard]] bool mapSmoothed() const { return m_mapSmoothed; }
+  /// The map record at the cursor (nullopt without a map track).
+  [[nodiscard]] std::optional<app::MapRec> mapAtCursor() const;
+  [[nodiscard]] const app::MapSnapshot& mapSnapshot() const { return m_mapSnap; }
+
   [[nodiscard]] bool follow() const { return m_follow; }
   [[nodiscard]] double scale() const { return m_scale; }
   [[nodiscard]] QPointF center() const { return m_center; }
@@ -71,6 +96,9 @@ class FloorPlanView : public QWidget {
   void cursorRequested(double t);
   /// A click with Ctrl (add) or Ctrl+Shift (remove) on the plan, in world metres.
   void checkpointClicked(QPointF world, Qt::KeyboardModifiers modifiers);
+  /// "Set start" finished: where the walk starts (world m) and its direction (deg CCW from east).
+  void startPoseChosen(QPointF world, double yawDeg);
+  void startModeChanged(bool on);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -79,6 +107,7 @@ class FloorPlanView : public QWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
   /// Decimated positions (m), kept as the float pairs the epochs hold (half
@@ -111,6 +140,12 @@ class FloorPlanView : public QWidget {
   };
   void resetTracks();
   void extendTracks();
+  void extendMapTrack();
+  /// Points [from, end) of `tr` into m_layer (TrackRaster), skipping pixel steps already there.
+  void paintTrack(const Track& tr, qsizetype from, PixelSets& drawn, const QColor& color,
+                  double width);
+  void paintMapMarkers(QPainter& p) const;
+  void paintStartPose(QPainter& p) const;
   void paintBackground(QPainter& p) const;
   void paintGrid(QPainter& p) const;
   void paintPlanImage(QPainter& p) const;
@@ -145,6 +180,21 @@ class FloorPlanView : public QWidget {
   QRectF m_imageWorld;
   std::optional<QTransform> m_imageToWorld;  // calibrated plan (else m_imageWorld)
   std::array<QPolygonF, kEstimatorCount> m_before;
+  // The map estimator (issue 14).
+  Track m_map;
+  std::size_t m_mapCount = 0;  // map records this frame (read once, acquire)
+  bool m_mapSmoothed = false;  // m_map holds the smoothed track
+  bool m_mapVisible = true;
+  app::MapSnapshot m_mapSnap;
+  std::shared_ptr<const map::WallGrid> m_walls;
+  QImage m_wallImage;  // the walls as translucent cells, one pixel per cell
+  QTransform m_wallToWorld;
+  bool m_wallsVisible = false;
+  std::optional<map::MapStart> m_startPose;
+  bool m_startMode = false;
+  bool m_startDragging = false;
+  QPointF m_startPress;  // world
+  QPointF m_startNow;    // world
   std::optional<std::vector<Checkpoint>> m_editedCps;
   std::vector<double> m_cpDistances;
   bool m_dragging = false;
@@ -162,6 +212,7 @@ class FloorPlanView : public QWidget {
     std::array<bool, kEstimatorCount> visible{};
     bool truth = false, footfalls = false, image = false;
     qsizetype imageId = 0;
+    bool map = false, mapSmoothed = false, walls = false;
     bool operator==(const LayerKey&) const = default;
   };
   QImage m_layer;
@@ -173,6 +224,8 @@ class FloorPlanView : public QWidget {
   // route for an hour passes the same pixels again and again; each is drawn
   // once (the picture is the same, the cost bounded by what is visible).
   std::array<PixelSets, kEstimatorCount> m_layerDrawn;
+  qsizetype m_layerMapPoints = 0;
+  PixelSets m_layerMapDrawn;
   TrackRaster m_trackRaster;  // draws the tracks into m_layer
   qsizetype m_imageId = 0;
   // Bounds of the walk's truth (fit-all runs every frame of a live walk).

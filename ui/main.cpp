@@ -1,7 +1,7 @@
 // footnav: the ground-station window (issue 5). With no argument it opens on
-// the built-in demo: the virtual foot module walking the seed paper's route.
-//   footnav [FILE] [--demo] [--connect PORT] [--baud N] [--screenshot FILE.png]
-//           [--screenshot-after SECONDS] [--quit-after SECONDS]
+// the built-in demo: the virtual foot module walking a generated office floor.
+//   footnav [FILE] [--plan PLAN.png] [--demo] [--connect PORT] [--baud N]
+//           [--screenshot FILE.png] [--screenshot-after SECONDS] [--quit-after SECONDS]
 #include "ui/i18n.hpp"
 #include "ui/main_window.hpp"
 
@@ -23,6 +23,12 @@ struct Options {
   QCommandLineOption baud{QStringLiteral("baud"),
                           QCoreApplication::translate("main", "Baud rate for --connect."),
                           QStringLiteral("N"), QStringLiteral("921600")};
+  QCommandLineOption plan{
+      QStringLiteral("plan"),
+      QCoreApplication::translate("main",
+                                  "Open this floor plan first (its calibration beside it); "
+                                  "the map estimator runs on it."),
+      QStringLiteral("PLAN")};
   QCommandLineOption shot{QStringLiteral("screenshot"),
                           QCoreApplication::translate("main", "Save a screenshot of the window."),
                           QStringLiteral("FILE.png")};
@@ -43,7 +49,7 @@ struct Options {
         QStringLiteral("file"),
         QCoreApplication::translate("main", "Walk log or raw capture to open."),
         QStringLiteral("[FILE]"));
-    parser.addOptions({demo, connect, baud, shot, shotAfter, quitAfter});
+    parser.addOptions({demo, connect, baud, plan, shot, shotAfter, quitAfter});
   }
 };
 
@@ -104,6 +110,7 @@ int main(int argc, char** argv) {
   if (!scripted) window.restoreLayout();  // documentation screenshots use the default layout
   window.show();
 
+  if (parser.isSet(opts.plan)) window.openPlan(parser.value(opts.plan));
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty()) {
     window.openFile(files.first());

@@ -2,6 +2,7 @@
 
 #include "app/export/report_pdf.hpp"
 #include "app/export/walk_export.hpp"
+#include "app/plan_walls.hpp"
 #include "nav/config_json.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/banner.hpp"
@@ -51,6 +52,7 @@ const QString kPlanKey = QStringLiteral("plan/path");
 const QString kCalibrationKey = QStringLiteral("plan/calibration");
 const QString kConfigKey = QStringLiteral("pipeline/config");
 const QString kClientRectKey = QStringLiteral("window/clientRect");
+const QString kWallThresholdKey = QStringLiteral("map/wallThreshold");
 
 /// The store app::AppSettings and ui/i18n use (organization and application "footnav").
 QSettings store() { return QSettings(QStringLiteral("footnav"), QStringLiteral("footnav")); }
@@ -169,6 +171,7 @@ MainWindow::MainWindow(app::SourceFactory factory, app::PortEnumerator ports, QW
     connect(p, &Panel::cursorRequested, this, &MainWindow::onCursorRequested);
   connect(m_raw, &RawPanel::windowChanged, this, [this] { refreshNow(); });
 
+  setupMapEstimator();
   loadSavedConfig();
   m_refreshTimer.setInterval(kRefreshMs);
   m_refreshTimer.setTimerType(Qt::PreciseTimer);
@@ -404,6 +407,7 @@ void MainWindow::openRequest(const app::LoadRequest& request) {
   m_demo = false;
   m_banner->dismiss();  // what it said was about the walk before this one
   applyPlan();
+  mapForWalk(request.path);
   m_progress->setValue(0);
   m_progress->setFormat(tr("Reading %p%"));
   m_progress->show();
@@ -432,7 +436,9 @@ void MainWindow::connectPort(const QString& port, qint32 baud, io::Encoding enco
 
 void MainWindow::startLive(const app::SourceSpec& spec) {
   m_demo = spec.kind == app::SourceSpec::Kind::Demo;
+  if (m_demo) m_demoRate = spec.demoRateHz;
   applyPlan();
+  mapForWalk(QString());
   if (!m_demo) {
     m_settings.setLastPort(spec.port);
     m_settings.setLastBaud(spec.baud);
@@ -544,6 +550,7 @@ void MainWindow::setCursorTime(double t) {
 }
 
 void MainWindow::refreshNow() {
+  checkMapLost();
   if (m_status.mode == app::WorkerStatus::Mode::Loading) {
     // The worker has the CPU; the panels draw the whole walk once it is processed.
     updateStatusBar();
@@ -743,18 +750,12 @@ void MainWindow::exportReportTo(const QString& path) {
     return;
   }
   app::ReportOptions opt;
-  if (!m_planImage.isNull() && m_cal.isCalibrated()) {
+  if (m_demo && !m_demoPlan.isNull()) {  // the demo walks its own generated office
+    opt.plan = m_demoPlan;
+    opt.planToLocal = m_demoCal.imageToLocal();
+  } else if (!m_planImage.isNull() && m_cal.isCalibrated()) {
     opt.plan = m_planImage;
     opt.planToLocal = m_cal.imageToLocal();
-  } else if (m_planPath.isEmpty() && m_demo) {
-    // The demo's plan spans demoPlanWorldRect(): its pixels map there, y up.
-    opt.plan = readPlanImage(kDemoPlanPath);
-    const QRectF world = demoPlanWorldRect();
-    if (!opt.plan.isNull()) {
-      opt.planToLocal =
-          QTransform(world.width() / opt.plan.width(), 0, 0, -world.height() / opt.plan.height(),
-                     world.left(), world.top() + world.height());
-    }
   }
   runExport([walk = m_walk, path, opt] {
     const app::WalkExportData data = app::exportDataFromWalk(*walk);
@@ -915,6 +916,8 @@ bool MainWindow::openPlan(const QString& path) {
   settings.setValue(kPlanKey, m_planPath);
   settings.setValue(kCalibrationKey, PlanCalibration::sidecarPath(m_planPath));
   applyPlan();
+  sendMapSetup();
+  scheduleMapRerun();
   m_floor->view()->fitAll();
   if (!m_cal.isCalibrated()) {
     statusBar()->showMessage(
@@ -926,16 +929,25 @@ bool MainWindow::openPlan(const QString& path) {
 
 void MainWindow::applyPlan() {
   FloorPlanView* v = m_floor->view();
-  if (!m_planPath.isEmpty()) {
+  if (m_demo) {
+    // The demo walks its generated office (app::demoFloor), whatever plan the user has.
+    const map::PlanImage img = map::rasterize(app::demoFloor(m_demoRate));
+    m_demoPlan = app::planImage(img);
+    m_demoCal = PlanCalibration{};
+    m_demoCal.metresPerPixel = img.frame.metresPerPixel;
+    m_demoCal.originPx = QPointF(img.frame.originU, img.frame.originV);
+    m_demoCal.rotationDeg = img.frame.rotationDeg;
+    m_demoCal.imageSize = m_demoPlan.size();
+    v->setPlanImage(m_demoPlan, m_demoCal.imageToLocal());
+  } else if (!m_planPath.isEmpty()) {
     // Uncalibrated: 1 px = 1 cm, the image's top-left at the origin, y up.
     const QTransform t =
         m_cal.isCalibrated() ? m_cal.imageToLocal() : QTransform(0.01, 0, 0, -0.01, 0, 0);
     v->setPlanImage(m_planPath, t);
-  } else if (m_demo) {
-    v->setPlanImage(kDemoPlanPath, demoPlanWorldRect());
   } else {
     v->clearPlanImage();
   }
+  rebuildMapWalls();
 }
 
 PlanCalibrationDialog* MainWindow::calibratePlan() {
@@ -959,6 +971,8 @@ void MainWindow::setPlanCalibration(const PlanCalibration& cal) {
     if (!m_cal.save(m_planPath, &error)) warn(error);
   }
   applyPlan();
+  sendMapSetup();
+  scheduleMapRerun();
   if (m_cal.isCalibrated()) {
     statusBar()->showMessage(tr("Plan scale %1 m/px").arg(m_cal.metresPerPixel, 0, 'g', 6), 6000);
   }
@@ -1007,6 +1021,127 @@ void MainWindow::updateCheckpoints() {
                       ? m_checkpoints.distancesToTrack(oekfPoints(*m_run))
                       : std::vector<double>(m_checkpoints.checkpoints().size(), NAN);
   m_floor->view()->setEditedCheckpoints(m_checkpoints.checkpoints(), m_cpDistances);
+}
+
+// ----- Map estimator (issue 14) -------------------------------------------------
+// The worker runs it (app/map_stage.hpp); the window chooses the walls (the
+// calibrated plan at the wall threshold, or the demo's office), the start
+// pose ("Set start" on the plan, saved beside a file walk), re-runs the walk
+// when either changes, and says in the banner when the filter lost the walk.
+
+void MainWindow::setupMapEstimator() {
+  m_wallThreshold =
+      std::clamp(store().value(kWallThresholdKey, app::kDefaultWallThreshold).toInt(), 1, 255);
+  m_floor->setWallThreshold(m_wallThreshold);
+  m_mapRerun.setSingleShot(true);
+  m_mapRerun.setInterval(300);  // a calibration being dragged re-runs once it rests
+  connect(&m_mapRerun, &QTimer::timeout, this, [this] {
+    if (!m_walk || m_walk->samples.empty() || m_status.mode == app::WorkerStatus::Mode::Loading)
+      return;
+    m_progress->setValue(0);
+    m_progress->show();
+    m_cancel->show();
+    m_host->rerun(m_config);
+  });
+  connect(m_floor, &FloorPlanPanel::wallThresholdChanged, this, &MainWindow::setWallThreshold);
+  connect(m_floor->view(), &FloorPlanView::startPoseChosen, this,
+          [this](QPointF world, double yawDeg) {
+            setMapStart(map::MapStart{map::Vec2(world.x(), world.y()), yawDeg});
+          });
+}
+
+void MainWindow::rebuildMapWalls() {
+  // Built here, once per plan, calibration or threshold: a few milliseconds
+  // for a 1500 x 1000 px plan (the filter's work is the worker's).
+  m_mapWalls.reset();
+  const QImage& img = m_demo ? m_demoPlan : m_planImage;
+  const PlanCalibration& cal = m_demo ? m_demoCal : m_cal;
+  if (!img.isNull() && cal.isCalibrated()) {
+    map::PlanFrame frame;
+    frame.metresPerPixel = cal.metresPerPixel;
+    frame.originU = cal.originPx.x();
+    frame.originV = cal.originPx.y();
+    frame.rotationDeg = cal.rotationDeg;
+    m_mapWalls = app::wallsFromImage(img, frame, m_wallThreshold);
+  }
+  m_floor->view()->setWalls(m_mapWalls);
+}
+
+void MainWindow::sendMapSetup() {
+  app::MapSetup setup;
+  setup.walls = m_mapWalls;
+  setup.start = m_mapStart;
+  m_host->setMapSetup(setup);
+}
+
+void MainWindow::scheduleMapRerun() {
+  if (m_walk && !m_walk->samples.empty()) m_mapRerun.start();
+}
+
+void MainWindow::mapForWalk(const QString& walkPath) {
+  // A file walk's start pose is the one saved beside it; the demo's is its
+  // truth's first row; a live walk keeps the one the user set.
+  if (!walkPath.isEmpty()) {
+    QString error;
+    m_mapStart = app::readStartPose(walkPath, &error);
+    if (!error.isEmpty()) warn(error);
+  } else if (m_demo) {
+    m_mapStart.reset();
+  }
+  m_floor->view()->setStartPose(m_mapStart);
+  sendMapSetup();
+}
+
+void MainWindow::setMapStart(const map::MapStart& start) {
+  m_mapStart = start;
+  m_floor->view()->setStartPose(m_mapStart);
+  QString where;
+  if (m_walk && m_walk->origin() == app::Walk::Origin::File && !m_currentFile.isEmpty()) {
+    QString error;
+    if (app::writeStartPose(m_currentFile, start, m_planPath, m_wallThreshold, &error)) {
+      where = tr(", saved beside %1").arg(QFileInfo(m_currentFile).fileName());
+    } else {
+      warn(error);
+    }
+  }
+  statusBar()->showMessage(m_mapWalls
+                               ? tr("Start x %1 m, y %2 m, heading %3°%4")
+                                     .arg(start.position.x(), 0, 'f', 2)
+                                     .arg(start.position.y(), 0, 'f', 2)
+                                     .arg(start.yawDeg, 0, 'f', 1)
+                                     .arg(where)
+                               : tr("Start set; the map estimator needs a calibrated floor plan "
+                                    "(File ▸ Open floor plan, Calibrate floor plan)."),
+                           10000);
+  sendMapSetup();
+  scheduleMapRerun();
+}
+
+void MainWindow::setWallThreshold(int threshold) {
+  threshold = std::clamp(threshold, 1, 255);
+  m_floor->setWallThreshold(threshold);
+  if (threshold == m_wallThreshold && m_mapWalls) return;
+  m_wallThreshold = threshold;
+  store().setValue(kWallThresholdKey, threshold);
+  rebuildMapWalls();
+  sendMapSetup();
+  scheduleMapRerun();
+}
+
+void MainWindow::checkMapLost() {
+  if (!m_run || !m_run->map.active.load()) return;
+  if (m_run.get() != m_mapNoticeRun) {
+    m_mapNoticeRun = m_run.get();
+    m_mapReinitsNoticed = 0;
+  }
+  const app::MapSnapshot s = m_run->map.snapshot();
+  if (s.reinits <= m_mapReinitsNoticed) return;
+  m_mapReinitsNoticed = s.reinits;
+  warn(tr("Map estimator: the walk was lost (every particle's step crossed a wall) and the "
+          "particles were re-initialised around the last estimate; %n time(s) so far, the "
+          "last at %1 s. Check the start pose and the wall threshold.",
+          "", static_cast<int>(s.reinits))
+           .arg(s.lastReinitT, 0, 'f', 1));
 }
 
 }  // namespace footnav::ui

@@ -6,6 +6,7 @@
 
 #include "app/export/geo_export.hpp"
 #include "app/export/image_export.hpp"
+#include "app/map_stage.hpp"
 #include "app/settings.hpp"
 #include "app/sources.hpp"
 #include "app/worker.hpp"
@@ -97,6 +98,18 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] const std::vector<double>& checkpointDistances() const { return m_cpDistances; }
   [[nodiscard]] QMenu* exportMenu() const { return m_exportMenu; }
 
+  // ----- Issue 14: the map estimator (docs/window.md "The map estimator").
+  /// Where the walk starts on the plan (local m, deg CCW from east): saved
+  /// beside a file walk (app::writeStartPose), used by the map estimator, and
+  /// the loaded walk re-run with it.
+  void setMapStart(const map::MapStart& start);
+  [[nodiscard]] const std::optional<map::MapStart>& mapStart() const { return m_mapStart; }
+  /// Grey level below which a plan pixel is a wall; the walls are rebuilt and the walk re-run.
+  void setWallThreshold(int threshold);
+  [[nodiscard]] int wallThreshold() const { return m_wallThreshold; }
+  /// The walls the map estimator uses now (null without a calibrated plan).
+  [[nodiscard]] std::shared_ptr<const map::WallGrid> mapWalls() const { return m_mapWalls; }
+
   [[nodiscard]] app::WorkerHost* host() const { return m_host.get(); }
   [[nodiscard]] std::shared_ptr<app::Walk> walk() const { return m_walk; }
   [[nodiscard]] std::shared_ptr<app::Run> run() const { return m_run; }
@@ -159,6 +172,13 @@ class MainWindow : public QMainWindow {
   void updateCheckpoints();
   void loadSavedConfig();
   void warn(const QString& text, bool error = false);
+  // Issue 14, the map estimator (main_window.cpp "Map estimator").
+  void setupMapEstimator();
+  void rebuildMapWalls();
+  void sendMapSetup();
+  void scheduleMapRerun();
+  void checkMapLost();
+  void mapForWalk(const QString& walkPath);
 
   std::unique_ptr<app::WorkerHost> m_host;
   app::AppSettings m_settings;
@@ -183,6 +203,16 @@ class MainWindow : public QMainWindow {
   std::vector<double> m_cpDistances;
   QMenu* m_exportMenu = nullptr;
   int m_exportsRunning = 0;
+  // Issue 14, the map estimator.
+  std::optional<map::MapStart> m_mapStart;  // none: the truth's first row (the CLI's default)
+  int m_wallThreshold = 128;
+  std::shared_ptr<const map::WallGrid> m_mapWalls;
+  double m_demoRate = 100.0;
+  QImage m_demoPlan;  // the demo's generated office and its calibration
+  PlanCalibration m_demoCal;
+  QTimer m_mapRerun;
+  const void* m_mapNoticeRun = nullptr;
+  std::size_t m_mapReinitsNoticed = 0;
 
   RawPanel* m_raw = nullptr;
   AttitudePanel* m_attitude = nullptr;

@@ -21,6 +21,8 @@ namespace footnav::ui::theme {
       return QColor(0x1E, 0xA0, 0x5A);  // OEKF: green
   }
 }
+/// The map estimator (issue 14): magenta, apart from the three filters and the truth.
+[[nodiscard]] inline QColor mapColor() { return QColor(0xC0, 0x1F, 0x8E); }
 [[nodiscard]] inline QColor truthColor() { return QColor(0x50, 0x50, 0x58); }
 [[nodiscard]] inline QColor fusionColor() { return QColor(0x8E, 0x44, 0xAD); }
 [[nodiscard]] inline QColor cursorColor() { return QColor(0xD6, 0x28, 0x28); }
