@@ -462,7 +462,9 @@ void Worker::startLive(const SourceSpec& spec) {
     // The virtual module walks the paper's route: its truth is the simulator's.
     const sim::SimResult sim = sim::simulate(demoSimConfig(spec.demoRateHz));
     walk->truth = sim.truth;
-    walk->checkpoints = sim.route;
+    for (const Checkpoint& c : sim.route) {  // the office's labelled points: start, end
+      if (!c.label.empty()) walk->checkpoints.push_back(c);
+    }
     walk->hasMag = sim.log.hasMag;
     const std::size_t n = sim.log.samples.size();
     if (spec.demoLoop && n > 1) {

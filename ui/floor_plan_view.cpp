@@ -29,6 +29,19 @@ double niceStep(double raw) {
 }
 
 QPointF worldPos(const app::EstRec& r) { return {r.p[0], r.p[1]}; }
+
+/// A heading arrow from `s` (screen), `yawDeg` CCW from east, in `c`.
+void drawHeading(QPainter& p, QPointF s, double yawDeg, double len, const QColor& c) {
+  const double yaw = yawDeg * kDegToRad;
+  const QPointF dir(std::cos(yaw), -std::sin(yaw));  // screen y is down
+  p.setPen(QPen(c, 2.0, Qt::SolidLine, Qt::RoundCap));
+  const QPointF tip = s + dir * len;
+  p.drawLine(s, tip);
+  const QPointF side(-dir.y(), dir.x());
+  const QPointF head[3] = {tip + dir * 4, tip - dir * 5 + side * 4.5, tip - dir * 5 - side * 4.5};
+  p.setBrush(c);
+  p.drawPolygon(head, 3);
+}
 }  // namespace
 
 FloorPlanView::FloorPlanView(QWidget* parent) : QWidget(parent) {
@@ -441,15 +454,7 @@ void FloorPlanView::paintMapMarkers(QPainter& p) const {
   p.setPen(QPen(c, 1.2, Qt::DashLine));
   p.setBrush(fill);
   p.drawEllipse(s, radius, radius);
-  const double yaw = r->yawDeg * kDegToRad;
-  const QPointF dir(std::cos(yaw), -std::sin(yaw));
-  const QPointF tip = s + dir * 26.0;
-  p.setPen(QPen(c.darker(140), 2.0, Qt::SolidLine, Qt::RoundCap));
-  p.drawLine(s, tip);
-  const QPointF side(-dir.y(), dir.x());
-  const QPointF head[3] = {tip + dir * 4, tip - dir * 5 + side * 4.5, tip - dir * 5 - side * 4.5};
-  p.setBrush(c.darker(140));
-  p.drawPolygon(head, 3);
+  drawHeading(p, s, r->yawDeg, 26.0, c.darker(140));
   p.setPen(QPen(Qt::white, 2.0));
   p.setBrush(c);
   p.drawRect(QRectF(s.x() - 6, s.y() - 6, 12, 12));
@@ -799,17 +804,8 @@ void FloorPlanView::paintMarkers(QPainter& p) const {
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
     if (!m_visible[e]) continue;
     const QPointF s = worldToScreen(worldPos(ep.est[e]));
-    const double yaw = ep.est[e].rpyDeg[2] * kDegToRad;
-    const QPointF dir(std::cos(yaw), -std::sin(yaw));  // screen y is down
-    const double len = e == 2 ? 26.0 : 18.0;
     const QColor c = theme::estimatorColor(e);
-    p.setPen(QPen(c.darker(140), 2.0, Qt::SolidLine, Qt::RoundCap));
-    const QPointF tip = s + dir * len;
-    p.drawLine(s, tip);
-    const QPointF side(-dir.y(), dir.x());
-    const QPointF head[3] = {tip + dir * 4, tip - dir * 5 + side * 4.5, tip - dir * 5 - side * 4.5};
-    p.setBrush(c.darker(140));
-    p.drawPolygon(head, 3);
+    drawHeading(p, s, ep.est[e].rpyDeg[2], e == 2 ? 26.0 : 18.0, c.darker(140));
     p.setPen(QPen(Qt::white, 2.0));
     p.setBrush(c);
     const double r = e == 2 ? 7.0 : 5.0;

@@ -7,6 +7,7 @@
 // map track. (A ui test because the CLI's RunCollector is in footnav_report,
 // which footnav_ui links.) Settings live in a temporary folder.
 #include "../app/cli_run.hpp"
+#include "../map_office_walk.hpp"
 #include "app/cli/report.hpp"
 #include "app/map_stage.hpp"
 #include "app/plan_walls.hpp"
@@ -95,22 +96,14 @@ class TstMapWindow : public QObject {
 };
 
 void TstMapWindow::mapStageGivesTheCliBytes() {
-  const map::SimFloor floor = map::makeFloor("office", 5, 80.0);
-  const map::PlanImage img = map::rasterize(floor);
-  auto walls = app::wallsFromImage(app::planImage(img), img.frame, app::kDefaultWallThreshold);
-  const sim::SimResult s = sim::simulate(map::floorWalk(floor, 5, 100.0));
-  StartPose start;
-  start.position = s.truth.front().p;
-  start.headingDeg = s.truth.front().yawDeg;
-  Pipeline pipeline(PipelineConfig{}, start, s.log.rateHz);
-  std::vector<NavEpoch> epochs;
-  pipeline.push(std::span<const ImuSample>(s.log.samples), epochs);
-  pipeline.finish(epochs);
+  const testing::OfficeWalk walk = testing::officeWalk(5, 80.0);
+  const auto& walls = walk.walls;
+  const auto& epochs = walk.epochs;
   QVERIFY(epochs.size() > 1000);
 
   cli::RunSetup setup;
   setup.walls = walls;
-  setup.mapStart = map::MapStart{s.truth.front().p.head<2>(), s.truth.front().yawDeg};
+  setup.mapStart = walk.start;
   setup.mapConfig.seed = 7;
   cli::RunCollector cli(setup.filters, setup);
   cli.addAll(epochs);
