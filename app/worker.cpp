@@ -51,12 +51,13 @@ ReceiverCounters toCounters(const io::DecoderCounters& c) {
 
 class Worker::Processor {
  public:
-  Processor(const Walk& walk, std::shared_ptr<Run> run)
+  Processor(const Walk& walk, std::shared_ptr<Run> run, const MapSetup& map)
       : m_walk(walk),
         m_run(std::move(run)),
         m_host(runSetupFor(walk, m_run->config()),
                [this](const std::vector<NavEpoch>& b) { consume(b); }),
-        m_truth(&walk.truth, walk.truthPeriod) {}
+        m_truth(&walk.truth, walk.truthPeriod),
+        m_map(MapStage::make(map, walk, m_run)) {}
 
   /// A stored walk, whole (a file, its re-run): RunHost::runRecorded over the
   /// store. `progress(i)` is asked every block; false stops early.
@@ -89,6 +90,7 @@ class Worker::Processor {
   /// The end of the walk (file) or of the stream.
   void finish(double announcedRateHz = 0.0) {
     m_host.finish(announcedRateHz);
+    if (m_map) m_map->finish(m_walk.origin() == Walk::Origin::File);  // map estimator (issue 14)
     if (m_inStance) closeStance(m_run->epochs.size() - 1);
     updateSummary();
     m_run->complete.store(true);
@@ -106,6 +108,7 @@ class Worker::Processor {
 
  private:
   void consume(const std::vector<NavEpoch>& out) {
+    if (m_map) m_map->push(out);  // map estimator (issue 14): the epochs the CLI's collector sees
     for (const NavEpoch& e : out) {
       const EpochRec r = toRecord(e);
       if (!m_run->epochs.append(r)) continue;  // counted (dropped()), shown by the worker
@@ -141,6 +144,7 @@ class Worker::Processor {
   std::shared_ptr<Run> m_run;
   RunHost m_host;
   TruthInterpolator m_truth;
+  std::unique_ptr<MapStage> m_map;  ///< map estimator (issue 14); null when off
   bool m_inStance = false;
   std::size_t m_stanceStart = 0;
 };
@@ -294,7 +298,7 @@ void Worker::openFile(const LoadRequest& req) {
 }
 
 bool Worker::processStored(std::size_t count, double from, double to, const QString& stage) {
-  m_processor = std::make_unique<Processor>(*m_walk, m_run);
+  m_processor = std::make_unique<Processor>(*m_walk, m_run, m_mapSetup);
   if (m_walk->origin() == Walk::Origin::Live) {
     // A walk that was live runs again as a stream, as it ran (the pipeline's
     // own prefilter; the rate it found), so a re-run with the same
@@ -363,7 +367,9 @@ void Worker::startLive(const SourceSpec& spec) {
     // The virtual module walks the paper's route: its truth is the simulator's.
     const sim::SimResult sim = sim::simulate(demoSimConfig(spec.demoRateHz));
     walk->truth = sim.truth;
-    walk->checkpoints = sim.route;
+    for (const Checkpoint& c : sim.route) {  // the office's labelled points: start, end
+      if (!c.label.empty()) walk->checkpoints.push_back(c);
+    }
     walk->hasMag = sim.log.hasMag;
     const std::size_t n = sim.log.samples.size();
     if (spec.demoLoop && n > 1) {
@@ -456,7 +462,7 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
   m_walk->lastArrivalUs.store(hostTimeUs > 0 ? hostTimeUs : steadyUs());
   if (!m_processor) {
     startRun(m_config);
-    m_processor = std::make_unique<Processor>(*m_walk, m_run);
+    m_processor = std::make_unique<Processor>(*m_walk, m_run, m_mapSetup);
   }
   // The run host holds the first samples until the rate is known (announced
   // by the module, else from their spacing), as `footnav-cli live` does.
@@ -771,6 +777,11 @@ quint64 WorkerHost::seek(double t) {
 void WorkerHost::startRecording(const QString& path) {
   QMetaObject::invokeMethod(
       m_worker, [w = m_worker, path] { w->startRecording(path); }, Qt::QueuedConnection);
+}
+
+void WorkerHost::setMapSetup(const MapSetup& setup) {
+  QMetaObject::invokeMethod(
+      m_worker, [w = m_worker, setup] { w->setMapSetup(setup); }, Qt::QueuedConnection);
 }
 
 void WorkerHost::stopRecording() {

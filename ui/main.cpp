@@ -1,7 +1,7 @@
 // footnav: the ground-station window (issue 5). With no argument it opens on
-// the built-in demo: the virtual foot module walking the seed paper's route.
-//   footnav [FILE] [--demo] [--connect PORT] [--baud N] [--screenshot FILE.png]
-//           [--screenshot-after SECONDS] [--quit-after SECONDS]
+// the built-in demo: the virtual foot module walking a generated office floor.
+//   footnav [FILE] [--plan PLAN.png] [--demo] [--connect PORT] [--baud N]
+//           [--screenshot FILE.png] [--screenshot-after SECONDS] [--quit-after SECONDS]
 //   footnav FILE --export DIR [--truth T] [--checkpoints C] [--config JSON]
 //     processes FILE through the window's worker, writes what the window
 //     exports (app/export/walk_export.hpp exportWalkTo) and quits, no display.
@@ -33,6 +33,12 @@ struct Options {
   QCommandLineOption baud{QStringLiteral("baud"),
                           QCoreApplication::translate("main", "Baud rate for --connect."),
                           QStringLiteral("N"), QStringLiteral("921600")};
+  QCommandLineOption plan{
+      QStringLiteral("plan"),
+      QCoreApplication::translate("main",
+                                  "Open this floor plan first (its calibration beside it); "
+                                  "the map estimator runs on it."),
+      QStringLiteral("PLAN")};
   QCommandLineOption shot{QStringLiteral("screenshot"),
                           QCoreApplication::translate("main", "Save a screenshot of the window."),
                           QStringLiteral("FILE.png")};
@@ -72,8 +78,8 @@ struct Options {
         QStringLiteral("file"),
         QCoreApplication::translate("main", "Walk log or raw capture to open."),
         QStringLiteral("[FILE]"));
-    parser.addOptions(
-        {demo, connect, baud, shot, shotAfter, quitAfter, exportDir, truth, checkpoints, config});
+    parser.addOptions({demo, connect, baud, plan, shot, shotAfter, quitAfter, exportDir, truth,
+                       checkpoints, config});
   }
 };
 
@@ -216,6 +222,7 @@ int main(int argc, char** argv) {
   window.setAskBeforeDiscarding(!scripted);  // unsaved checkpoints: asked at quit
   window.show();
 
+  if (parser.isSet(opts.plan)) window.openPlan(parser.value(opts.plan));
   const QStringList files = parser.positionalArguments();
   if (!files.isEmpty()) {
     window.openFile(files.first());
