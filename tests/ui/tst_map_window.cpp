@@ -4,11 +4,10 @@
 // follows `footnav-cli process --plan`'s track_map.csv; "Set start" by mouse
 // sets the pose, saves it beside the walk and re-runs; a start inside a wall
 // loses the walk and the banner says so; the demo walks its office with the
-// map track. (A ui test because the CLI's RunCollector is in footnav_report,
-// which footnav_ui links.) Settings live in a temporary folder.
+// map track. Settings live in a temporary folder.
 #include "../app/cli_run.hpp"
 #include "../map_office_walk.hpp"
-#include "app/cli/report.hpp"
+#include "app/run_host.hpp"
 #include "app/map_stage.hpp"
 #include "app/plan_walls.hpp"
 #include "nav/map/scenario.hpp"
@@ -101,11 +100,11 @@ void TstMapWindow::mapStageGivesTheCliBytes() {
   const auto& epochs = walk.epochs;
   QVERIFY(epochs.size() > 1000);
 
-  cli::RunSetup setup;
+  app::RunSetup setup;
   setup.walls = walls;
   setup.mapStart = walk.start;
   setup.mapConfig.seed = 7;
-  cli::RunCollector cli(setup.filters, setup);
+  app::RunCollector cli(setup.filters, setup);
   cli.addAll(epochs);
 
   app::Run run(PipelineConfig{});
@@ -147,10 +146,9 @@ void TstMapWindow::fileWalkInTheWindowFollowsTheCliTrack() {
   QVERIFY(run && run->map.active.load());
   QVERIFY(run->map.smoothedReady.load());  // a finished file walk shows the smoothed track
   QCOMPARE(run->map.smoothed.size(), run->epochs.size());
-  // Not the same bytes: the window stores samples as float (app/walk.hpp,
-  // SampleRec), so its epochs differ from the CLI's in the 7th digit and the
-  // particles' walls decisions with them; mapStageGivesTheCliBytes shows that
-  // the same epochs give the same bytes. Here the tracks agree within 10 cm.
+  // The window's samples are the CLI's (double, issue 13) and its epochs come
+  // from the same run host, so the smoothed track is the CLI's to the
+  // printed digit (mapStageGivesTheCliBytes: the same epochs, the same bytes).
   std::vector<std::pair<double, map::Vec2>> cli;
   for (const QByteArray& line : cliTrack.readAll().split('\n')) {
     const QList<QByteArray> f = line.split(',');
@@ -167,7 +165,7 @@ void TstMapWindow::fileWalkInTheWindowFollowsTheCliTrack() {
     if (std::abs(cli[k].first - r.t) > 1e-6) continue;
     worst = std::max(worst, (cli[k].second - map::Vec2(r.x, r.y)).norm());
   }
-  QVERIFY2(worst < 0.10, qPrintable(QString::number(worst)));
+  QVERIFY2(worst < 2e-6, qPrintable(QString::number(worst)));
   // Drawn, with its own toggle and the confidence readout.
   FloorPlanPanel* panel = w->floorPlanPanel();
   QVERIFY(panel->view()->mapSmoothed());
