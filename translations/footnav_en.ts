@@ -4,7 +4,7 @@
 <context>
     <name>ExportText</name>
     <message>
-        <location filename="../app/export/geo_export.cpp" line="+79"/>
+        <location filename="../app/export/geo_export.cpp" line="+81"/>
         <source>Could not write %1: %2.</source>
         <translation>Could not write %1: %2.</translation>
     </message>
@@ -24,7 +24,7 @@
         <translation>Could not create the folder %1.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+13"/>
         <source>Could not write %1: %2</source>
         <translation>Could not write %1: %2</translation>
     </message>
@@ -378,7 +378,7 @@
 <context>
     <name>WalkExportText</name>
     <message>
-        <location filename="../app/export/walk_export.cpp" line="+83"/>
+        <location filename="../app/export/walk_export.cpp" line="+28"/>
         <source>bytes received</source>
         <translation>bytes received</translation>
     </message>
@@ -412,6 +412,24 @@
         <source>bytes skipped</source>
         <translation>bytes skipped</translation>
     </message>
+    <message>
+        <location line="+38"/>
+        <source>There is no walk to export.</source>
+        <translation>There is no walk to export.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Could not write %1.</source>
+        <translation>Could not write %1.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+23"/>
+        <source>Wrote %n file(s) to %1.</source>
+        <translation>
+            <numerusform>Wrote %n file to %1.</numerusform>
+            <numerusform>Wrote %n files to %1.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>WidgetSvgText</name>
@@ -439,52 +457,34 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+246"/>
-        <source>%1 ends in a cut-off record; every complete record before it was read.</source>
-        <translation>%1 ends in a cut-off record; every complete record before it was read.</translation>
-    </message>
-    <message>
-        <location line="+48"/>
-        <source>The truth file was not used: %1</source>
-        <translation>The truth file was not used: %1</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>The checkpoint file was not used: %1</source>
-        <translation>The checkpoint file was not used: %1</translation>
-    </message>
-    <message>
-        <location line="+27"/>
+        <location filename="../app/worker.cpp" line="+215"/>
         <source>Reading</source>
         <translation>Reading</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+18"/>
         <source>Could not open %1: %2</source>
         <translation>Could not open %1: %2</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-2"/>
         <source>%1 holds no samples.</source>
         <translation>%1 holds no samples.</translation>
     </message>
-    <message numerus="yes">
-        <location line="+24"/>
-        <source>%1: %n row(s) skipped (%2 unparsable, %3 with non-increasing time).</source>
-        <translation>
-            <numerusform>%1: %n row skipped (%2 unparsable, %3 with non-increasing time).</numerusform>
-            <numerusform>%1: %n rows skipped (%2 unparsable, %3 with non-increasing time).</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+11"/>
+        <location line="+50"/>
         <source>Processing</source>
         <translation>Processing</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>%1: %2 samples, %3 s (read in %4 s, processed in %5 s)</source>
-        <translation>%1: %2 samples, %3 s (read in %4 s, processed in %5 s)</translation>
+        <location line="-7"/>
+        <source>%1: %2.</source>
+        <translation>%1: %2.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>%1 (%2): %3 samples, %4 s (read in %5 s, processed in %6 s)</source>
+        <translation>%1 (%2): %3 samples, %4 s (read in %5 s, processed in %6 s)</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -492,17 +492,17 @@
         <translation>%1: processing cancelled</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+27"/>
         <source>There is no walk to re-run.</source>
         <translation>There is no walk to re-run.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Re-running</source>
         <translation>Re-running</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Re-run done.</source>
         <translation>Re-run done.</translation>
     </message>
@@ -512,7 +512,7 @@
         <translation>Re-run cancelled.</translation>
     </message>
     <message>
-        <location line="+245"/>
+        <location line="+247"/>
         <source>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</source>
         <translation>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</translation>
     </message>
@@ -531,6 +531,11 @@
             <numerusform>Stance watchdog: the foot walked without an accepted stance for more than 1.5 strides; the detector threshold was raised (%n time so far, longest stretch without stance %1 s).</numerusform>
             <numerusform>Stance watchdog: the foot walked without an accepted stance for more than 1.5 strides; the detector threshold was raised (%n times so far, longest stretch without stance %1 s).</numerusform>
         </translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>The walk&apos;s store is full: %1 samples or records were not kept (the window holds at most %2 samples; record long sessions with footnav-cli record).</source>
+        <translation>The walk&apos;s store is full: %1 samples or records were not kept (the window holds at most %2 samples; record long sessions with footnav-cli record).</translation>
     </message>
 </context>
 <context>
@@ -972,7 +977,7 @@
 <context>
     <name>footnav::ui::FloorPlanPanel</name>
     <message>
-        <location filename="../ui/floor_plan_panel.cpp" line="+27"/>
+        <location filename="../ui/floor_plan_panel.cpp" line="+28"/>
         <source>Show the %1 track</source>
         <translation>Show the %1 track</translation>
     </message>
@@ -1027,7 +1032,75 @@
         <translation>Hide the faint tracks of the run before the last Apply</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+10"/>
+        <source>Map</source>
+        <translation>Map</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show the map estimator&apos;s track (held on the plan by its walls)</source>
+        <translation>Show the map estimator&apos;s track (held on the plan by its walls)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Walls</source>
+        <translation>Walls</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show the walls the map estimator uses (plan pixels darker than the threshold)</source>
+        <translation>Show the walls the map estimator uses (plan pixels darker than the threshold)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>below </source>
+        <translation>below </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wall threshold: plan pixels with a grey level below this are walls</source>
+        <translation>Wall threshold: plan pixels with a grey level below this are walls</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Set start</source>
+        <translation>Set start</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Press where the walk starts on the plan and drag its walking direction (Escape cancels)</source>
+        <translation>Press where the walk starts on the plan and drag its walking direction (Escape cancels)</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>map: waiting for the first stride</source>
+        <translation>map: waiting for the first stride</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>map %1  ±%2 m  %3/%4 particles</source>
+        <translation>map %1  ±%2 m  %3/%4 particles</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>(smoothed)</source>
+        <translation>(smoothed)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>(live)</source>
+        <translation>(live)</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>  lost %n×</source>
+        <translation>
+            <numerusform>  lost %n×</numerusform>
+            <numerusform>  lost %n×</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>OEKF  x %1  y %2 m  yaw %3°</source>
         <translation>OEKF  x %1  y %2 m  yaw %3°</translation>
     </message>
@@ -1035,17 +1108,22 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+38"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+53"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</translation>
     </message>
     <message>
-        <location line="+451"/>
+        <location line="+439"/>
+        <source>start %1°</source>
+        <translation>start %1°</translation>
+    </message>
+    <message>
+        <location line="+210"/>
         <source>%1 (%2 m)</source>
         <translation>%1 (%2 m)</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+131"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -1091,8 +1169,8 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+124"/>
-        <location line="+884"/>
+        <location filename="../ui/main_window.cpp" line="+125"/>
+        <location line="+878"/>
         <source>Messages</source>
         <translation>Messages</translation>
     </message>
@@ -1122,7 +1200,7 @@
         <translation>Errors and OEKF internals</translation>
     </message>
     <message>
-        <location line="-763"/>
+        <location line="-756"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
@@ -1217,7 +1295,7 @@
         <translation>&lt;b&gt;footnav&lt;/b&gt; %1&lt;br&gt;Ground station for foot-mounted inertial navigation: INS, KF and OEKF side by side.</translation>
     </message>
     <message>
-        <location line="+137"/>
+        <location line="+140"/>
         <source>Recorded to %1. File ▸ Rename the last recording… gives it another name.</source>
         <translation>Recorded to %1. File ▸ Rename the last recording… gives it another name.</translation>
     </message>
@@ -1257,7 +1335,7 @@
         <translation>The recording is now %1</translation>
     </message>
     <message>
-        <location line="+176"/>
+        <location line="+177"/>
         <source>Unsaved checkpoints</source>
         <translation>Unsaved checkpoints</translation>
     </message>
@@ -1285,7 +1363,7 @@
         <translation>%1 needs the plan&apos;s place on the globe, and there is none: %2. The track CSV needs no anchor.</translation>
     </message>
     <message>
-        <location line="+230"/>
+        <location line="+219"/>
         <source>Language changed. The connection bar, the timeline and the floor plan&apos;s toolbar change when footnav starts again.</source>
         <translation>Language changed. The connection bar, the timeline and the floor plan&apos;s toolbar change when footnav starts again.</translation>
     </message>
@@ -1325,7 +1403,30 @@
         <translation>Cancel</translation>
     </message>
     <message>
-        <location line="-661"/>
+        <location line="+270"/>
+        <source>, saved beside %1</source>
+        <translation>, saved beside %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Start x %1 m, y %2 m, heading %3°%4</source>
+        <translation>Start x %1 m, y %2 m, heading %3°%4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Start set; the map estimator needs a calibrated floor plan (File ▸ Open floor plan, Calibrate floor plan).</source>
+        <translation>Start set; the map estimator needs a calibrated floor plan (File ▸ Open floor plan, Calibrate floor plan).</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+27"/>
+        <source>Map estimator: the walk was lost (every particle&apos;s step crossed a wall) and the particles were re-initialised around the last estimate; %n time(s) so far, the last at %1 s. Check the start pose and the wall threshold.</source>
+        <translation>
+            <numerusform>Map estimator: the walk was lost (every particle&apos;s step crossed a wall) and the particles were re-initialised around the last estimate; %n time so far, the last at %1 s. Check the start pose and the wall threshold.</numerusform>
+            <numerusform>Map estimator: the walk was lost (every particle&apos;s step crossed a wall) and the particles were re-initialised around the last estimate; %n times so far, the last at %1 s. Check the start pose and the wall threshold.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="-962"/>
         <source>no walk</source>
         <translation>no walk</translation>
     </message>
@@ -1345,22 +1446,22 @@
         <translation>Walk logs (*.csv *.txt *.fnraw *.raw *.bin);;All files (*)</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Reading %p%</source>
         <translation>Reading %p%</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-126"/>
         <source>footnav walk log (*.csv)</source>
         <translation>footnav walk log (*.csv)</translation>
     </message>
     <message>
-        <location line="+278"/>
+        <location line="+281"/>
         <source>%1 %p%</source>
         <translation>%1 %p%</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+105"/>
         <source>No source</source>
         <translation>No source</translation>
     </message>
@@ -1380,14 +1481,14 @@
         <translation>Replay: %1</translation>
     </message>
     <message>
-        <location line="-311"/>
-        <location line="+314"/>
+        <location line="-315"/>
+        <location line="+318"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location line="-313"/>
-        <location line="+314"/>
+        <location line="-317"/>
+        <location line="+318"/>
         <source>%1 samples</source>
         <translation>%1 samples</translation>
     </message>
@@ -1397,20 +1498,20 @@
         <translation>lost %1</translation>
     </message>
     <message>
-        <location line="-316"/>
-        <location line="+317"/>
+        <location line="-320"/>
+        <location line="+321"/>
         <source>CRC errors %1</source>
         <translation>CRC errors %1</translation>
     </message>
     <message>
-        <location line="-316"/>
-        <location line="+318"/>
+        <location line="-320"/>
+        <location line="+322"/>
         <source>stance %1 %</source>
         <translation>stance %1 %</translation>
     </message>
     <message numerus="yes">
-        <location line="-320"/>
-        <location line="+315"/>
+        <location line="-324"/>
+        <location line="+319"/>
         <source>lost %1, %n gap(s) held</source>
         <translation>
             <numerusform>lost %1, %n gap held</numerusform>
@@ -1516,7 +1617,7 @@
         <location line="-51"/>
         <location line="+66"/>
         <location line="+15"/>
-        <location line="+26"/>
+        <location line="+20"/>
         <source>There is no walk to export.</source>
         <translation>There is no walk to export.</translation>
     </message>
@@ -1539,12 +1640,12 @@
         <translation>Paper figures not made: %1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+27"/>
         <source>The saved parameters could not be read (%1); the defaults are used.</source>
         <translation>The saved parameters could not be read (%1); the defaults are used.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+20"/>
         <source>Parameters saved; they apply to the next walk.</source>
         <translation>Parameters saved; they apply to the next walk.</translation>
     </message>
@@ -1599,14 +1700,14 @@
         <translation>Save…</translation>
     </message>
     <message>
-        <location line="-363"/>
-        <location line="+364"/>
+        <location line="-352"/>
+        <location line="+353"/>
         <source>Save checkpoints</source>
         <translation>Save checkpoints</translation>
     </message>
     <message>
-        <location line="-363"/>
-        <location line="+364"/>
+        <location line="-352"/>
+        <location line="+353"/>
         <source>Checkpoints (*.csv)</source>
         <translation>Checkpoints (*.csv)</translation>
     </message>
@@ -1621,12 +1722,12 @@
         <translation>Could not read the floor plan %1 (PNG, JPEG or SVG).</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>The plan is not calibrated: shown at 1 px = 1 cm. Use File ▸ Calibrate floor plan.</source>
         <translation>The plan is not calibrated: shown at 1 px = 1 cm. Use File ▸ Calibrate floor plan.</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+31"/>
         <source>Open a floor plan first (File ▸ Open floor plan).</source>
         <translation>Open a floor plan first (File ▸ Open floor plan).</translation>
     </message>
@@ -1636,7 +1737,7 @@
         <translation>Calibrate %1</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Plan scale %1 m/px</source>
         <translation>Plan scale %1 m/px</translation>
     </message>
@@ -3509,7 +3610,7 @@ Profile key: %4</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/main.cpp" line="+38"/>
+        <location filename="../ui/main.cpp" line="+73"/>
         <source>Ground station for foot-mounted inertial navigation.</source>
         <translation>Ground station for foot-mounted inertial navigation.</translation>
     </message>
@@ -3519,7 +3620,7 @@ Profile key: %4</translation>
         <translation>Walk log or raw capture to open.</translation>
     </message>
     <message>
-        <location line="-25"/>
+        <location line="-50"/>
         <source>Open on the built-in demo.</source>
         <translation>Open on the built-in demo.</translation>
     </message>
@@ -3534,7 +3635,12 @@ Profile key: %4</translation>
         <translation>Baud rate for --connect.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <source>Open this floor plan first (its calibration beside it); the map estimator runs on it.</source>
+        <translation>Open this floor plan first (its calibration beside it); the map estimator runs on it.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Save a screenshot of the window.</source>
         <translation>Save a screenshot of the window.</translation>
     </message>
@@ -3547,6 +3653,26 @@ Profile key: %4</translation>
         <location line="+3"/>
         <source>Quit after this many seconds.</source>
         <translation>Quit after this many seconds.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Process FILE as the window does, write its exports (track CSVs, zupt.csv, metrics.json, report.pdf) to DIR and quit; no display needed.</source>
+        <translation>Process FILE as the window does, write its exports (track CSVs, zupt.csv, metrics.json, report.pdf) to DIR and quit; no display needed.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>With --export: the truth file.</source>
+        <translation>With --export: the truth file.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>With --export: the checkpoint file.</source>
+        <translation>With --export: the checkpoint file.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>With --export: parameters (JSON) instead of the saved ones.</source>
+        <translation>With --export: parameters (JSON) instead of the saved ones.</translation>
     </message>
 </context>
 </TS>

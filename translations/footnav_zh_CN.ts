@@ -4,7 +4,7 @@
 <context>
     <name>ExportText</name>
     <message>
-        <location filename="../app/export/geo_export.cpp" line="+79"/>
+        <location filename="../app/export/geo_export.cpp" line="+81"/>
         <source>Could not write %1: %2.</source>
         <translation>无法写入 %1：%2。</translation>
     </message>
@@ -24,7 +24,7 @@
         <translation>无法创建文件夹 %1。</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+13"/>
         <source>Could not write %1: %2</source>
         <translation>无法写入 %1：%2</translation>
     </message>
@@ -376,7 +376,7 @@
 <context>
     <name>WalkExportText</name>
     <message>
-        <location filename="../app/export/walk_export.cpp" line="+83"/>
+        <location filename="../app/export/walk_export.cpp" line="+28"/>
         <source>bytes received</source>
         <translation>已接收字节</translation>
     </message>
@@ -410,6 +410,23 @@
         <source>bytes skipped</source>
         <translation>跳过的字节</translation>
     </message>
+    <message>
+        <location line="+38"/>
+        <source>There is no walk to export.</source>
+        <translation>没有可导出的行走记录。</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Could not write %1.</source>
+        <translation>无法写入 %1。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+23"/>
+        <source>Wrote %n file(s) to %1.</source>
+        <translation>
+            <numerusform>已将 %n 个文件写入 %1。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>WidgetSvgText</name>
@@ -437,51 +454,34 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+246"/>
-        <source>%1 ends in a cut-off record; every complete record before it was read.</source>
-        <translation>%1 以一条截断的记录结尾；此前所有完整记录均已读取。</translation>
-    </message>
-    <message>
-        <location line="+48"/>
-        <source>The truth file was not used: %1</source>
-        <translation>未使用真值文件：%1</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>The checkpoint file was not used: %1</source>
-        <translation>未使用检查点文件：%1</translation>
-    </message>
-    <message>
-        <location line="+27"/>
+        <location filename="../app/worker.cpp" line="+215"/>
         <source>Reading</source>
         <translation>读取中</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+18"/>
         <source>Could not open %1: %2</source>
         <translation>无法打开 %1：%2</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-2"/>
         <source>%1 holds no samples.</source>
         <translation>%1 中没有样本。</translation>
     </message>
-    <message numerus="yes">
-        <location line="+24"/>
-        <source>%1: %n row(s) skipped (%2 unparsable, %3 with non-increasing time).</source>
-        <translation>
-            <numerusform>%1：跳过了 %n 行（%2 行无法解析，%3 行时间未递增）。</numerusform>
-        </translation>
-    </message>
     <message>
-        <location line="+11"/>
+        <location line="+50"/>
         <source>Processing</source>
         <translation>处理中</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>%1: %2 samples, %3 s (read in %4 s, processed in %5 s)</source>
-        <translation>%1：%2 个样本，%3 s（读取 %4 s，处理 %5 s）</translation>
+        <location line="-7"/>
+        <source>%1: %2.</source>
+        <translation>%1：%2。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>%1 (%2): %3 samples, %4 s (read in %5 s, processed in %6 s)</source>
+        <translation>%1（%2）：%3 个采样，%4 秒（读取 %5 秒，处理 %6 秒）</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -489,17 +489,17 @@
         <translation>%1：处理已取消</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+27"/>
         <source>There is no walk to re-run.</source>
         <translation>没有可重新运行的行走记录。</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Re-running</source>
         <translation>重新运行中</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Re-run done.</source>
         <translation>重新运行完成。</translation>
     </message>
@@ -509,7 +509,7 @@
         <translation>重新运行已取消。</translation>
     </message>
     <message>
-        <location line="+245"/>
+        <location line="+247"/>
         <source>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</source>
         <translation>链路上有错误数据：迄今 %1 个 CRC 错误，%2 行无法解析，%3 个样本被拒绝。请检查波特率和编码。</translation>
     </message>
@@ -526,6 +526,11 @@
         <translation>
             <numerusform>静止看门狗：脚在超过 1.5 个步幅内行走而未检测到静止；检测阈值已提高（迄今 %n 次，最长无静止时段 %1 秒）。</numerusform>
         </translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>The walk&apos;s store is full: %1 samples or records were not kept (the window holds at most %2 samples; record long sessions with footnav-cli record).</source>
+        <translation>行走记录的存储已满：有 %1 个采样或记录未被保存（窗口最多保存 %2 个采样；长时间的记录请使用 footnav-cli record）。</translation>
     </message>
 </context>
 <context>
@@ -966,7 +971,7 @@
 <context>
     <name>footnav::ui::FloorPlanPanel</name>
     <message>
-        <location filename="../ui/floor_plan_panel.cpp" line="+27"/>
+        <location filename="../ui/floor_plan_panel.cpp" line="+28"/>
         <source>Show the %1 track</source>
         <translation>显示 %1 轨迹</translation>
     </message>
@@ -1021,7 +1026,74 @@
         <translation>隐藏上次“应用”之前那次运行的淡色轨迹</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+10"/>
+        <source>Map</source>
+        <translation>地图</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Show the map estimator&apos;s track (held on the plan by its walls)</source>
+        <translation>显示地图估计器的轨迹（由平面图的墙体约束）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Walls</source>
+        <translation>墙体</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show the walls the map estimator uses (plan pixels darker than the threshold)</source>
+        <translation>显示地图估计器使用的墙体（比阈值更暗的平面图像素）</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>below </source>
+        <translation>低于 </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wall threshold: plan pixels with a grey level below this are walls</source>
+        <translation>墙体阈值：灰度低于此值的平面图像素视为墙体</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Set start</source>
+        <translation>设置起点</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Press where the walk starts on the plan and drag its walking direction (Escape cancels)</source>
+        <translation>在平面图上按下行走的起点并拖动行走方向（按 Esc 取消）</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>map: waiting for the first stride</source>
+        <translation>地图：等待第一步</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>map %1  ±%2 m  %3/%4 particles</source>
+        <translation>地图 %1  ±%2 米  %3/%4 个粒子</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>(smoothed)</source>
+        <translation>（平滑）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>(live)</source>
+        <translation>（实时）</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>  lost %n×</source>
+        <translation>
+            <numerusform>  丢失 %n 次</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>OEKF  x %1  y %2 m  yaw %3°</source>
         <translation>OEKF  x %1  y %2 m  偏航 %3°</translation>
     </message>
@@ -1029,17 +1101,22 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+38"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+53"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
     <message>
-        <location line="+451"/>
+        <location line="+439"/>
+        <source>start %1°</source>
+        <translation>起点 %1°</translation>
+    </message>
+    <message>
+        <location line="+210"/>
         <source>%1 (%2 m)</source>
         <translation>%1（%2 m）</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+131"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
@@ -1085,8 +1162,8 @@
 <context>
     <name>footnav::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+124"/>
-        <location line="+884"/>
+        <location filename="../ui/main_window.cpp" line="+125"/>
+        <location line="+878"/>
         <source>Messages</source>
         <translation>消息</translation>
     </message>
@@ -1116,7 +1193,7 @@
         <translation>误差与 OEKF 内部量</translation>
     </message>
     <message>
-        <location line="-763"/>
+        <location line="-756"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1211,7 +1288,7 @@
         <translation>&lt;b&gt;footnav&lt;/b&gt; %1&lt;br&gt;足部惯性导航地面站：INS、KF 与 OEKF 并列对比。</translation>
     </message>
     <message>
-        <location line="+137"/>
+        <location line="+140"/>
         <source>Recorded to %1. File ▸ Rename the last recording… gives it another name.</source>
         <translation>已录制到 %1。可用 文件 ▸ 重命名上一次录制… 改名。</translation>
     </message>
@@ -1251,7 +1328,7 @@
         <translation>录制文件现为 %1</translation>
     </message>
     <message>
-        <location line="+176"/>
+        <location line="+177"/>
         <source>Unsaved checkpoints</source>
         <translation>未保存的检查点</translation>
     </message>
@@ -1278,7 +1355,7 @@
         <translation>%1 需要平面图在地球上的位置，但尚未设置：%2。轨迹 CSV 不需要锚点。</translation>
     </message>
     <message>
-        <location line="+230"/>
+        <location line="+219"/>
         <source>Language changed. The connection bar, the timeline and the floor plan&apos;s toolbar change when footnav starts again.</source>
         <translation>语言已切换。连接栏、时间轴和平面图工具栏在 footnav 重新启动后切换。</translation>
     </message>
@@ -1318,7 +1395,29 @@
         <translation>取消</translation>
     </message>
     <message>
-        <location line="-661"/>
+        <location line="+270"/>
+        <source>, saved beside %1</source>
+        <translation>，已保存在 %1 旁</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Start x %1 m, y %2 m, heading %3°%4</source>
+        <translation>起点 x %1 米，y %2 米，航向 %3°%4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Start set; the map estimator needs a calibrated floor plan (File ▸ Open floor plan, Calibrate floor plan).</source>
+        <translation>起点已设置；地图估计器需要已标定的平面图（文件 ▸ 打开平面图、标定平面图）。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+27"/>
+        <source>Map estimator: the walk was lost (every particle&apos;s step crossed a wall) and the particles were re-initialised around the last estimate; %n time(s) so far, the last at %1 s. Check the start pose and the wall threshold.</source>
+        <translation>
+            <numerusform>地图估计器：行走轨迹丢失（每个粒子的步伐都穿过了墙体），粒子已在最后的估计附近重新初始化；迄今 %n 次，最近一次在 %1 秒。请检查起点位姿和墙体阈值。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="-962"/>
         <source>no walk</source>
         <translation>无行走记录</translation>
     </message>
@@ -1338,22 +1437,22 @@
         <translation>行走日志 (*.csv *.txt *.fnraw *.raw *.bin);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Reading %p%</source>
         <translation>读取中 %p%</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-126"/>
         <source>footnav walk log (*.csv)</source>
         <translation>footnav 行走日志 (*.csv)</translation>
     </message>
     <message>
-        <location line="+278"/>
+        <location line="+281"/>
         <source>%1 %p%</source>
         <translation>%1 %p%</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+105"/>
         <source>No source</source>
         <translation>无数据源</translation>
     </message>
@@ -1373,14 +1472,14 @@
         <translation>回放：%1</translation>
     </message>
     <message>
-        <location line="-311"/>
-        <location line="+314"/>
+        <location line="-315"/>
+        <location line="+318"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location line="-313"/>
-        <location line="+314"/>
+        <location line="-317"/>
+        <location line="+318"/>
         <source>%1 samples</source>
         <translation>%1 个样本</translation>
     </message>
@@ -1390,20 +1489,20 @@
         <translation>丢失 %1</translation>
     </message>
     <message>
-        <location line="-316"/>
-        <location line="+317"/>
+        <location line="-320"/>
+        <location line="+321"/>
         <source>CRC errors %1</source>
         <translation>CRC 错误 %1</translation>
     </message>
     <message>
-        <location line="-316"/>
-        <location line="+318"/>
+        <location line="-320"/>
+        <location line="+322"/>
         <source>stance %1 %</source>
         <translation>支撑相 %1 %</translation>
     </message>
     <message numerus="yes">
-        <location line="-320"/>
-        <location line="+315"/>
+        <location line="-324"/>
+        <location line="+319"/>
         <source>lost %1, %n gap(s) held</source>
         <translation>
             <numerusform>丢失 %1，%n 处间断已保持</numerusform>
@@ -1508,7 +1607,7 @@
         <location line="-51"/>
         <location line="+66"/>
         <location line="+15"/>
-        <location line="+26"/>
+        <location line="+20"/>
         <source>There is no walk to export.</source>
         <translation>没有可导出的行走记录。</translation>
     </message>
@@ -1530,12 +1629,12 @@
         <translation>论文图表未生成：%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+27"/>
         <source>The saved parameters could not be read (%1); the defaults are used.</source>
         <translation>无法读取已保存的参数（%1）；将使用默认值。</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+20"/>
         <source>Parameters saved; they apply to the next walk.</source>
         <translation>参数已保存；将应用于下一段行走。</translation>
     </message>
@@ -1590,14 +1689,14 @@
         <translation>保存…</translation>
     </message>
     <message>
-        <location line="-363"/>
-        <location line="+364"/>
+        <location line="-352"/>
+        <location line="+353"/>
         <source>Save checkpoints</source>
         <translation>保存检查点</translation>
     </message>
     <message>
-        <location line="-363"/>
-        <location line="+364"/>
+        <location line="-352"/>
+        <location line="+353"/>
         <source>Checkpoints (*.csv)</source>
         <translation>检查点 (*.csv)</translation>
     </message>
@@ -1612,12 +1711,12 @@
         <translation>无法读取平面图 %1（支持 PNG、JPEG 或 SVG）。</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>The plan is not calibrated: shown at 1 px = 1 cm. Use File ▸ Calibrate floor plan.</source>
         <translation>平面图尚未标定：按 1 px = 1 cm 显示。请使用“文件 ▸ 标定平面图”。</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+31"/>
         <source>Open a floor plan first (File ▸ Open floor plan).</source>
         <translation>请先打开平面图（文件 ▸ 打开平面图）。</translation>
     </message>
@@ -1627,7 +1726,7 @@
         <translation>标定 %1</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Plan scale %1 m/px</source>
         <translation>平面图比例尺 %1 m/px</translation>
     </message>
@@ -3499,7 +3598,7 @@ Profile key: %4</source>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/main.cpp" line="+38"/>
+        <location filename="../ui/main.cpp" line="+73"/>
         <source>Ground station for foot-mounted inertial navigation.</source>
         <translation>足部惯性导航地面站。</translation>
     </message>
@@ -3509,7 +3608,7 @@ Profile key: %4</source>
         <translation>要打开的行走日志或原始采集文件。</translation>
     </message>
     <message>
-        <location line="-25"/>
+        <location line="-50"/>
         <source>Open on the built-in demo.</source>
         <translation>以内置演示启动。</translation>
     </message>
@@ -3524,7 +3623,12 @@ Profile key: %4</source>
         <translation>--connect 使用的波特率。</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
+        <source>Open this floor plan first (its calibration beside it); the map estimator runs on it.</source>
+        <translation>先打开此平面图（其标定文件在旁边）；地图估计器在其上运行。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Save a screenshot of the window.</source>
         <translation>保存窗口截图。</translation>
     </message>
@@ -3537,6 +3641,26 @@ Profile key: %4</source>
         <location line="+3"/>
         <source>Quit after this many seconds.</source>
         <translation>经过这么多秒后退出。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Process FILE as the window does, write its exports (track CSVs, zupt.csv, metrics.json, report.pdf) to DIR and quit; no display needed.</source>
+        <translation>像窗口一样处理 FILE，将其导出文件（轨迹 CSV、zupt.csv、metrics.json、report.pdf）写入 DIR 后退出；无需显示器。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>With --export: the truth file.</source>
+        <translation>与 --export 一起使用：真值文件。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>With --export: the checkpoint file.</source>
+        <translation>与 --export 一起使用：检查点文件。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>With --export: parameters (JSON) instead of the saved ones.</source>
+        <translation>与 --export 一起使用：使用该参数文件（JSON）代替已保存的参数。</translation>
     </message>
 </context>
 </TS>
