@@ -603,7 +603,12 @@ void FloorPlanView::paintGrid(QPainter& p) const {
   QFont f = font();
   f.setPointSizeF(f.pointSizeF() - 2);
   p.setFont(f);
-  for (double x = std::ceil(a.x() / step) * step; x <= b.x(); x += step) {
+  // Ticks at k * step (not summed, which drifts: "-2.776e-16" for 0).
+  const auto tick = [step](double k) {
+    const double v = k * step;
+    return std::abs(v) < step * 1e-6 ? 0.0 : v;
+  };
+  for (double k = std::ceil(a.x() / step), x = tick(k); x <= b.x(); x = tick(++k)) {
     const bool isMajor = strongMetres && std::abs(x - std::round(x)) < 1e-6;
     p.setPen(isMajor || !strongMetres ? major : minor);
     const double sx = worldToScreen({x, 0}).x();
@@ -611,7 +616,7 @@ void FloorPlanView::paintGrid(QPainter& p) const {
     p.setPen(QColor(0x70, 0x74, 0x7A));
     p.drawText(QPointF(sx + 2, height() - 3), QString::number(x, 'g', 4));
   }
-  for (double y = std::ceil(a.y() / step) * step; y <= b.y(); y += step) {
+  for (double k = std::ceil(a.y() / step), y = tick(k); y <= b.y(); y = tick(++k)) {
     const bool isMajor = strongMetres && std::abs(y - std::round(y)) < 1e-6;
     p.setPen(isMajor || !strongMetres ? major : minor);
     const double sy = worldToScreen({0, y}).y();
