@@ -26,10 +26,10 @@ enum class StreamKind {
 
 /// The binary stream the first bytes hold (FNB1 or OpenShoe), or None. A text
 /// file never passes: both need framing with valid check sums.
-[[nodiscard]] StreamKind sniffBinaryStream(std::span<const std::uint8_t> head);
+[[nodiscard]] StreamKind sniffBinaryStream(std::span<const std::uint8_t> bytes);
 
 /// True when the text decoder of serial-protocol.md 2 accepts the first lines.
-[[nodiscard]] bool looksLikeTextStream(std::span<const std::uint8_t> head);
+[[nodiscard]] bool looksLikeTextStream(std::span<const std::uint8_t> bytes);
 
 /// Decodes a whole stream as the link's receiver does: samples with the
 /// module's clock (the first kept sample at t = 0), device info as metadata,
