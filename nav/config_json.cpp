@@ -1,73 +1,90 @@
 #include "nav/config_json.hpp"
 
+#include "nav/param_table.hpp"
+
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
-#include <sstream>
+#include <limits>
 #include <stdexcept>
 
 namespace footnav {
-
-NLOHMANN_JSON_SERIALIZE_ENUM(DetectorType, {{DetectorType::MultiCondition, "multi-condition"},
-                                            {DetectorType::Shoe, "shoe"}})
-
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(AlignmentConfig, maxSeconds, minSeconds, motionGyro,
-                                                gyroBias, declinationDeg, quietSigma, quietFloor,
-                                                quietGuardSeconds)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FusionConfig, kp, ki, integralMax, accGate,
-                                                gyroGate, stanceOnly, useMagnetometer, magWeight)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(DetectorConfig, type, accMin, accMax,
-                                                varianceWindow, accVarMax, gyroMax, medianWindow,
-                                                minStance, shoeWindow, shoeSigmaAcc, shoeSigmaGyro,
-                                                shoeGamma, adaptive, adaptWindow, adaptQuietSeconds,
-                                                adaptGain, adaptMax, watchdog, watchdogStrides,
-                                                watchdogBoost, watchdogMax, gaitGyro)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ProcessNoise, accNoise, gyroNoise, accBiasWalk,
-                                                gyroBiasWalk)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(InitialUncertainty, position, velocity, attitudeDeg,
-                                                accBias, gyroBiasDeg)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(KfConfig, noise, initial, sigmaZupt,
-                                                headingConsider, positionHold, sigmaPositionHold,
-                                                zaru, sigmaZaru, zaruGyroMax, zaruHz,
-                                                innovationClip)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(OekfConfig, sageHusa, b, rMin, rMax,
-                                                skipFirstUpdates, outlierTest, inflateNoise, kappa,
-                                                divergenceTest, lambda, rho, beta, muMax,
-                                                fadeVelocityOnly, trustOnDivergence, slideTest,
-                                                slideOnsetSeconds, slideSigma, slideMaxSeconds,
-                                                slideAcc, slideRefractorySeconds)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(MagAidingConfig, enabled, sigmaDeg, fieldTolerance,
-                                                dipToleranceDeg, innovationGateDeg,
-                                                minStanceSeconds)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PrefilterConfig, enabled, wavelet, level, threshold,
-                                                soft, scaling, blockSeconds)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ImpulseConfig, enabled, stillAcc, stillGyro, acc,
-                                                gyro)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(PipelineConfig, gravity, alignment, fusion,
-                                                detector, kf, oekf, magAiding, prefilter, impulse,
-                                                dtMinFactor, dtMaxFactor, maxStepSeconds,
-                                                gapSeconds, gapSpeedSigma, gapYawRateSigma)
-
 namespace {
-/// Every key of `given` must exist in `known` (the defaults), recursively.
-void checkKeys(const nlohmann::json& given, const nlohmann::json& known, const std::string& path) {
-  if (!given.is_object()) return;
+
+nlohmann::json::json_pointer pointer(const std::string& dottedKey) {
+  std::string p = "/" + dottedKey;
+  for (char& ch : p) {
+    if (ch == '.') ch = '/';
+  }
+  return nlohmann::json::json_pointer(p);
+}
+
+nlohmann::json toJsonValue(const ParamValue& v) {
+  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
+}
+
+/// The JSON value as the kind of `p` holds it. A value of another JSON type
+/// becomes its JSON text ("x" with its quotes, 1, null), which check() refuses
+/// by name: no choice of the table is a number, a bool or quoted.
+ParamValue fromJsonValue(const Param& p, const nlohmann::json& j) {
+  switch (p.kind) {
+    case ParamKind::Real:
+      if (j.is_number()) return j.get<double>();
+      break;
+    case ParamKind::Integer:
+      if (j.is_number_integer() && j.get<double>() >= std::numeric_limits<int>::min() &&
+          j.get<double>() <= std::numeric_limits<int>::max())
+        return j.get<int>();
+      // 3.0 is the integer 3, as nlohmann's conversion took it before the table.
+      if (j.is_number_float() && std::nearbyint(j.get<double>()) == j.get<double>() &&
+          std::abs(j.get<double>()) <= std::numeric_limits<int>::max())
+        return static_cast<int>(j.get<double>());
+      break;
+    case ParamKind::Flag:
+      if (j.is_boolean()) return j.get<bool>();
+      break;
+    case ParamKind::Choice:
+      if (j.is_string()) return j.get<std::string>();
+      break;
+  }
+  return j.dump();
+}
+
+/// True when `key` is a group of the table ("kf", "kf.noise").
+bool isGroup(const std::string& key) {
+  const std::string prefix = key + ".";
+  for (const Param& p : paramTable()) {
+    if (p.key.compare(0, prefix.size(), prefix) == 0) return true;
+  }
+  return false;
+}
+
+/// Reads every member of `given` (the object at `path`) into `cfg`.
+void read(const nlohmann::json& given, const std::string& path, PipelineConfig& cfg) {
   for (auto it = given.begin(); it != given.end(); ++it) {
     const std::string key = path.empty() ? it.key() : path + "." + it.key();
-    if (!known.contains(it.key())) {
+    if (const Param* p = findParam(key)) {
+      const ParamValue v = fromJsonValue(*p, it.value());
+      const std::string error = p->check(v);
+      if (!error.empty()) throw std::invalid_argument("config: " + error);
+      p->set(cfg, v);
+    } else if (isGroup(key)) {
+      if (!it.value().is_object()) {
+        throw std::invalid_argument("config: '" + key + "' must be an object");
+      }
+      read(it.value(), key, cfg);
+    } else {
       throw std::invalid_argument("config: unknown key '" + key + "'");
     }
-    const auto& k = known.at(it.key());
-    if (k.is_object() && !it.value().is_object()) {
-      throw std::invalid_argument("config: '" + key + "' must be an object");
-    }
-    checkKeys(it.value(), k, key);
   }
 }
+
 }  // namespace
 
 nlohmann::json toJson(const PipelineConfig& cfg) {
-  nlohmann::json j = cfg;
+  nlohmann::json j = nlohmann::json::object();
+  for (const Param& p : paramTable()) j[pointer(p.key)] = toJsonValue(p.get(cfg));
   j["format"] = "footnav-config/1";
   return j;
 }
@@ -81,12 +98,9 @@ PipelineConfig configFromJson(const nlohmann::json& j) {
     }
     body.erase("format");
   }
-  checkKeys(body, nlohmann::json(PipelineConfig{}), "");
-  try {
-    return body.get<PipelineConfig>();
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("config: ") + e.what());
-  }
+  PipelineConfig cfg;
+  read(body, "", cfg);
+  return cfg;
 }
 
 PipelineConfig loadConfigFile(const std::string& path) {
