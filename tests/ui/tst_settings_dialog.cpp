@@ -1,10 +1,13 @@
 // The settings dialog (issue 6, "Tuning"): a threshold typed in comes back in
 // config(); reset restores nav/config.hpp's defaults; a saved profile loads
 // back identical; a profile with an unknown key is refused naming the key;
-// every parameter of PipelineConfig has an editor with a unit and a default.
+// every parameter of PipelineConfig has an editor with a unit and a default;
+// the rows are the parameter table's; a value outside the table's range,
+// typed or in a profile, is named with its key and not applied.
 #include "ui/settings_dialog.hpp"
 
 #include "nav/config_json.hpp"
+#include "nav/param_table.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -14,6 +17,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -174,24 +178,99 @@ class TestSettingsDialog : public QObject {
     QVERIFY(error.contains(QStringLiteral("missing.json")));
   }
 
-  void outOfRangeValuesAreNamed() {
+  void outOfRangeProfileIsRefusedByKey() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("wide.json"));
-    PipelineConfig wide;
-    wide.oekf.b = 1.5;  // the dialog holds 0..1
-    wide.detector.accVarMax = 0.7;
-    saveConfigFile(path.toStdString(), wide);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"detector": {"accVarMax": 0.7}, "oekf": {"b": 1.5}})");
+    f.close();
+    PipelineConfig start;
+    start.detector.accVarMax = 0.3;
+    SettingsDialog dlg(start);
+    QString error;
+    QVERIFY(!dlg.loadProfile(path, &error));
+    QVERIFY2(error.contains(QStringLiteral("oekf.b = 1.5 is outside 0..1")), qPrintable(error));
+    QVERIFY2(error.contains(QStringLiteral("wide.json")), qPrintable(error));
+    QCOMPARE(dump(dlg.config()), dump(start));  // nothing of the file applied
+  }
+
+  void rowsComeFromTheTable() {
     SettingsDialog dlg;
-    QString error, warning;
-    QVERIFY(dlg.loadProfile(path, &error, &warning));
-    QVERIFY2(warning.contains(QStringLiteral("oekf.b 1.5 → 1.0")), qPrintable(warning));
-    QVERIFY(!warning.contains(QStringLiteral("accVarMax")));
-    QCOMPARE(dlg.config().detector.accVarMax, 0.7);  // the rest loaded
-    QVERIFY(dlg.loadProfile(path, &error));          // warning optional
-    QVERIFY(dlg.loadProfile(path, &error, &warning));
-    saveConfigFile(path.toStdString(), PipelineConfig{});
-    QVERIFY(dlg.loadProfile(path, &error, &warning));
-    QVERIFY(warning.isEmpty());
+    QStringList tableKeys;
+    for (const Param& p : paramTable()) tableKeys << QString::fromStdString(p.key);
+    QCOMPARE(dlg.keys().size(), static_cast<qsizetype>(paramTable().size()));
+    QCOMPARE(dlg.keys(), tableKeys);  // in the table's order
+    // Each row shows the table's label, unit and help under its page.
+    const Param* p = findParam("detector.gyroMax");
+    QStringList texts;
+    for (auto* l : dlg.findChildren<QLabel*>()) texts << l->text();
+    QVERIFY(texts.contains(QString::fromUtf8(p->label)));
+    QVERIFY(texts.contains(QString::fromUtf8(p->help)));
+    QVERIFY(dlg.editor(QStringLiteral("detector.gyroMax"))
+                ->toolTip()
+                .contains(QStringLiteral("Allowed: 0..100 rad/s")));
+    auto* tabs = dlg.findChild<QTabWidget*>();
+    QStringList pages;
+    for (const Param& q : paramTable()) {
+      if (!pages.contains(QString::fromUtf8(q.page))) pages << QString::fromUtf8(q.page);
+    }
+    QCOMPARE(tabs->count(), pages.size());
+    for (int i = 0; i < tabs->count(); ++i) QCOMPARE(tabs->tabText(i), pages[i]);
+  }
+
+  void typedOutOfRangeIsNamedAndNotApplied() {
+    PipelineConfig start;
+    start.detector.gyroMax = 0.3;
+    SettingsDialog dlg(start);
+    QSignalSpy spy(&dlg, &SettingsDialog::applied);
+    auto* box = qobject_cast<QDoubleSpinBox*>(dlg.editor("detector.gyroMax"));
+    QVERIFY(box);
+    dlg.show();
+    box->setFocus();
+    box->selectAll();
+    QTest::keyClicks(box, QStringLiteral("99999"));
+    QTest::keyClick(box, Qt::Key_Enter);
+    const QString sentence = dlg.rangeError();
+    QVERIFY2(sentence.contains(QStringLiteral("detector.gyroMax = 99999 is outside 0..100 rad/s")),
+             qPrintable(sentence));
+    QVERIFY(dlg.isVisible());  // Enter did not close the dialog over the sentence
+    auto* shown = dlg.findChild<QLabel*>(QStringLiteral("rangeError"));
+    QVERIFY(shown && shown->isVisible());
+    QCOMPARE(shown->text(), sentence);
+    QCOMPARE(box->value(), 0.3);                // the editor shows what stays
+    QCOMPARE(dump(dlg.config()), dump(start));  // the config is unchanged
+    // Apply does not carry the refused value either.
+    for (auto* b : dlg.findChildren<QPushButton*>()) {
+      if (b->text().contains(QStringLiteral("Apply"))) b->click();
+    }
+    QCOMPARE(spy.count(), 1);
+    QCOMPARE(spy.at(0).at(0).value<PipelineConfig>().detector.gyroMax, 0.3);
+    // A negative noise density: the range has no upper end.
+    auto* sigma = qobject_cast<QDoubleSpinBox*>(dlg.editor("kf.sigmaZupt"));
+    sigma->setFocus();
+    sigma->selectAll();
+    QTest::keyClicks(sigma, QStringLiteral("-1"));
+    QTest::keyClick(sigma, Qt::Key_Enter);
+    QVERIFY2(dlg.rangeError().contains(QStringLiteral("kf.sigmaZupt = -1 is below 0 m/s")),
+             qPrintable(dlg.rangeError()));
+    QCOMPARE(dlg.config().kf.sigmaZupt, start.kf.sigmaZupt);
+    // An integer out of its range.
+    auto* level = qobject_cast<QSpinBox*>(dlg.editor("prefilter.level"));
+    level->setFocus();
+    level->selectAll();
+    QTest::keyClicks(level, QStringLiteral("40"));
+    QTest::keyClick(level, Qt::Key_Enter);
+    QVERIFY2(dlg.rangeError().contains(QStringLiteral("prefilter.level = 40 is outside 1..12")),
+             qPrintable(dlg.rangeError()));
+    QCOMPARE(dlg.config().prefilter.level, start.prefilter.level);
+    // A good value clears the sentence and is taken.
+    level->selectAll();
+    QTest::keyClicks(level, QStringLiteral("2"));
+    QTest::keyClick(level, Qt::Key_Enter);
+    QCOMPARE(dlg.config().prefilter.level, 2);
+    QVERIFY(dlg.rangeError().isEmpty());
+    QVERIFY(!shown->isVisible());
   }
 
   void languageChoice() {
