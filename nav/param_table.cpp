@@ -13,7 +13,7 @@ namespace footnav {
 namespace {
 
 // lupdate reads this file (translations/CMakeLists.txt): it takes
-// FOOTNAV_TR_CONTEXT for Q_DECLARE_TR_FUNCTIONS, so every tr("...") below is a
+// FOOTNAV_TR_CONTEXT for Q_DECLARE_TR_FUNCTIONS, so each text in tr() below is a
 // message of the context kParamTextContext. Here tr() is the English text.
 #define FOOTNAV_TR_CONTEXT(context)
 

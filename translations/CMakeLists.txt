@@ -9,6 +9,10 @@ file(GLOB FOOTNAV_I18N_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.hpp
      ${PROJECT_SOURCE_DIR}/app/link/*.cpp ${PROJECT_SOURCE_DIR}/app/link/*.hpp
      ${PROJECT_SOURCE_DIR}/app/export/*.cpp ${PROJECT_SOURCE_DIR}/app/export/*.hpp)
+# The parameter table's labels, units and help texts (context footnav::ParamTable):
+# nav/ has no Qt, so param_table.cpp marks its class with FOOTNAV_TR_CONTEXT, which
+# lupdate reads as Q_DECLARE_TR_FUNCTIONS.
+list(APPEND FOOTNAV_I18N_SOURCES ${PROJECT_SOURCE_DIR}/nav/param_table.cpp)
 
 qt_add_translations(footnav_ui
   TS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/footnav_en.ts ${CMAKE_CURRENT_SOURCE_DIR}/footnav_zh_CN.ts
@@ -18,4 +22,5 @@ qt_add_translations(footnav_ui
   # Relative locations keep the diffs small while several people edit the
   # window; strings that left the sources are dropped, not kept as obsolete.
   LUPDATE_OPTIONS -locations relative -no-obsolete
+                  -tr-function-alias Q_DECLARE_TR_FUNCTIONS+=FOOTNAV_TR_CONTEXT
   LRELEASE_OPTIONS -silent)

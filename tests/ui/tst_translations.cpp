@@ -103,23 +103,26 @@ QString unescapeCpp(QString s) {
 }
 
 // Every tr("...") / translate("ctx", "...") whose text is one literal, in the
-// folders translations/CMakeLists.txt gives lupdate.
+// folders translations/CMakeLists.txt gives lupdate, and nav/param_table.cpp.
 QStringList sourceStrings(QStringList* files) {
   static const QRegularExpression re(QStringLiteral(
       R"re((?:\btr|\btranslate\(\s*"[^"]*"\s*,)\s*\(?\s*"((?:[^"\\\n]|\\.)*)"\s*[,)])re"));
   QStringList out;
+  const auto scan = [&](const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return;
+    *files << f.fileName();
+    const QString text = QString::fromUtf8(f.readAll());
+    for (const auto& m : re.globalMatch(text)) out << unescapeCpp(m.captured(1));
+  };
   for (const QString& dir : {QStringLiteral("ui"), QStringLiteral("app"),
                              QStringLiteral("app/link"), QStringLiteral("app/export")}) {
     QDirIterator it(kRoot + u'/' + dir, {QStringLiteral("*.cpp"), QStringLiteral("*.hpp")},
                     QDir::Files);
-    while (it.hasNext()) {
-      QFile f(it.next());
-      if (!f.open(QIODevice::ReadOnly)) continue;
-      *files << f.fileName();
-      const QString text = QString::fromUtf8(f.readAll());
-      for (const auto& m : re.globalMatch(text)) out << unescapeCpp(m.captured(1));
-    }
+    while (it.hasNext()) scan(it.next());
   }
+  // The parameter table's texts (nav/ has no Qt; its tr() is the English text).
+  scan(kRoot + QStringLiteral("/nav/param_table.cpp"));
   return out;
 }
 
