@@ -1,7 +1,7 @@
 #include "app/export/report_pdf.hpp"
 
-#include "nav/config_json.hpp"
 #include "nav/eval/metrics.hpp"
+#include "nav/param_table.hpp"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -534,26 +534,21 @@ double paintCounters(QPainter& p, const Mm& mm, double y, const WalkExportData& 
   return y + 5.5 + rowH * rows + 2.0;
 }
 
-void flatten(const nlohmann::json& j, const std::string& prefix, QStringList& out) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (it.value().is_object()) {
-      flatten(it.value(), key, out);
-    } else if (key != "format") {
-      const std::string v =
-          it.value().is_string() ? it.value().get<std::string>() : it.value().dump();
-      out << QString::fromStdString(key + " = " + v);
-    }
-  }
-}
-
 void paintParameters(QPainter& p, const Mm& mm, double y, const WalkExportData& d) {
   p.setPen(kInk);
   p.setFont(font(mm, 9, true));
   p.drawText(mm.rect(kMargin, y, kPageW - 2 * kMargin, 5), Qt::AlignLeft | Qt::AlignVCenter,
              ReportText::tr("Parameters (footnav-config/1, the file footnav-cli --config reads)"));
+  // Every row of the parameter table (nav/param_table.hpp): key = value unit.
   QStringList lines;
-  flatten(toJson(d.config), "", lines);
+  for (const Param& prm : paramTable()) {
+    const QString unit =
+        *prm.unit ? QCoreApplication::translate(kParamTextContext, prm.unit) : QString();
+    lines << QStringLiteral("%1 = %2 %3")
+                 .arg(QString::fromStdString(prm.key),
+                      QString::fromStdString(formatParamValue(prm.get(d.config))), unit)
+                 .trimmed();
+  }
   const double top = y + 6.0, bottom = kPageH - kMargin;
   // As many columns as needed at a readable size; shrink the font only if
   // even four columns would not fit.
