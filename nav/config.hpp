@@ -1,7 +1,9 @@
 // Every parameter of every stage, one plain struct per stage, with the seed
-// paper's (or algorithms.md's) defaults and units. Serialised to the JSON that
-// `footnav-cli --config` reads and the window's settings dialog writes
-// (nav/config_json.hpp). Section numbers refer to docs/algorithms.md.
+// paper's (or algorithms.md's) defaults and units. Each member has one row in
+// the parameter table (nav/param_table.cpp: JSON key, unit, range, help), from
+// which the JSON that `footnav-cli --config` reads (nav/config_json.hpp), the
+// settings dialog, the PDF report and `footnav-cli params` are made. A new
+// member needs its row there. Section numbers refer to docs/algorithms.md.
 #pragma once
 
 #include "nav/types.hpp"

@@ -1,5 +1,7 @@
-// PipelineConfig <-> JSON. Missing keys keep their defaults; unknown keys are
-// an error naming the key, so a typo in a profile is never silently ignored.
+// PipelineConfig <-> JSON, through the parameter table (nav/param_table.hpp).
+// Missing keys keep their defaults; unknown keys are an error naming the key,
+// so a typo in a profile is never silently ignored; a value of the wrong type
+// or outside the table's range is an error naming key, value and range.
 #pragma once
 
 #include "nav/config.hpp"
@@ -11,7 +13,8 @@
 namespace footnav {
 
 [[nodiscard]] nlohmann::json toJson(const PipelineConfig& cfg);
-/// Throws std::invalid_argument("config: unknown key 'kf.sigmaZup'") and the like.
+/// Throws std::invalid_argument("config: unknown key 'kf.sigmaZup'",
+/// "config: detector.gyroMax = 99999 is outside 0..100 rad/s") and the like.
 [[nodiscard]] PipelineConfig configFromJson(const nlohmann::json& j);
 [[nodiscard]] PipelineConfig loadConfigFile(const std::string& path);
 void saveConfigFile(const std::string& path, const PipelineConfig& cfg);
