@@ -225,6 +225,7 @@ class TestSettingsDialog : public QObject {
     SettingsDialog dlg(start);
     QSignalSpy spy(&dlg, &SettingsDialog::applied);
     auto* box = qobject_cast<QDoubleSpinBox*>(dlg.editor("detector.gyroMax"));
+    qobject_cast<QTabWidget*>(dlg.findChild<QTabWidget*>())->setCurrentIndex(2);  // Detector
     QVERIFY(box);
     dlg.show();
     box->setFocus();
@@ -238,6 +239,10 @@ class TestSettingsDialog : public QObject {
     auto* shown = dlg.findChild<QLabel*>(QStringLiteral("rangeError"));
     QVERIFY(shown && shown->isVisible());
     QCOMPARE(shown->text(), sentence);
+    if (qEnvironmentVariableIsSet("FOOTNAV_KEEP_SETTINGS")) {  // to look at it
+      dlg.resize(900, 700);
+      dlg.grab().save(qEnvironmentVariable("FOOTNAV_KEEP_SETTINGS"));
+    }
     QCOMPARE(box->value(), 0.3);                // the editor shows what stays
     QCOMPARE(dump(dlg.config()), dump(start));  // the config is unchanged
     // Apply does not carry the refused value either.
