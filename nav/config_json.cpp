@@ -20,10 +20,6 @@ nlohmann::json::json_pointer pointer(const std::string& dottedKey) {
   return nlohmann::json::json_pointer(p);
 }
 
-nlohmann::json toJsonValue(const ParamValue& v) {
-  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
-}
-
 /// The JSON value as the kind of `p` holds it. A value of another JSON type
 /// becomes its JSON text ("x" with its quotes, 1, null), which check() refuses
 /// by name: no choice of the table is a number, a bool or quoted.
@@ -82,9 +78,13 @@ void read(const nlohmann::json& given, const std::string& path, PipelineConfig& 
 
 }  // namespace
 
+nlohmann::json toJson(const ParamValue& v) {
+  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
+}
+
 nlohmann::json toJson(const PipelineConfig& cfg) {
   nlohmann::json j = nlohmann::json::object();
-  for (const Param& p : paramTable()) j[pointer(p.key)] = toJsonValue(p.get(cfg));
+  for (const Param& p : paramTable()) j[pointer(p.key)] = toJson(p.get(cfg));
   j["format"] = "footnav-config/1";
   return j;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "nav/config.hpp"
+#include "nav/param_table.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -13,6 +14,8 @@
 namespace footnav {
 
 [[nodiscard]] nlohmann::json toJson(const PipelineConfig& cfg);
+/// One parameter value as its JSON (number, bool or string).
+[[nodiscard]] nlohmann::json toJson(const ParamValue& v);
 /// Throws std::invalid_argument("config: unknown key 'kf.sigmaZup'",
 /// "config: detector.gyroMax = 99999 is outside 0..100 rad/s") and the like.
 [[nodiscard]] PipelineConfig configFromJson(const nlohmann::json& j);

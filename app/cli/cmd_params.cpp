@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
-#include <variant>
 #include <vector>
 
 namespace footnav::cli {
@@ -63,14 +62,10 @@ void printTable(const std::optional<PipelineConfig>& profile) {
   }
 }
 
-nlohmann::json jsonValue(const ParamValue& v) {
-  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
-}
-
 void printJson(const std::optional<PipelineConfig>& profile) {
   nlohmann::json out = nlohmann::json::array();
   for (const Param& p : paramTable()) {
-    nlohmann::json row = {{"key", p.key},        {"default", jsonValue(p.defaultValue)},
+    nlohmann::json row = {{"key", p.key},        {"default", toJson(p.defaultValue)},
                           {"unit", p.unit},      {"range", p.rangeText()},
                           {"help", p.help},      {"page", p.page},
                           {"section", p.section}};
@@ -80,7 +75,7 @@ void printJson(const std::optional<PipelineConfig>& profile) {
     } else if (p.kind == ParamKind::Choice) {
       for (const ParamChoice& c : p.choices) row["choices"].push_back(c.value);
     }
-    if (profile) row["value"] = jsonValue(p.get(*profile));
+    if (profile) row["value"] = toJson(p.get(*profile));
     out.push_back(row);
   }
   std::printf("%s\n", out.dump(2).c_str());
