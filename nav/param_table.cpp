@@ -55,8 +55,8 @@ class ParamRows {
   /// A string member with a fixed set of values.
   template <typename Ref>
   void choice(const char* key, const char* label, const char* help, Ref ref,
-              std::vector<ParamChoice> choices) {
-    add<std::string>(key, ParamKind::Choice, label, "", help, ref).choices = std::move(choices);
+              const std::vector<ParamChoice>& choices) {
+    add<std::string>(key, ParamKind::Choice, label, "", help, ref).choices = choices;
   }
   /// An enum member, written in the JSON as the string of its choice.
   template <typename E, std::size_t N, typename Ref>
