@@ -2,10 +2,10 @@
 // table (nav/param_table.hpp), on the table's pages, each with its unit, its
 // default and a one-line explanation. A value outside the table's range is not
 // applied: a sentence under the tabs names the key, the value and the range
-// (rangeError()), the editor shows the value that stays. Reset to defaults; load and save the
-// JSON profiles `footnav-cli --config` reads (nav/config_json.hpp); the
-// language of the window. Apply and OK emit `applied`; the window re-runs
-// the walk with it.
+// (rangeError()), the editor shows the value that stays. Reset to defaults;
+// load and save the JSON profiles `footnav-cli --config` reads
+// (nav/config_json.hpp); the language of the window. Apply and OK emit
+// `applied`; the window re-runs the walk with it.
 #pragma once
 
 #include "nav/config.hpp"
