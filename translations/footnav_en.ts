@@ -349,12 +349,12 @@
         <translation>no counters recorded</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+18"/>
         <source>Parameters (footnav-config/1, the file footnav-cli --config reads)</source>
         <translation>Parameters (footnav-config/1, the file footnav-cli --config reads)</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+69"/>
         <location line="+22"/>
         <source>Could not write %1: %2.</source>
         <translation>Could not write %1: %2.</translation>

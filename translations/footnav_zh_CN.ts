@@ -347,12 +347,12 @@
         <translation>未记录计数器</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+18"/>
         <source>Parameters (footnav-config/1, the file footnav-cli --config reads)</source>
         <translation>参数（footnav-config/1，即 footnav-cli --config 读取的文件）</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+69"/>
         <location line="+22"/>
         <source>Could not write %1: %2.</source>
         <translation>无法写入 %1：%2。</translation>
