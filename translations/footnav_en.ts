@@ -455,6 +455,1327 @@
     </message>
 </context>
 <context>
+    <name>footnav::ParamTable</name>
+    <message>
+        <location filename="../nav/param_table.cpp" line="+111"/>
+        <source>General</source>
+        <translation>General</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time and gravity</source>
+        <translation>Time and gravity</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Gravity g</source>
+        <translation>Gravity g</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+76"/>
+        <location line="+27"/>
+        <location line="+4"/>
+        <location line="+29"/>
+        <location line="+82"/>
+        <location line="+125"/>
+        <location line="+41"/>
+        <location line="+8"/>
+        <source>m/s²</source>
+        <translation>m/s²</translation>
+    </message>
+    <message>
+        <location line="-391"/>
+        <source>Local gravity, the same value in the detector and the mechanization.</source>
+        <translation>Local gravity, the same value in the detector and the mechanization.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Irregular step below</source>
+        <translation>Irregular step below</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <source>× period</source>
+        <translation>× period</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>A step shorter than this many nominal periods is counted as irregular.</source>
+        <translation>A step shorter than this many nominal periods is counted as irregular.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Irregular step above</source>
+        <translation>Irregular step above</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A step longer than this many nominal periods is counted as irregular (lost samples).</source>
+        <translation>A step longer than this many nominal periods is counted as irregular (lost samples).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Longest integrated step</source>
+        <translation>Longest integrated step</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <location line="+14"/>
+        <location line="+4"/>
+        <location line="+25"/>
+        <location line="+52"/>
+        <location line="+12"/>
+        <location line="+4"/>
+        <location line="+5"/>
+        <location line="+21"/>
+        <location line="+4"/>
+        <location line="+174"/>
+        <location line="+8"/>
+        <location line="+8"/>
+        <location line="+26"/>
+        <location line="+58"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location line="-418"/>
+        <source>A longer step, short of a gap, is integrated as this long.</source>
+        <translation>A longer step, short of a gap, is integrated as this long.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gap in the data</source>
+        <translation>Gap in the data</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A longer step (lost rows, a reconnect) is never integrated: the estimators hold until the next stance and resume there.</source>
+        <translation>A longer step (lost rows, a reconnect) is never integrated: the estimators hold until the next stance and resume there.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gap speed uncertainty</source>
+        <translation>Gap speed uncertainty</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+190"/>
+        <location line="+16"/>
+        <source>m/s</source>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <location line="-205"/>
+        <source>Walking-speed uncertainty that widens the position covariance over a gap.</source>
+        <translation>Walking-speed uncertainty that widens the position covariance over a gap.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gap heading uncertainty</source>
+        <translation>Gap heading uncertainty</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+13"/>
+        <location line="+17"/>
+        <location line="+17"/>
+        <location line="+8"/>
+        <location line="+39"/>
+        <location line="+21"/>
+        <location line="+45"/>
+        <location line="+62"/>
+        <location line="+4"/>
+        <location line="+137"/>
+        <location line="+8"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location line="-370"/>
+        <source>Heading uncertainty gained per second of gap.</source>
+        <translation>Heading uncertainty gained per second of gap.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Initial alignment</source>
+        <translation>Initial alignment</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Longest still interval</source>
+        <translation>Longest still interval</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At most this much of the first still period is averaged for roll, pitch and bias.</source>
+        <translation>At most this much of the first still period is averaged for roll, pitch and bias.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Shortest still interval</source>
+        <translation>Shortest still interval</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>With less stillness than this the walk starts moving without a full alignment.</source>
+        <translation>With less stillness than this the walk starts moving without a full alignment.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Motion threshold</source>
+        <translation>Motion threshold</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>An angular rate above this ends the initial still period.</source>
+        <translation>An angular rate above this ends the initial still period.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Initial gyro bias from stillness</source>
+        <translation>Initial gyro bias from stillness</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Take the mean gyro reading of the still period as the initial gyro bias.</source>
+        <translation>Take the mean gyro reading of the still period as the initial gyro bias.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Magnetic declination</source>
+        <translation>Magnetic declination</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+168"/>
+        <location line="+143"/>
+        <location line="+8"/>
+        <location line="+4"/>
+        <source>deg</source>
+        <translation>deg</translation>
+    </message>
+    <message>
+        <location line="-322"/>
+        <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
+        <translation>Angle from true to magnetic north, east positive; turns magnetic heading into true.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quiet start test</source>
+        <translation>Quiet start test</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+209"/>
+        <location line="+35"/>
+        <location line="+41"/>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <location line="-284"/>
+        <source>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</source>
+        <translation>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Quiet start floor</source>
+        <translation>Quiet start floor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The quiet start test never fires below this rate deviation.</source>
+        <translation>The quiet start test never fires below this rate deviation.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quiet start guard</source>
+        <translation>Quiet start guard</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dropped before the first motion the quiet start test finds.</source>
+        <translation>Dropped before the first motion the quiet start test finds.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Attitude fusion</source>
+        <translation>Attitude fusion</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Proportional gain Kp</source>
+        <translation>Proportional gain Kp</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mahony filter proportional gain, about 1 / time constant of the correction.</source>
+        <translation>Mahony filter proportional gain, about 1 / time constant of the correction.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Integral gain Ki</source>
+        <translation>Integral gain Ki</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>1/s²</source>
+        <translation>1/s²</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mahony filter integral gain: how fast the gyro bias estimate follows.</source>
+        <translation>Mahony filter integral gain: how fast the gyro bias estimate follows.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Integral clamp</source>
+        <translation>Integral clamp</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Anti-windup limit of the integral (gyro bias) term.</source>
+        <translation>Anti-windup limit of the integral (gyro bias) term.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer gate</source>
+        <translation>Accelerometer gate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correct from the accelerometer only while ||f| − g| is below this.</source>
+        <translation>Correct from the accelerometer only while ||f| − g| is below this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope gate</source>
+        <translation>Gyroscope gate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>And only while the angular rate is below this.</source>
+        <translation>And only while the angular rate is below this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Correct in stance only</source>
+        <translation>Correct in stance only</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Apply the accelerometer correction only when the detector says the foot is still.</source>
+        <translation>Apply the accelerometer correction only when the detector says the foot is still.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Use the magnetometer</source>
+        <translation>Use the magnetometer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correct yaw from the tilt-compensated magnetometer where the log has one.</source>
+        <translation>Correct yaw from the tilt-compensated magnetometer where the log has one.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Magnetometer weight</source>
+        <translation>Magnetometer weight</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight w_m of the magnetometer&apos;s yaw correction.</source>
+        <translation>Weight w_m of the magnetometer&apos;s yaw correction.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>Detector</source>
+        <translation>Detector</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Which zero-velocity detector decides stance.</source>
+        <translation>Which zero-velocity detector decides stance.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Multi-condition (C1–C3)</source>
+        <translation>Multi-condition (C1–C3)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SHOE (GLRT)</source>
+        <translation>SHOE (GLRT)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Multi-condition detector</source>
+        <translation>Multi-condition detector</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>|a| lower bound T_a,min</source>
+        <translation>|a| lower bound T_a,min</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition C1: stance needs the specific force magnitude above this.</source>
+        <translation>Condition C1: stance needs the specific force magnitude above this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>|a| upper bound T_a,max</source>
+        <translation>|a| upper bound T_a,max</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition C1: and below this.</source>
+        <translation>Condition C1: and below this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Variance window</source>
+        <translation>Variance window</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length of the centred window over which the |a| variance is taken.</source>
+        <translation>Length of the centred window over which the |a| variance is taken.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>|a| variance threshold T_σa</source>
+        <translation>|a| variance threshold T_σa</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>(m/s²)²</source>
+        <translation>(m/s²)²</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition C2: stance needs the windowed variance of |a| below this.</source>
+        <translation>Condition C2: stance needs the windowed variance of |a| below this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Angular rate threshold T_ω</source>
+        <translation>Angular rate threshold T_ω</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition C3: stance needs |ω| below this (0.87 rad/s = 50 deg/s).</source>
+        <translation>Condition C3: stance needs |ω| below this (0.87 rad/s = 50 deg/s).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Median filter window</source>
+        <translation>Median filter window</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The binary stance decision is median-filtered over this long.</source>
+        <translation>The binary stance decision is median-filtered over this long.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Shortest stance</source>
+        <translation>Shortest stance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stance runs shorter than this are dropped.</source>
+        <translation>Stance runs shorter than this are dropped.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SHOE detector</source>
+        <translation>SHOE detector</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SHOE window W</source>
+        <translation>SHOE window W</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length of the window of the generalised likelihood ratio test.</source>
+        <translation>Length of the window of the generalised likelihood ratio test.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>SHOE σ_a</source>
+        <translation>SHOE σ_a</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accelerometer noise weight of the SHOE statistic.</source>
+        <translation>Accelerometer noise weight of the SHOE statistic.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>SHOE σ_ω</source>
+        <translation>SHOE σ_ω</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gyroscope noise weight of the SHOE statistic (0.1 deg/s by default).</source>
+        <translation>Gyroscope noise weight of the SHOE statistic (0.1 deg/s by default).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>SHOE threshold γ</source>
+        <translation>SHOE threshold γ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stance while the SHOE statistic stays below this.</source>
+        <translation>Stance while the SHOE statistic stays below this.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adaptive threshold</source>
+        <translation>Adaptive threshold</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adapt to the walk</source>
+        <translation>Adapt to the walk</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scale the thresholds by tau from the quietest window of the last stride.</source>
+        <translation>Scale the thresholds by tau from the quietest window of the last stride.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Adaptation window</source>
+        <translation>Adaptation window</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Searched for the quietest window; at least one stride.</source>
+        <translation>Searched for the quietest window; at least one stride.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quietest window</source>
+        <translation>Quietest window</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length of the quietest window whose level sets tau.</source>
+        <translation>Length of the quietest window whose level sets tau.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Adaptation gain</source>
+        <translation>Adaptation gain</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <location line="+12"/>
+        <location line="+4"/>
+        <source>×</source>
+        <translation>×</translation>
+    </message>
+    <message>
+        <location line="-19"/>
+        <source>tau = this times the quiet level (never below 1).</source>
+        <translation>tau = this times the quiet level (never below 1).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Largest adapted tau</source>
+        <translation>Largest adapted tau</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The adapted thresholds never exceed this many times the fixed ones.</source>
+        <translation>The adapted thresholds never exceed this many times the fixed ones.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stance watchdog</source>
+        <translation>Stance watchdog</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Raise tau while the foot walks without an accepted stance.</source>
+        <translation>Raise tau while the foot walks without an accepted stance.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog after</source>
+        <translation>Watchdog after</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>strides</source>
+        <translation>strides</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stride periods without stance before the watchdog acts.</source>
+        <translation>Stride periods without stance before the watchdog acts.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog boost</source>
+        <translation>Watchdog boost</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Factor tau is raised by at each action.</source>
+        <translation>Factor tau is raised by at each action.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog largest tau</source>
+        <translation>Watchdog largest tau</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The watchdog never raises tau above this.</source>
+        <translation>The watchdog never raises tau above this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gait rate</source>
+        <translation>Gait rate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Peak rate of the last window above which the foot is taken to be walking.</source>
+        <translation>Peak rate of the last window above which the foot is taken to be walking.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>KF</source>
+        <translation>KF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Process noise densities</source>
+        <translation>Process noise densities</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Accelerometer noise σ_a</source>
+        <translation>Accelerometer noise σ_a</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>m/s²/√Hz</source>
+        <translation>m/s²/√Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>White noise density of the specific force.</source>
+        <translation>White noise density of the specific force.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope noise σ_g</source>
+        <translation>Gyroscope noise σ_g</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rad/s/√Hz</source>
+        <translation>rad/s/√Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>White noise density of the angular rate.</source>
+        <translation>White noise density of the angular rate.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer bias walk σ_ba</source>
+        <translation>Accelerometer bias walk σ_ba</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>m/s²/√s</source>
+        <translation>m/s²/√s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Random-walk density of the accelerometer bias.</source>
+        <translation>Random-walk density of the accelerometer bias.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope bias walk σ_bg</source>
+        <translation>Gyroscope bias walk σ_bg</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rad/s/√s</source>
+        <translation>rad/s/√s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Random-walk density of the gyroscope bias.</source>
+        <translation>Random-walk density of the gyroscope bias.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Initial uncertainty (standard deviations)</source>
+        <translation>Initial uncertainty (standard deviations)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+27"/>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <location line="-27"/>
+        <source>Initial position uncertainty.</source>
+        <translation>Initial position uncertainty.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Velocity</source>
+        <translation>Velocity</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Initial velocity uncertainty.</source>
+        <translation>Initial velocity uncertainty.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Attitude</source>
+        <translation>Attitude</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial roll, pitch and yaw uncertainty.</source>
+        <translation>Initial roll, pitch and yaw uncertainty.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer bias</source>
+        <translation>Accelerometer bias</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial accelerometer bias uncertainty.</source>
+        <translation>Initial accelerometer bias uncertainty.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope bias</source>
+        <translation>Gyroscope bias</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>deg/s</source>
+        <translation>deg/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial gyroscope bias uncertainty.</source>
+        <translation>Initial gyroscope bias uncertainty.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Measurements</source>
+        <translation>Measurements</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Zero-velocity noise σ_zv</source>
+        <translation>Zero-velocity noise σ_zv</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of the zero-velocity measurement in stance.</source>
+        <translation>Standard deviation of the zero-velocity measurement in stance.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Position hold in stance</source>
+        <translation>Position hold in stance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add a pseudo-measurement that the foot does not move during a stance.</source>
+        <translation>Add a pseudo-measurement that the foot does not move during a stance.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Position hold noise</source>
+        <translation>Position hold noise</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of the position hold pseudo-measurement.</source>
+        <translation>Standard deviation of the position hold pseudo-measurement.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Heading as consider state</source>
+        <translation>Heading as consider state</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt).</source>
+        <translation>Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate update</source>
+        <translation>Zero angular-rate update</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>In stance, also measure that the angular rate is zero (observes the gyro bias).</source>
+        <translation>In stance, also measure that the angular rate is zero (observes the gyro bias).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate noise</source>
+        <translation>Zero angular-rate noise</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of the zero angular-rate measurement.</source>
+        <translation>Standard deviation of the zero angular-rate measurement.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate gate</source>
+        <translation>Zero angular-rate gate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</source>
+        <translation>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate updates</source>
+        <translation>Zero angular-rate updates</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accepted samples are averaged into this many updates a second; 0 updates at each.</source>
+        <translation>Accepted samples are averaged into this many updates a second; 0 updates at each.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Innovation clip</source>
+        <translation>Innovation clip</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</source>
+        <translation>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>OEKF</source>
+        <translation>OEKF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive measurement noise (Sage-Husa)</source>
+        <translation>Adaptive measurement noise (Sage-Husa)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Estimate R (Sage-Husa)</source>
+        <translation>Estimate R (Sage-Husa)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Estimate the zero-velocity noise R from the innovations.</source>
+        <translation>Estimate the zero-velocity noise R from the innovations.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Forgetting factor b</source>
+        <translation>Forgetting factor b</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Forgetting factor of the weights d_k; closer to 1 remembers longer.</source>
+        <translation>Forgetting factor of the weights d_k; closer to 1 remembers longer.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>R lower clamp</source>
+        <translation>R lower clamp</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <source>(m/s)²</source>
+        <translation>(m/s)²</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>The estimated R diagonal never goes below this.</source>
+        <translation>The estimated R diagonal never goes below this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>R upper clamp</source>
+        <translation>R upper clamp</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The estimated R diagonal never goes above this.</source>
+        <translation>The estimated R diagonal never goes above this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Updates skipped per stance</source>
+        <translation>Updates skipped per stance</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>updates</source>
+        <translation>updates</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first updates of each stance are not used to estimate R.</source>
+        <translation>The first updates of each stance are not used to estimate R.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>Outlier test</source>
+        <translation>Outlier test</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Innovation orthogonality test with an activation weight per component.</source>
+        <translation>Innovation orthogonality test with an activation weight per component.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Weight acts on R</source>
+        <translation>Weight acts on R</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>On: R_ii / f_i² with the optimal gain; off: the gain is scaled (a Huber limiter).</source>
+        <translation>On: R_ii / f_i² with the optimal gain; off: the gain is scaled (a Huber limiter).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gate κ</source>
+        <translation>Gate κ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Outlier gate in standard deviations: ε_i = (κ² − 1) G_i.</source>
+        <translation>Outlier gate in standard deviations: ε_i = (κ² − 1) G_i.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Divergence test and strong tracking</source>
+        <translation>Divergence test and strong tracking</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Divergence test</source>
+        <translation>Divergence test</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Covariance matching test; on divergence the covariance is faded.</source>
+        <translation>Covariance matching test; on divergence the covariance is faded.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reserve coefficient λ</source>
+        <translation>Reserve coefficient λ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Divergence when vᵀv &gt; λ tr(S); must lie between (κ² + 2)/3 and κ² to fire.</source>
+        <translation>Divergence when vᵀv &gt; λ tr(S); must lie between (κ² + 2)/3 and κ² to fire.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Forgetting factor ρ</source>
+        <translation>Forgetting factor ρ</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Forgetting of the innovation covariance V_k.</source>
+        <translation>Forgetting of the innovation covariance V_k.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Softening factor β</source>
+        <translation>Softening factor β</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Softening factor of the fading factor; larger fades less.</source>
+        <translation>Softening factor of the fading factor; larger fades less.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fading factor cap μ_max</source>
+        <translation>Fading factor cap μ_max</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The fading factor never exceeds this.</source>
+        <translation>The fading factor never exceeds this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fade velocity only</source>
+        <translation>Fade velocity only</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fade the velocity block only; off fades position, velocity, roll and pitch.</source>
+        <translation>Fade the velocity block only; off fades position, velocity, roll and pitch.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Trust the measurement on divergence</source>
+        <translation>Trust the measurement on divergence</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>On divergence use the unclipped innovation (all weights 1).</source>
+        <translation>On divergence use the unclipped innovation (all weights 1).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>Slide test</source>
+        <translation>Slide test</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A foot sliding in stance: innovations that point one way while the IMU sees the foot accelerate. The OEKF then rolls back and coasts on the INS.</source>
+        <translation>A foot sliding in stance: innovations that point one way while the IMU sees the foot accelerate. The OEKF then rolls back and coasts on the INS.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Test window</source>
+        <translation>Test window</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The innovations of this long a window are summed and tested together.</source>
+        <translation>The innovations of this long a window are summed and tested together.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Slide threshold</source>
+        <translation>Slide threshold</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The window&apos;s sum, in its standard deviations, that makes a slide.</source>
+        <translation>The window&apos;s sum, in its standard deviations, that makes a slide.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Longest coast</source>
+        <translation>Longest coast</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After coasting this long the zero-velocity updates resume.</source>
+        <translation>After coasting this long the zero-velocity updates resume.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Acceleration of a moving foot</source>
+        <translation>Acceleration of a moving foot</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Horizontal acceleration above this shows the foot moving.</source>
+        <translation>Horizontal acceleration above this shows the foot moving.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Slide refractory time</source>
+        <translation>Slide refractory time</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No second slide is called within this time of one (a slide is rare).</source>
+        <translation>No second slide is called within this time of one (a slide is rare).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Magnetometer</source>
+        <translation>Magnetometer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Heading aiding</source>
+        <translation>Heading aiding</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correct KF and OEKF heading from the magnetometer in stance (only with a magnetometer).</source>
+        <translation>Correct KF and OEKF heading from the magnetometer in stance (only with a magnetometer).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Heading noise</source>
+        <translation>Heading noise</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of the magnetic heading measurement.</source>
+        <translation>Standard deviation of the magnetic heading measurement.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Field magnitude tolerance</source>
+        <translation>Field magnitude tolerance</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>× reference</source>
+        <translation>× reference</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refuse readings whose |m| differs from the reference by more than this fraction.</source>
+        <translation>Refuse readings whose |m| differs from the reference by more than this fraction.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Dip tolerance</source>
+        <translation>Dip tolerance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refuse readings whose dip angle differs from the reference by more than this.</source>
+        <translation>Refuse readings whose dip angle differs from the reference by more than this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Heading innovation gate</source>
+        <translation>Heading innovation gate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refuse heading corrections larger than this.</source>
+        <translation>Refuse heading corrections larger than this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stance before aiding</source>
+        <translation>Stance before aiding</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Aid only after the stance has lasted this long.</source>
+        <translation>Aid only after the stance has lasted this long.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Prefilter</source>
+        <translation>Prefilter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Impulse rejection</source>
+        <translation>Impulse rejection</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reject impulses</source>
+        <translation>Reject impulses</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A single sample between two still ones that stands off their mean is a glitch; it is replaced by that mean.</source>
+        <translation>A single sample between two still ones that stands off their mean is a glitch; it is replaced by that mean.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Still: | |a| − g | below</source>
+        <translation>Still: | |a| − g | below</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A neighbour is still when its specific force is this close to g.</source>
+        <translation>A neighbour is still when its specific force is this close to g.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Still: |ω| below</source>
+        <translation>Still: |ω| below</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>And its angular rate below this.</source>
+        <translation>And its angular rate below this.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer impulse above</source>
+        <translation>Accelerometer impulse above</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A sample this far from its neighbours&apos; mean is an impulse.</source>
+        <translation>A sample this far from its neighbours&apos; mean is an impulse.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope impulse above</source>
+        <translation>Gyroscope impulse above</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Or with an angular rate this far from theirs.</source>
+        <translation>Or with an angular rate this far from theirs.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>Wavelet denoising</source>
+        <translation>Wavelet denoising</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Denoise accelerometer and gyroscope before the pipeline (off by default).</source>
+        <translation>Denoise accelerometer and gyroscope before the pipeline (off by default).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Wavelet</source>
+        <translation>Wavelet</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Daubechies or symlet filter of the transform.</source>
+        <translation>Daubechies or symlet filter of the transform.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Decomposition level J</source>
+        <translation>Decomposition level J</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>levels</source>
+        <translation>levels</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Number of wavelet levels; 3 or fewer for walking data.</source>
+        <translation>Number of wavelet levels; 3 or fewer for walking data.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Threshold rule</source>
+        <translation>Threshold rule</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How the detail-coefficient threshold is chosen.</source>
+        <translation>How the detail-coefficient threshold is chosen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rigrsure (Stein&apos;s unbiased risk)</source>
+        <translation>rigrsure (Stein&apos;s unbiased risk)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>heursure (heuristic SURE)</source>
+        <translation>heursure (heuristic SURE)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sqtwolog (universal)</source>
+        <translation>sqtwolog (universal)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>minimaxi (minimax)</source>
+        <translation>minimaxi (minimax)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Soft thresholding</source>
+        <translation>Soft thresholding</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shrink coefficients towards zero (soft) instead of cutting them (hard).</source>
+        <translation>Shrink coefficients towards zero (soft) instead of cutting them (hard).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Noise scaling</source>
+        <translation>Noise scaling</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How the threshold is scaled by the noise level.</source>
+        <translation>How the threshold is scaled by the noise level.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>one (no scaling)</source>
+        <translation>one (no scaling)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sln (first-level noise)</source>
+        <translation>sln (first-level noise)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>mln (level-dependent noise)</source>
+        <translation>mln (level-dependent noise)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Live block length</source>
+        <translation>Live block length</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sliding block of the live variant; sets its delay.</source>
+        <translation>Sliding block of the live variant; sets its delay.</translation>
+    </message>
+</context>
+<context>
     <name>footnav::app::Worker</name>
     <message>
         <location filename="../app/worker.cpp" line="+215"/>
@@ -1118,7 +2439,7 @@
         <translation>start %1°</translation>
     </message>
     <message>
-        <location line="+210"/>
+        <location line="+215"/>
         <source>%1 (%2 m)</source>
         <translation>%1 (%2 m)</translation>
     </message>
@@ -2015,7 +3336,7 @@
 <context>
     <name>footnav::ui::SettingsDialog</name>
     <message>
-        <location filename="../ui/settings_dialog.cpp" line="+121"/>
+        <location filename="../ui/settings_dialog.cpp" line="+145"/>
         <source>on</source>
         <translation>on</translation>
     </message>
@@ -2025,7 +3346,7 @@
         <translation>off</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+21"/>
         <source>%1
 Default: %2 %3
 Profile key: %4</source>
@@ -2034,17 +3355,22 @@ Default: %2 %3
 Profile key: %4</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+4"/>
+        <source>Allowed: %1 %2</source>
+        <translation>Allowed: %1 %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>default: %1</source>
         <translation>default: %1</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+21"/>
         <source>Settings</source>
         <translation>Settings</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+13"/>
         <source>Language:</source>
         <translation>Language:</translation>
     </message>
@@ -2074,1352 +3400,43 @@ Profile key: %4</translation>
         <translation>Save profile…</translation>
     </message>
     <message>
-        <location line="+23"/>
-        <source>General</source>
-        <translation>General</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Time and gravity</source>
-        <translation>Time and gravity</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Gravity g</source>
-        <translation>Gravity g</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+77"/>
-        <location line="+35"/>
-        <location line="+4"/>
-        <location line="+29"/>
-        <location line="+82"/>
-        <location line="+119"/>
-        <location line="+43"/>
-        <location line="+8"/>
-        <source>m/s²</source>
-        <translation>m/s²</translation>
-    </message>
-    <message>
-        <location line="-396"/>
-        <source>Local gravity, the same value in the detector and the mechanization.</source>
-        <translation>Local gravity, the same value in the detector and the mechanization.</translation>
+        <location line="+95"/>
+        <source>%1 = %2 is not a finite number: not applied, %1 stays %3.</source>
+        <translation>%1 = %2 is not a finite number: not applied, %1 stays %3.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Irregular step below</source>
-        <translation>Irregular step below</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+4"/>
-        <source>× period</source>
-        <translation>× period</translation>
-    </message>
-    <message>
-        <location line="-3"/>
-        <source>A step shorter than this many nominal periods is counted as irregular.</source>
-        <translation>A step shorter than this many nominal periods is counted as irregular.</translation>
+        <source>%1 = %2 is below %3 %4: not applied, %1 stays %5.</source>
+        <translation>%1 = %2 is below %3 %4: not applied, %1 stays %5.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Irregular step above</source>
-        <translation>Irregular step above</translation>
+        <source>%1 = %2 is outside %3..%4 %5: not applied, %1 stays %6.</source>
+        <translation>%1 = %2 is outside %3..%4 %5: not applied, %1 stays %6.</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>A step longer than this many nominal periods is counted as irregular (lost samples).</source>
-        <translation>A step longer than this many nominal periods is counted as irregular (lost samples).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Longest integrated step</source>
-        <translation>Longest integrated step</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+4"/>
-        <location line="+14"/>
-        <location line="+4"/>
-        <location line="+24"/>
-        <location line="+62"/>
-        <location line="+12"/>
-        <location line="+4"/>
-        <location line="+5"/>
         <location line="+20"/>
-        <location line="+4"/>
-        <location line="+169"/>
-        <location line="+8"/>
-        <location line="+8"/>
-        <location line="+27"/>
-        <location line="+60"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location line="-409"/>
-        <source>Initial alignment</source>
-        <translation>Initial alignment</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Longest still interval</source>
-        <translation>Longest still interval</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>At most this much of the first still period is averaged for roll, pitch and bias.</source>
-        <translation>At most this much of the first still period is averaged for roll, pitch and bias.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Shortest still interval</source>
-        <translation>Shortest still interval</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>With less stillness than this the walk starts moving without a full alignment.</source>
-        <translation>With less stillness than this the walk starts moving without a full alignment.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Motion threshold</source>
-        <translation>Motion threshold</translation>
-    </message>
-    <message>
-        <location line="-13"/>
-        <location line="+13"/>
-        <location line="+16"/>
-        <location line="+19"/>
-        <location line="+8"/>
-        <location line="+47"/>
-        <location line="+21"/>
-        <location line="+43"/>
-        <location line="+61"/>
-        <location line="+4"/>
-        <location line="+136"/>
-        <location line="+8"/>
-        <source>rad/s</source>
-        <translation>rad/s</translation>
-    </message>
-    <message>
-        <location line="-362"/>
-        <source>An angular rate above this ends the initial still period.</source>
-        <translation>An angular rate above this ends the initial still period.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Initial gyro bias from stillness</source>
-        <translation>Initial gyro bias from stillness</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Take the mean gyro reading of the still period as the initial gyro bias.</source>
-        <translation>Take the mean gyro reading of the still period as the initial gyro bias.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Magnetic declination</source>
-        <translation>Magnetic declination</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+178"/>
-        <location line="+138"/>
-        <location line="+8"/>
-        <location line="+4"/>
-        <source>deg</source>
-        <translation>deg</translation>
-    </message>
-    <message>
-        <location line="-327"/>
-        <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
-        <translation>Angle from true to magnetic north, east positive; turns magnetic heading into true.</translation>
-    </message>
-    <message>
-        <location line="+17"/>
-        <source>Attitude fusion</source>
-        <translation>Attitude fusion</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Proportional gain Kp</source>
-        <translation>Proportional gain Kp</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>1/s</source>
-        <translation>1/s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Mahony filter proportional gain, about 1 / time constant of the correction.</source>
-        <translation>Mahony filter proportional gain, about 1 / time constant of the correction.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Integral gain Ki</source>
-        <translation>Integral gain Ki</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>1/s²</source>
-        <translation>1/s²</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Mahony filter integral gain: how fast the gyro bias estimate follows.</source>
-        <translation>Mahony filter integral gain: how fast the gyro bias estimate follows.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Integral clamp</source>
-        <translation>Integral clamp</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Anti-windup limit of the integral (gyro bias) term.</source>
-        <translation>Anti-windup limit of the integral (gyro bias) term.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Accelerometer gate</source>
-        <translation>Accelerometer gate</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Correct from the accelerometer only while ||f| − g| is below this.</source>
-        <translation>Correct from the accelerometer only while ||f| − g| is below this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope gate</source>
-        <translation>Gyroscope gate</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>And only while the angular rate is below this.</source>
-        <translation>And only while the angular rate is below this.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Correct in stance only</source>
-        <translation>Correct in stance only</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Apply the accelerometer correction only when the detector says the foot is still.</source>
-        <translation>Apply the accelerometer correction only when the detector says the foot is still.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Use the magnetometer</source>
-        <translation>Use the magnetometer</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Correct yaw from the tilt-compensated magnetometer where the log has one.</source>
-        <translation>Correct yaw from the tilt-compensated magnetometer where the log has one.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Magnetometer weight</source>
-        <translation>Magnetometer weight</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Weight w_m of the magnetometer&apos;s yaw correction.</source>
-        <translation>Weight w_m of the magnetometer&apos;s yaw correction.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <location line="+5"/>
-        <source>Detector</source>
-        <translation>Detector</translation>
-    </message>
-    <message>
-        <location line="-3"/>
-        <source>Multi-condition (C1–C3)</source>
-        <translation>Multi-condition (C1–C3)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>SHOE (GLRT)</source>
-        <translation>SHOE (GLRT)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Which zero-velocity detector decides stance.</source>
-        <translation>Which zero-velocity detector decides stance.</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Multi-condition detector</source>
-        <translation>Multi-condition detector</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>|a| lower bound T_a,min</source>
-        <translation>|a| lower bound T_a,min</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Condition C1: stance needs the specific force magnitude above this.</source>
-        <translation>Condition C1: stance needs the specific force magnitude above this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>|a| upper bound T_a,max</source>
-        <translation>|a| upper bound T_a,max</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Condition C1: and below this.</source>
-        <translation>Condition C1: and below this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Variance window</source>
-        <translation>Variance window</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Length of the centred window over which the |a| variance is taken.</source>
-        <translation>Length of the centred window over which the |a| variance is taken.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>|a| variance threshold T_σa</source>
-        <translation>|a| variance threshold T_σa</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>(m/s²)²</source>
-        <translation>(m/s²)²</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Condition C2: stance needs the windowed variance of |a| below this.</source>
-        <translation>Condition C2: stance needs the windowed variance of |a| below this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Angular rate threshold T_ω</source>
-        <translation>Angular rate threshold T_ω</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Condition C3: stance needs |ω| below this (0.87 rad/s = 50 deg/s).</source>
-        <translation>Condition C3: stance needs |ω| below this (0.87 rad/s = 50 deg/s).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Median filter window</source>
-        <translation>Median filter window</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The binary stance decision is median-filtered over this long.</source>
-        <translation>The binary stance decision is median-filtered over this long.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Shortest stance</source>
-        <translation>Shortest stance</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stance runs shorter than this are dropped.</source>
-        <translation>Stance runs shorter than this are dropped.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>SHOE detector</source>
-        <translation>SHOE detector</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>SHOE window W</source>
-        <translation>SHOE window W</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Length of the window of the generalised likelihood ratio test.</source>
-        <translation>Length of the window of the generalised likelihood ratio test.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>SHOE σ_a</source>
-        <translation>SHOE σ_a</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Accelerometer noise weight of the SHOE statistic.</source>
-        <translation>Accelerometer noise weight of the SHOE statistic.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>SHOE σ_ω</source>
-        <translation>SHOE σ_ω</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Gyroscope noise weight of the SHOE statistic (0.1 deg/s by default).</source>
-        <translation>Gyroscope noise weight of the SHOE statistic (0.1 deg/s by default).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>SHOE threshold γ</source>
-        <translation>SHOE threshold γ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stance while the SHOE statistic stays below this.</source>
-        <translation>Stance while the SHOE statistic stays below this.</translation>
-    </message>
-    <message>
-        <location line="+43"/>
-        <source>KF</source>
-        <translation>KF</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Process noise densities</source>
-        <translation>Process noise densities</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Accelerometer noise σ_a</source>
-        <translation>Accelerometer noise σ_a</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>m/s²/√Hz</source>
-        <translation>m/s²/√Hz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>White noise density of the specific force.</source>
-        <translation>White noise density of the specific force.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope noise σ_g</source>
-        <translation>Gyroscope noise σ_g</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>rad/s/√Hz</source>
-        <translation>rad/s/√Hz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>White noise density of the angular rate.</source>
-        <translation>White noise density of the angular rate.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Accelerometer bias walk σ_ba</source>
-        <translation>Accelerometer bias walk σ_ba</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>m/s²/√s</source>
-        <translation>m/s²/√s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Random-walk density of the accelerometer bias.</source>
-        <translation>Random-walk density of the accelerometer bias.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope bias walk σ_bg</source>
-        <translation>Gyroscope bias walk σ_bg</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>rad/s/√s</source>
-        <translation>rad/s/√s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Random-walk density of the gyroscope bias.</source>
-        <translation>Random-walk density of the gyroscope bias.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Initial uncertainty (standard deviations)</source>
-        <translation>Initial uncertainty (standard deviations)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Position</source>
-        <translation>Position</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+26"/>
-        <source>m</source>
-        <translation>m</translation>
-    </message>
-    <message>
-        <location line="-26"/>
-        <source>Initial position uncertainty.</source>
-        <translation>Initial position uncertainty.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Velocity</source>
-        <translation>Velocity</translation>
-    </message>
-    <message>
-        <location line="-199"/>
-        <location line="+199"/>
-        <location line="+16"/>
-        <source>m/s</source>
-        <translation>m/s</translation>
-    </message>
-    <message>
-        <location line="-16"/>
-        <source>Initial velocity uncertainty.</source>
-        <translation>Initial velocity uncertainty.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Attitude</source>
-        <translation>Attitude</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial roll, pitch and yaw uncertainty.</source>
-        <translation>Initial roll, pitch and yaw uncertainty.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Accelerometer bias</source>
-        <translation>Accelerometer bias</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial accelerometer bias uncertainty.</source>
-        <translation>Initial accelerometer bias uncertainty.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope bias</source>
-        <translation>Gyroscope bias</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>deg/s</source>
-        <translation>deg/s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial gyroscope bias uncertainty.</source>
-        <translation>Initial gyroscope bias uncertainty.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Measurements</source>
-        <translation>Measurements</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Zero-velocity noise σ_zv</source>
-        <translation>Zero-velocity noise σ_zv</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Standard deviation of the zero-velocity measurement in stance.</source>
-        <translation>Standard deviation of the zero-velocity measurement in stance.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Position hold in stance</source>
-        <translation>Position hold in stance</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Add a pseudo-measurement that the foot does not move during a stance.</source>
-        <translation>Add a pseudo-measurement that the foot does not move during a stance.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Position hold noise</source>
-        <translation>Position hold noise</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Standard deviation of the position hold pseudo-measurement.</source>
-        <translation>Standard deviation of the position hold pseudo-measurement.</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Zero angular-rate update</source>
-        <translation>Zero angular-rate update</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>In stance, also measure that the angular rate is zero (observes the gyro bias).</source>
-        <translation>In stance, also measure that the angular rate is zero (observes the gyro bias).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Zero angular-rate noise</source>
-        <translation>Zero angular-rate noise</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Standard deviation of the zero angular-rate measurement.</source>
-        <translation>Standard deviation of the zero angular-rate measurement.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Zero angular-rate gate</source>
-        <translation>Zero angular-rate gate</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</source>
-        <translation>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Zero angular-rate updates</source>
-        <translation>Zero angular-rate updates</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Hz</source>
-        <translation>Hz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Accepted samples are averaged into this many updates a second; 0 updates at each.</source>
-        <translation>Accepted samples are averaged into this many updates a second; 0 updates at each.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Innovation clip</source>
-        <translation>Innovation clip</translation>
-    </message>
-    <message>
-        <location line="-216"/>
-        <location line="+216"/>
-        <location line="+34"/>
-        <location line="+39"/>
-        <source>σ</source>
-        <translation>σ</translation>
-    </message>
-    <message>
-        <location line="-325"/>
-        <source>A longer step, short of a gap, is integrated as this long.</source>
-        <translation>A longer step, short of a gap, is integrated as this long.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gap in the data</source>
-        <translation>Gap in the data</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A longer step (lost rows, a reconnect) is never integrated: the estimators hold until the next stance and resume there.</source>
-        <translation>A longer step (lost rows, a reconnect) is never integrated: the estimators hold until the next stance and resume there.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Gap speed uncertainty</source>
-        <translation>Gap speed uncertainty</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Walking-speed uncertainty that widens the position covariance over a gap.</source>
-        <translation>Walking-speed uncertainty that widens the position covariance over a gap.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gap heading uncertainty</source>
-        <translation>Gap heading uncertainty</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Heading uncertainty gained per second of gap.</source>
-        <translation>Heading uncertainty gained per second of gap.</translation>
-    </message>
-    <message>
-        <location line="+23"/>
-        <source>Quiet start test</source>
-        <translation>Quiet start test</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</source>
-        <translation>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Quiet start floor</source>
-        <translation>Quiet start floor</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The quiet start test never fires below this rate deviation.</source>
-        <translation>The quiet start test never fires below this rate deviation.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Quiet start guard</source>
-        <translation>Quiet start guard</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Dropped before the first motion the quiet start test finds.</source>
-        <translation>Dropped before the first motion the quiet start test finds.</translation>
-    </message>
-    <message>
-        <location line="+97"/>
-        <source>Adaptive threshold</source>
-        <translation>Adaptive threshold</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Adapt to the walk</source>
-        <translation>Adapt to the walk</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Scale the thresholds by tau from the quietest window of the last stride.</source>
-        <translation>Scale the thresholds by tau from the quietest window of the last stride.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Adaptation window</source>
-        <translation>Adaptation window</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Searched for the quietest window; at least one stride.</source>
-        <translation>Searched for the quietest window; at least one stride.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Quietest window</source>
-        <translation>Quietest window</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Length of the quietest window whose level sets tau.</source>
-        <translation>Length of the quietest window whose level sets tau.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Adaptation gain</source>
-        <translation>Adaptation gain</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+4"/>
-        <location line="+11"/>
-        <location line="+4"/>
-        <source>×</source>
-        <translation>×</translation>
-    </message>
-    <message>
-        <location line="-18"/>
-        <source>tau = this times the quiet level (never below 1).</source>
-        <translation>tau = this times the quiet level (never below 1).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Largest adapted tau</source>
-        <translation>Largest adapted tau</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The adapted thresholds never exceed this many times the fixed ones.</source>
-        <translation>The adapted thresholds never exceed this many times the fixed ones.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Stance watchdog</source>
-        <translation>Stance watchdog</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Raise tau while the foot walks without an accepted stance.</source>
-        <translation>Raise tau while the foot walks without an accepted stance.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Watchdog after</source>
-        <translation>Watchdog after</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>strides</source>
-        <translation>strides</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stride periods without stance before the watchdog acts.</source>
-        <translation>Stride periods without stance before the watchdog acts.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Watchdog boost</source>
-        <translation>Watchdog boost</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Factor tau is raised by at each action.</source>
-        <translation>Factor tau is raised by at each action.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Watchdog largest tau</source>
-        <translation>Watchdog largest tau</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The watchdog never raises tau above this.</source>
-        <translation>The watchdog never raises tau above this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gait rate</source>
-        <translation>Gait rate</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Peak rate of the last window above which the foot is taken to be walking.</source>
-        <translation>Peak rate of the last window above which the foot is taken to be walking.</translation>
-    </message>
-    <message>
-        <location line="+53"/>
-        <source>Heading as consider state</source>
-        <translation>Heading as consider state</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt).</source>
-        <translation>Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt).</translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</source>
-        <translation>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>OEKF</source>
-        <translation>OEKF</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Adaptive measurement noise (Sage-Husa)</source>
-        <translation>Adaptive measurement noise (Sage-Husa)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Estimate R (Sage-Husa)</source>
-        <translation>Estimate R (Sage-Husa)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Estimate the zero-velocity noise R from the innovations.</source>
-        <translation>Estimate the zero-velocity noise R from the innovations.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Forgetting factor b</source>
-        <translation>Forgetting factor b</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Forgetting factor of the weights d_k; closer to 1 remembers longer.</source>
-        <translation>Forgetting factor of the weights d_k; closer to 1 remembers longer.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>R lower clamp</source>
-        <translation>R lower clamp</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+4"/>
-        <source>(m/s)²</source>
-        <translation>(m/s)²</translation>
-    </message>
-    <message>
-        <location line="-3"/>
-        <source>The estimated R diagonal never goes below this.</source>
-        <translation>The estimated R diagonal never goes below this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>R upper clamp</source>
-        <translation>R upper clamp</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The estimated R diagonal never goes above this.</source>
-        <translation>The estimated R diagonal never goes above this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Updates skipped per stance</source>
-        <translation>Updates skipped per stance</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>updates</source>
-        <translation>updates</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The first updates of each stance are not used to estimate R.</source>
-        <translation>The first updates of each stance are not used to estimate R.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source>Outlier test</source>
-        <translation>Outlier test</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Innovation orthogonality test with an activation weight per component.</source>
-        <translation>Innovation orthogonality test with an activation weight per component.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Weight acts on R</source>
-        <translation>Weight acts on R</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>On: R_ii / f_i² with the optimal gain; off: the gain is scaled (a Huber limiter).</source>
-        <translation>On: R_ii / f_i² with the optimal gain; off: the gain is scaled (a Huber limiter).</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gate κ</source>
-        <translation>Gate κ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Outlier gate in standard deviations: ε_i = (κ² − 1) G_i.</source>
-        <translation>Outlier gate in standard deviations: ε_i = (κ² − 1) G_i.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Divergence test and strong tracking</source>
-        <translation>Divergence test and strong tracking</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Divergence test</source>
-        <translation>Divergence test</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Covariance matching test; on divergence the covariance is faded.</source>
-        <translation>Covariance matching test; on divergence the covariance is faded.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Reserve coefficient λ</source>
-        <translation>Reserve coefficient λ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Divergence when vᵀv &gt; λ tr(S); must lie between (κ² + 2)/3 and κ² to fire.</source>
-        <translation>Divergence when vᵀv &gt; λ tr(S); must lie between (κ² + 2)/3 and κ² to fire.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Forgetting factor ρ</source>
-        <translation>Forgetting factor ρ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Forgetting of the innovation covariance V_k.</source>
-        <translation>Forgetting of the innovation covariance V_k.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Softening factor β</source>
-        <translation>Softening factor β</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Softening factor of the fading factor; larger fades less.</source>
-        <translation>Softening factor of the fading factor; larger fades less.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Fading factor cap μ_max</source>
-        <translation>Fading factor cap μ_max</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The fading factor never exceeds this.</source>
-        <translation>The fading factor never exceeds this.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Fade velocity only</source>
-        <translation>Fade velocity only</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Fade the velocity block only; off fades position, velocity, roll and pitch.</source>
-        <translation>Fade the velocity block only; off fades position, velocity, roll and pitch.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Trust the measurement on divergence</source>
-        <translation>Trust the measurement on divergence</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>On divergence use the unclipped innovation (all weights 1).</source>
-        <translation>On divergence use the unclipped innovation (all weights 1).</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source>Slide test</source>
-        <translation>Slide test</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A foot sliding in stance: innovations that point one way while the IMU sees the foot accelerate. The OEKF then rolls back and coasts on the INS.</source>
-        <translation>A foot sliding in stance: innovations that point one way while the IMU sees the foot accelerate. The OEKF then rolls back and coasts on the INS.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Test window</source>
-        <translation>Test window</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The innovations of this long a window are summed and tested together.</source>
-        <translation>The innovations of this long a window are summed and tested together.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Slide threshold</source>
-        <translation>Slide threshold</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The window&apos;s sum, in its standard deviations, that makes a slide.</source>
-        <translation>The window&apos;s sum, in its standard deviations, that makes a slide.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Longest coast</source>
-        <translation>Longest coast</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>After coasting this long the zero-velocity updates resume.</source>
-        <translation>After coasting this long the zero-velocity updates resume.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Acceleration of a moving foot</source>
-        <translation>Acceleration of a moving foot</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Horizontal acceleration above this shows the foot moving.</source>
-        <translation>Horizontal acceleration above this shows the foot moving.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Slide refractory time</source>
-        <translation>Slide refractory time</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>No second slide is called within this time of one (a slide is rare).</source>
-        <translation>No second slide is called within this time of one (a slide is rare).</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Magnetometer</source>
-        <translation>Magnetometer</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Heading aiding</source>
-        <translation>Heading aiding</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Correct KF and OEKF heading from the magnetometer in stance (only with a magnetometer).</source>
-        <translation>Correct KF and OEKF heading from the magnetometer in stance (only with a magnetometer).</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Heading noise</source>
-        <translation>Heading noise</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Standard deviation of the magnetic heading measurement.</source>
-        <translation>Standard deviation of the magnetic heading measurement.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Field magnitude tolerance</source>
-        <translation>Field magnitude tolerance</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>× reference</source>
-        <translation>× reference</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Refuse readings whose |m| differs from the reference by more than this fraction.</source>
-        <translation>Refuse readings whose |m| differs from the reference by more than this fraction.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Dip tolerance</source>
-        <translation>Dip tolerance</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Refuse readings whose dip angle differs from the reference by more than this.</source>
-        <translation>Refuse readings whose dip angle differs from the reference by more than this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Heading innovation gate</source>
-        <translation>Heading innovation gate</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Refuse heading corrections larger than this.</source>
-        <translation>Refuse heading corrections larger than this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Stance before aiding</source>
-        <translation>Stance before aiding</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Aid only after the stance has lasted this long.</source>
-        <translation>Aid only after the stance has lasted this long.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Prefilter</source>
-        <translation>Prefilter</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Impulse rejection</source>
-        <translation>Impulse rejection</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Reject impulses</source>
-        <translation>Reject impulses</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A single sample between two still ones that stands off their mean is a glitch; it is replaced by that mean.</source>
-        <translation>A single sample between two still ones that stands off their mean is a glitch; it is replaced by that mean.</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Still: | |a| − g | below</source>
-        <translation>Still: | |a| − g | below</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A neighbour is still when its specific force is this close to g.</source>
-        <translation>A neighbour is still when its specific force is this close to g.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Still: |ω| below</source>
-        <translation>Still: |ω| below</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>And its angular rate below this.</source>
-        <translation>And its angular rate below this.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Accelerometer impulse above</source>
-        <translation>Accelerometer impulse above</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A sample this far from its neighbours&apos; mean is an impulse.</source>
-        <translation>A sample this far from its neighbours&apos; mean is an impulse.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope impulse above</source>
-        <translation>Gyroscope impulse above</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Or with an angular rate this far from theirs.</source>
-        <translation>Or with an angular rate this far from theirs.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source>Wavelet denoising</source>
-        <translation>Wavelet denoising</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Denoise accelerometer and gyroscope before the pipeline (off by default).</source>
-        <translation>Denoise accelerometer and gyroscope before the pipeline (off by default).</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Wavelet</source>
-        <translation>Wavelet</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Daubechies or symlet filter of the transform.</source>
-        <translation>Daubechies or symlet filter of the transform.</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Decomposition level J</source>
-        <translation>Decomposition level J</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>levels</source>
-        <translation>levels</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Number of wavelet levels; 3 or fewer for walking data.</source>
-        <translation>Number of wavelet levels; 3 or fewer for walking data.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Threshold rule</source>
-        <translation>Threshold rule</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How the detail-coefficient threshold is chosen.</source>
-        <translation>How the detail-coefficient threshold is chosen.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>rigrsure (Stein&apos;s unbiased risk)</source>
-        <translation>rigrsure (Stein&apos;s unbiased risk)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>heursure (heuristic SURE)</source>
-        <translation>heursure (heuristic SURE)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>sqtwolog (universal)</source>
-        <translation>sqtwolog (universal)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>minimaxi (minimax)</source>
-        <translation>minimaxi (minimax)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Soft thresholding</source>
-        <translation>Soft thresholding</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Shrink coefficients towards zero (soft) instead of cutting them (hard).</source>
-        <translation>Shrink coefficients towards zero (soft) instead of cutting them (hard).</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Noise scaling</source>
-        <translation>Noise scaling</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How the threshold is scaled by the noise level.</source>
-        <translation>How the threshold is scaled by the noise level.</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>one (no scaling)</source>
-        <translation>one (no scaling)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>sln (first-level noise)</source>
-        <translation>sln (first-level noise)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>mln (level-dependent noise)</source>
-        <translation>mln (level-dependent noise)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Live block length</source>
-        <translation>Live block length</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sliding block of the live variant; sets its delay.</source>
-        <translation>Sliding block of the live variant; sets its delay.</translation>
-    </message>
-    <message>
-        <location line="+22"/>
         <source>The profile was not loaded: %1</source>
         <translation>The profile was not loaded: %1</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>%1: these values lie outside the range the dialog accepts and were limited to it: %2.</source>
-        <translation>%1: these values lie outside the range the dialog accepts and were limited to it: %2.</translation>
-    </message>
-    <message>
-        <location line="+28"/>
+        <location line="+12"/>
         <source>The profile was not saved: %1</source>
         <translation>The profile was not saved: %1</translation>
     </message>
     <message>
         <location line="+35"/>
-        <location line="+5"/>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Load profile</source>
         <translation>Load profile</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="-3"/>
         <source>footnav profiles (*.json);;All files (*)</source>
         <translation>footnav profiles (*.json);;All files (*)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+7"/>
         <location line="+5"/>
         <source>Save profile</source>
         <translation>Save profile</translation>

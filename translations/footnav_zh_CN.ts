@@ -452,6 +452,1327 @@
     </message>
 </context>
 <context>
+    <name>footnav::ParamTable</name>
+    <message>
+        <location filename="../nav/param_table.cpp" line="+111"/>
+        <source>General</source>
+        <translation>常规</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time and gravity</source>
+        <translation>时间与重力</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Gravity g</source>
+        <translation>重力加速度 g</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+76"/>
+        <location line="+27"/>
+        <location line="+4"/>
+        <location line="+29"/>
+        <location line="+82"/>
+        <location line="+125"/>
+        <location line="+41"/>
+        <location line="+8"/>
+        <source>m/s²</source>
+        <translation>m/s²</translation>
+    </message>
+    <message>
+        <location line="-391"/>
+        <source>Local gravity, the same value in the detector and the mechanization.</source>
+        <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Irregular step below</source>
+        <translation>不规则步长下限</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <source>× period</source>
+        <translation>× 周期</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>A step shorter than this many nominal periods is counted as irregular.</source>
+        <translation>采样间隔短于该倍数的标称周期时计为不规则。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Irregular step above</source>
+        <translation>不规则步长上限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A step longer than this many nominal periods is counted as irregular (lost samples).</source>
+        <translation>采样间隔长于该倍数的标称周期时计为不规则（样本丢失）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Longest integrated step</source>
+        <translation>最长积分步长</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <location line="+14"/>
+        <location line="+4"/>
+        <location line="+25"/>
+        <location line="+52"/>
+        <location line="+12"/>
+        <location line="+4"/>
+        <location line="+5"/>
+        <location line="+21"/>
+        <location line="+4"/>
+        <location line="+174"/>
+        <location line="+8"/>
+        <location line="+8"/>
+        <location line="+26"/>
+        <location line="+58"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location line="-418"/>
+        <source>A longer step, short of a gap, is integrated as this long.</source>
+        <translation>更长但未构成间断的步长按此长度积分。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gap in the data</source>
+        <translation>数据间断</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A longer step (lost rows, a reconnect) is never integrated: the estimators hold until the next stance and resume there.</source>
+        <translation>更长的步长（丢失的行、重新连接）从不积分：估计器保持状态，直到下一次静止并在那里恢复。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Gap speed uncertainty</source>
+        <translation>间断速度不确定度</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+190"/>
+        <location line="+16"/>
+        <source>m/s</source>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <location line="-205"/>
+        <source>Walking-speed uncertainty that widens the position covariance over a gap.</source>
+        <translation>在间断期间扩大位置协方差的步行速度不确定度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gap heading uncertainty</source>
+        <translation>间断航向不确定度</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+13"/>
+        <location line="+17"/>
+        <location line="+17"/>
+        <location line="+8"/>
+        <location line="+39"/>
+        <location line="+21"/>
+        <location line="+45"/>
+        <location line="+62"/>
+        <location line="+4"/>
+        <location line="+137"/>
+        <location line="+8"/>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <location line="-370"/>
+        <source>Heading uncertainty gained per second of gap.</source>
+        <translation>间断每秒增加的航向不确定度。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Initial alignment</source>
+        <translation>初始对准</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Longest still interval</source>
+        <translation>最长静止区间</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At most this much of the first still period is averaged for roll, pitch and bias.</source>
+        <translation>初始静止段中最多取这么长的数据求平均，用于横滚、俯仰和零偏。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Shortest still interval</source>
+        <translation>最短静止区间</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>With less stillness than this the walk starts moving without a full alignment.</source>
+        <translation>静止时间少于此值时，不进行完整对准即开始运动。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Motion threshold</source>
+        <translation>运动阈值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>An angular rate above this ends the initial still period.</source>
+        <translation>角速率超过此值即结束初始静止段。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Initial gyro bias from stillness</source>
+        <translation>由静止段估计初始陀螺零偏</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Take the mean gyro reading of the still period as the initial gyro bias.</source>
+        <translation>以静止段陀螺读数的均值作为初始陀螺零偏。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Magnetic declination</source>
+        <translation>磁偏角</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+168"/>
+        <location line="+143"/>
+        <location line="+8"/>
+        <location line="+4"/>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="-322"/>
+        <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
+        <translation>真北到磁北的夹角，东偏为正；用于将磁航向换算为真航向。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quiet start test</source>
+        <translation>静止起始检验</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+209"/>
+        <location line="+35"/>
+        <location line="+41"/>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <location line="-284"/>
+        <source>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</source>
+        <translation>当角速率偏离其前段离散度的此倍数时，静止窗口结束（0：整个窗口）。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Quiet start floor</source>
+        <translation>静止起始下限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The quiet start test never fires below this rate deviation.</source>
+        <translation>角速率偏差低于此值时，静止起始检验从不触发。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quiet start guard</source>
+        <translation>静止起始保护</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dropped before the first motion the quiet start test finds.</source>
+        <translation>在静止起始检验发现的首次运动之前舍弃的时间。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Attitude fusion</source>
+        <translation>姿态融合</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Proportional gain Kp</source>
+        <translation>比例增益 Kp</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mahony filter proportional gain, about 1 / time constant of the correction.</source>
+        <translation>Mahony 滤波器比例增益，约为校正时间常数的倒数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Integral gain Ki</source>
+        <translation>积分增益 Ki</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>1/s²</source>
+        <translation>1/s²</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mahony filter integral gain: how fast the gyro bias estimate follows.</source>
+        <translation>Mahony 滤波器积分增益：陀螺零偏估计的跟随速度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Integral clamp</source>
+        <translation>积分限幅</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Anti-windup limit of the integral (gyro bias) term.</source>
+        <translation>积分项（陀螺零偏）的抗饱和限幅。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer gate</source>
+        <translation>加速度计门限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correct from the accelerometer only while ||f| − g| is below this.</source>
+        <translation>仅当 ||f| − g| 小于此值时用加速度计校正。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope gate</source>
+        <translation>陀螺仪门限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>And only while the angular rate is below this.</source>
+        <translation>且仅当角速率小于此值时。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Correct in stance only</source>
+        <translation>仅在支撑相校正</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Apply the accelerometer correction only when the detector says the foot is still.</source>
+        <translation>仅当检测器判定足部静止时才进行加速度计校正。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Use the magnetometer</source>
+        <translation>使用磁力计</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correct yaw from the tilt-compensated magnetometer where the log has one.</source>
+        <translation>日志含磁力计数据时，用倾斜补偿后的磁力计校正偏航。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Magnetometer weight</source>
+        <translation>磁力计权重</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight w_m of the magnetometer&apos;s yaw correction.</source>
+        <translation>磁力计偏航校正的权重 w_m。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>Detector</source>
+        <translation>检测器</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Which zero-velocity detector decides stance.</source>
+        <translation>由哪种零速检测器判定支撑相。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Multi-condition (C1–C3)</source>
+        <translation>多条件 (C1–C3)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SHOE (GLRT)</source>
+        <translation>SHOE (GLRT)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Multi-condition detector</source>
+        <translation>多条件检测器</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>|a| lower bound T_a,min</source>
+        <translation>|a| 下限 T_a,min</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition C1: stance needs the specific force magnitude above this.</source>
+        <translation>条件 C1：支撑相要求比力模值大于此值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>|a| upper bound T_a,max</source>
+        <translation>|a| 上限 T_a,max</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition C1: and below this.</source>
+        <translation>条件 C1：且小于此值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Variance window</source>
+        <translation>方差窗口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length of the centred window over which the |a| variance is taken.</source>
+        <translation>计算 |a| 方差所用中心窗口的长度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>|a| variance threshold T_σa</source>
+        <translation>|a| 方差阈值 T_σa</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>(m/s²)²</source>
+        <translation>(m/s²)²</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition C2: stance needs the windowed variance of |a| below this.</source>
+        <translation>条件 C2：支撑相要求 |a| 的窗口方差小于此值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Angular rate threshold T_ω</source>
+        <translation>角速率阈值 T_ω</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition C3: stance needs |ω| below this (0.87 rad/s = 50 deg/s).</source>
+        <translation>条件 C3：支撑相要求 |ω| 小于此值（0.87 rad/s = 50 °/s）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Median filter window</source>
+        <translation>中值滤波窗口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The binary stance decision is median-filtered over this long.</source>
+        <translation>对二值支撑相判决在此时长内做中值滤波。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Shortest stance</source>
+        <translation>最短支撑相</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stance runs shorter than this are dropped.</source>
+        <translation>短于此值的支撑相段将被舍弃。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SHOE detector</source>
+        <translation>SHOE 检测器</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SHOE window W</source>
+        <translation>SHOE 窗口 W</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length of the window of the generalised likelihood ratio test.</source>
+        <translation>广义似然比检验 (GLRT) 的窗口长度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>SHOE σ_a</source>
+        <translation>SHOE σ_a</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accelerometer noise weight of the SHOE statistic.</source>
+        <translation>SHOE 统计量中加速度计噪声的权重。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>SHOE σ_ω</source>
+        <translation>SHOE σ_ω</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gyroscope noise weight of the SHOE statistic (0.1 deg/s by default).</source>
+        <translation>SHOE 统计量中陀螺仪噪声的权重（默认 0.1 °/s）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>SHOE threshold γ</source>
+        <translation>SHOE 阈值 γ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stance while the SHOE statistic stays below this.</source>
+        <translation>SHOE 统计量低于此值时判为支撑相。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adaptive threshold</source>
+        <translation>自适应阈值</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adapt to the walk</source>
+        <translation>适应步行</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scale the thresholds by tau from the quietest window of the last stride.</source>
+        <translation>用上一步幅中最安静窗口得到的 tau 缩放阈值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Adaptation window</source>
+        <translation>自适应窗口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Searched for the quietest window; at least one stride.</source>
+        <translation>在其中搜索最安静的窗口；至少一个步幅。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Quietest window</source>
+        <translation>最安静窗口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Length of the quietest window whose level sets tau.</source>
+        <translation>其水平决定 tau 的最安静窗口的长度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Adaptation gain</source>
+        <translation>自适应增益</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <location line="+12"/>
+        <location line="+4"/>
+        <source>×</source>
+        <translation>×</translation>
+    </message>
+    <message>
+        <location line="-19"/>
+        <source>tau = this times the quiet level (never below 1).</source>
+        <translation>tau = 此值乘以安静水平（从不低于 1）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Largest adapted tau</source>
+        <translation>最大自适应 tau</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The adapted thresholds never exceed this many times the fixed ones.</source>
+        <translation>自适应阈值从不超过固定阈值的此倍数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stance watchdog</source>
+        <translation>静止看门狗</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Raise tau while the foot walks without an accepted stance.</source>
+        <translation>当脚行走而没有检测到静止时提高 tau。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog after</source>
+        <translation>看门狗触发于</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>strides</source>
+        <translation>步幅</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stride periods without stance before the watchdog acts.</source>
+        <translation>看门狗动作前无静止的步幅周期数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog boost</source>
+        <translation>看门狗提升</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Factor tau is raised by at each action.</source>
+        <translation>每次动作时 tau 提高的倍数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Watchdog largest tau</source>
+        <translation>看门狗最大 tau</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The watchdog never raises tau above this.</source>
+        <translation>看门狗从不把 tau 提高到此值以上。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gait rate</source>
+        <translation>步态角速率</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Peak rate of the last window above which the foot is taken to be walking.</source>
+        <translation>上一窗口的峰值角速率高于此值时，认为脚在行走。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>KF</source>
+        <translation>KF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Process noise densities</source>
+        <translation>过程噪声密度</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Accelerometer noise σ_a</source>
+        <translation>加速度计噪声 σ_a</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>m/s²/√Hz</source>
+        <translation>m/s²/√Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>White noise density of the specific force.</source>
+        <translation>比力的白噪声密度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope noise σ_g</source>
+        <translation>陀螺仪噪声 σ_g</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rad/s/√Hz</source>
+        <translation>rad/s/√Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>White noise density of the angular rate.</source>
+        <translation>角速率的白噪声密度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer bias walk σ_ba</source>
+        <translation>加速度计零偏游走 σ_ba</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>m/s²/√s</source>
+        <translation>m/s²/√s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Random-walk density of the accelerometer bias.</source>
+        <translation>加速度计零偏的随机游走密度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope bias walk σ_bg</source>
+        <translation>陀螺仪零偏游走 σ_bg</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>rad/s/√s</source>
+        <translation>rad/s/√s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Random-walk density of the gyroscope bias.</source>
+        <translation>陀螺仪零偏的随机游走密度。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Initial uncertainty (standard deviations)</source>
+        <translation>初始不确定度（标准差）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+27"/>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <location line="-27"/>
+        <source>Initial position uncertainty.</source>
+        <translation>初始位置不确定度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Velocity</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Initial velocity uncertainty.</source>
+        <translation>初始速度不确定度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Attitude</source>
+        <translation>姿态</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial roll, pitch and yaw uncertainty.</source>
+        <translation>初始横滚、俯仰和偏航不确定度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer bias</source>
+        <translation>加速度计零偏</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial accelerometer bias uncertainty.</source>
+        <translation>初始加速度计零偏不确定度。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope bias</source>
+        <translation>陀螺仪零偏</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>deg/s</source>
+        <translation>°/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial gyroscope bias uncertainty.</source>
+        <translation>初始陀螺仪零偏不确定度。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Measurements</source>
+        <translation>量测</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Zero-velocity noise σ_zv</source>
+        <translation>零速量测噪声 σ_zv</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of the zero-velocity measurement in stance.</source>
+        <translation>支撑相中零速量测的标准差。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Position hold in stance</source>
+        <translation>支撑相位置保持</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add a pseudo-measurement that the foot does not move during a stance.</source>
+        <translation>加入伪量测：支撑相期间足部位置不变。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Position hold noise</source>
+        <translation>位置保持噪声</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of the position hold pseudo-measurement.</source>
+        <translation>位置保持伪量测的标准差。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Heading as consider state</source>
+        <translation>航向作为考虑状态</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt).</source>
+        <translation>零速更新不修正偏航和垂直陀螺零偏（Schmidt）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate update</source>
+        <translation>零角速率修正 (ZARU)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>In stance, also measure that the angular rate is zero (observes the gyro bias).</source>
+        <translation>在支撑相中同时量测角速率为零（可观测陀螺零偏）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate noise</source>
+        <translation>零角速率量测噪声</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of the zero angular-rate measurement.</source>
+        <translation>零角速率量测的标准差。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate gate</source>
+        <translation>零角速度门限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</source>
+        <translation>仅当去除零偏后的角速度低于此值（脚没有转动）时；0 表示始终。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Zero angular-rate updates</source>
+        <translation>零角速度更新频率</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accepted samples are averaged into this many updates a second; 0 updates at each.</source>
+        <translation>通过门限的样本平均为每秒这么多次更新；0 表示每个样本都更新。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Innovation clip</source>
+        <translation>新息截断</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</source>
+        <translation>将 |v_i| 限制在 sqrt(S_ii) 的此倍数以内；0 表示不截断（即论文中的 KF）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>OEKF</source>
+        <translation>OEKF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive measurement noise (Sage-Husa)</source>
+        <translation>自适应量测噪声 (Sage-Husa)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Estimate R (Sage-Husa)</source>
+        <translation>估计 R (Sage-Husa)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Estimate the zero-velocity noise R from the innovations.</source>
+        <translation>由新息估计零速量测噪声 R。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Forgetting factor b</source>
+        <translation>遗忘因子 b</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Forgetting factor of the weights d_k; closer to 1 remembers longer.</source>
+        <translation>权重 d_k 的遗忘因子；越接近 1 记忆越长。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>R lower clamp</source>
+        <translation>R 下限</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+4"/>
+        <source>(m/s)²</source>
+        <translation>(m/s)²</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>The estimated R diagonal never goes below this.</source>
+        <translation>估计的 R 对角元不低于此值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>R upper clamp</source>
+        <translation>R 上限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The estimated R diagonal never goes above this.</source>
+        <translation>估计的 R 对角元不高于此值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Updates skipped per stance</source>
+        <translation>每个支撑相跳过的更新数</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>updates</source>
+        <translation>次更新</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first updates of each stance are not used to estimate R.</source>
+        <translation>每个支撑相最初的这些更新不用于估计 R。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>Outlier test</source>
+        <translation>野值检验</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Innovation orthogonality test with an activation weight per component.</source>
+        <translation>新息正交性检验，每个分量一个激活权重。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Weight acts on R</source>
+        <translation>权重作用于 R</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>On: R_ii / f_i² with the optimal gain; off: the gain is scaled (a Huber limiter).</source>
+        <translation>开：以最优增益使用 R_ii / f_i²；关：缩放增益（Huber 限幅）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gate κ</source>
+        <translation>门限 κ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Outlier gate in standard deviations: ε_i = (κ² − 1) G_i.</source>
+        <translation>以标准差计的野值门限：ε_i = (κ² − 1) G_i。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Divergence test and strong tracking</source>
+        <translation>发散检验与强跟踪</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Divergence test</source>
+        <translation>发散检验</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Covariance matching test; on divergence the covariance is faded.</source>
+        <translation>协方差匹配检验；发散时对协方差进行渐消。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Reserve coefficient λ</source>
+        <translation>储备系数 λ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Divergence when vᵀv &gt; λ tr(S); must lie between (κ² + 2)/3 and κ² to fire.</source>
+        <translation>当 vᵀv &gt; λ tr(S) 时判为发散；须介于 (κ² + 2)/3 与 κ² 之间才会触发。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Forgetting factor ρ</source>
+        <translation>遗忘因子 ρ</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Forgetting of the innovation covariance V_k.</source>
+        <translation>新息协方差 V_k 的遗忘因子。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Softening factor β</source>
+        <translation>弱化因子 β</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Softening factor of the fading factor; larger fades less.</source>
+        <translation>渐消因子的弱化因子；越大渐消越弱。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fading factor cap μ_max</source>
+        <translation>渐消因子上限 μ_max</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The fading factor never exceeds this.</source>
+        <translation>渐消因子不超过此值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fade velocity only</source>
+        <translation>仅渐消速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fade the velocity block only; off fades position, velocity, roll and pitch.</source>
+        <translation>仅对速度块渐消；关闭时对位置、速度、横滚和俯仰渐消。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Trust the measurement on divergence</source>
+        <translation>发散时信任量测</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>On divergence use the unclipped innovation (all weights 1).</source>
+        <translation>发散时使用未截断的新息（所有权重为 1）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>Slide test</source>
+        <translation>滑动检验</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A foot sliding in stance: innovations that point one way while the IMU sees the foot accelerate. The OEKF then rolls back and coasts on the INS.</source>
+        <translation>支撑期内脚在滑动：新息持续指向同一方向，同时 IMU 测到脚在加速。此时 OEKF 回退并仅靠惯导推算。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Test window</source>
+        <translation>检验窗口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The innovations of this long a window are summed and tested together.</source>
+        <translation>对这一时长窗口内的新息求和后一起检验。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Slide threshold</source>
+        <translation>滑动阈值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The window&apos;s sum, in its standard deviations, that makes a slide.</source>
+        <translation>窗口新息和（以其标准差计）超过此值即判为滑动。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Longest coast</source>
+        <translation>最长推算时间</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After coasting this long the zero-velocity updates resume.</source>
+        <translation>推算超过此时长后恢复零速更新。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Acceleration of a moving foot</source>
+        <translation>脚运动的加速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Horizontal acceleration above this shows the foot moving.</source>
+        <translation>水平加速度高于此值表示脚在运动。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Slide refractory time</source>
+        <translation>滑动不应期</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No second slide is called within this time of one (a slide is rare).</source>
+        <translation>在一次滑动后的此时间内不判定第二次滑动（滑动很少见）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Magnetometer</source>
+        <translation>磁力计</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Heading aiding</source>
+        <translation>航向辅助</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correct KF and OEKF heading from the magnetometer in stance (only with a magnetometer).</source>
+        <translation>在支撑相中用磁力计校正 KF 和 OEKF 的航向（仅在有磁力计时）。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Heading noise</source>
+        <translation>航向噪声</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of the magnetic heading measurement.</source>
+        <translation>磁航向量测的标准差。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Field magnitude tolerance</source>
+        <translation>磁场强度容差</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>× reference</source>
+        <translation>× 参考值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refuse readings whose |m| differs from the reference by more than this fraction.</source>
+        <translation>拒绝 |m| 与参考值相差超过此比例的读数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Dip tolerance</source>
+        <translation>磁倾角容差</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refuse readings whose dip angle differs from the reference by more than this.</source>
+        <translation>拒绝磁倾角与参考值相差超过此值的读数。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Heading innovation gate</source>
+        <translation>航向新息门限</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refuse heading corrections larger than this.</source>
+        <translation>拒绝大于此值的航向校正。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stance before aiding</source>
+        <translation>辅助前支撑时长</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Aid only after the stance has lasted this long.</source>
+        <translation>支撑相持续达到此时长后才进行辅助。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Prefilter</source>
+        <translation>预滤波</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Impulse rejection</source>
+        <translation>脉冲剔除</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reject impulses</source>
+        <translation>剔除脉冲</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A single sample between two still ones that stands off their mean is a glitch; it is replaced by that mean.</source>
+        <translation>两个静止样本之间偏离其均值的单个样本是毛刺，用该均值替换。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Still: | |a| − g | below</source>
+        <translation>静止：| |a| − g | 小于</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A neighbour is still when its specific force is this close to g.</source>
+        <translation>相邻样本的比力与 g 相差在此范围内即为静止。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Still: |ω| below</source>
+        <translation>静止：|ω| 小于</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>And its angular rate below this.</source>
+        <translation>且其角速度小于此值。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Accelerometer impulse above</source>
+        <translation>加速度计脉冲大于</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A sample this far from its neighbours&apos; mean is an impulse.</source>
+        <translation>与相邻样本均值相差这么多的样本即为脉冲。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Gyroscope impulse above</source>
+        <translation>陀螺仪脉冲大于</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Or with an angular rate this far from theirs.</source>
+        <translation>或其角速度与相邻样本相差这么多。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <source>Wavelet denoising</source>
+        <translation>小波去噪</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Denoise accelerometer and gyroscope before the pipeline (off by default).</source>
+        <translation>在处理流程之前对加速度计和陀螺仪去噪（默认关闭）。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Wavelet</source>
+        <translation>小波</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Daubechies or symlet filter of the transform.</source>
+        <translation>变换所用的 Daubechies 或 Symlet 滤波器。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Decomposition level J</source>
+        <translation>分解层数 J</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>levels</source>
+        <translation>层</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Number of wavelet levels; 3 or fewer for walking data.</source>
+        <translation>小波分解层数；行走数据取 3 层或更少。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Threshold rule</source>
+        <translation>阈值规则</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How the detail-coefficient threshold is chosen.</source>
+        <translation>细节系数阈值的选取方式。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rigrsure (Stein&apos;s unbiased risk)</source>
+        <translation>rigrsure（Stein 无偏风险）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>heursure (heuristic SURE)</source>
+        <translation>heursure（启发式 SURE）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sqtwolog (universal)</source>
+        <translation>sqtwolog（通用阈值）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>minimaxi (minimax)</source>
+        <translation>minimaxi（极小极大）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Soft thresholding</source>
+        <translation>软阈值</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shrink coefficients towards zero (soft) instead of cutting them (hard).</source>
+        <translation>将系数向零收缩（软阈值），而不是直接截断（硬阈值）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Noise scaling</source>
+        <translation>噪声缩放</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How the threshold is scaled by the noise level.</source>
+        <translation>阈值按噪声水平缩放的方式。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>one (no scaling)</source>
+        <translation>one（不缩放）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sln (first-level noise)</source>
+        <translation>sln（第一层噪声）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>mln (level-dependent noise)</source>
+        <translation>mln（逐层噪声）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Live block length</source>
+        <translation>实时块长度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sliding block of the live variant; sets its delay.</source>
+        <translation>实时版本的滑动块长度；决定其延迟。</translation>
+    </message>
+</context>
+<context>
     <name>footnav::app::Worker</name>
     <message>
         <location filename="../app/worker.cpp" line="+215"/>
@@ -1111,7 +2432,7 @@
         <translation>起点 %1°</translation>
     </message>
     <message>
-        <location line="+210"/>
+        <location line="+215"/>
         <source>%1 (%2 m)</source>
         <translation>%1（%2 m）</translation>
     </message>
@@ -2003,7 +3324,7 @@
 <context>
     <name>footnav::ui::SettingsDialog</name>
     <message>
-        <location filename="../ui/settings_dialog.cpp" line="+121"/>
+        <location filename="../ui/settings_dialog.cpp" line="+145"/>
         <source>on</source>
         <translation>开</translation>
     </message>
@@ -2013,7 +3334,7 @@
         <translation>关</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+21"/>
         <source>%1
 Default: %2 %3
 Profile key: %4</source>
@@ -2022,17 +3343,22 @@ Profile key: %4</source>
 配置键：%4</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+4"/>
+        <source>Allowed: %1 %2</source>
+        <translation>允许范围：%1 %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>default: %1</source>
         <translation>默认：%1</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+21"/>
         <source>Settings</source>
         <translation>设置</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+13"/>
         <source>Language:</source>
         <translation>语言：</translation>
     </message>
@@ -2062,1352 +3388,43 @@ Profile key: %4</source>
         <translation>保存参数配置…</translation>
     </message>
     <message>
-        <location line="+23"/>
-        <source>General</source>
-        <translation>常规</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Time and gravity</source>
-        <translation>时间与重力</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Gravity g</source>
-        <translation>重力加速度 g</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+77"/>
-        <location line="+35"/>
-        <location line="+4"/>
-        <location line="+29"/>
-        <location line="+82"/>
-        <location line="+119"/>
-        <location line="+43"/>
-        <location line="+8"/>
-        <source>m/s²</source>
-        <translation>m/s²</translation>
-    </message>
-    <message>
-        <location line="-396"/>
-        <source>Local gravity, the same value in the detector and the mechanization.</source>
-        <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
+        <location line="+95"/>
+        <source>%1 = %2 is not a finite number: not applied, %1 stays %3.</source>
+        <translation>%1 = %2 不是有限数值：未应用，%1 保持为 %3。</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Irregular step below</source>
-        <translation>不规则步长下限</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+4"/>
-        <source>× period</source>
-        <translation>× 周期</translation>
-    </message>
-    <message>
-        <location line="-3"/>
-        <source>A step shorter than this many nominal periods is counted as irregular.</source>
-        <translation>采样间隔短于该倍数的标称周期时计为不规则。</translation>
+        <source>%1 = %2 is below %3 %4: not applied, %1 stays %5.</source>
+        <translation>%1 = %2 低于 %3 %4：未应用，%1 保持为 %5。</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Irregular step above</source>
-        <translation>不规则步长上限</translation>
+        <source>%1 = %2 is outside %3..%4 %5: not applied, %1 stays %6.</source>
+        <translation>%1 = %2 超出 %3..%4 %5：未应用，%1 保持为 %6。</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>A step longer than this many nominal periods is counted as irregular (lost samples).</source>
-        <translation>采样间隔长于该倍数的标称周期时计为不规则（样本丢失）。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Longest integrated step</source>
-        <translation>最长积分步长</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+4"/>
-        <location line="+14"/>
-        <location line="+4"/>
-        <location line="+24"/>
-        <location line="+62"/>
-        <location line="+12"/>
-        <location line="+4"/>
-        <location line="+5"/>
         <location line="+20"/>
-        <location line="+4"/>
-        <location line="+169"/>
-        <location line="+8"/>
-        <location line="+8"/>
-        <location line="+27"/>
-        <location line="+60"/>
-        <source>s</source>
-        <translation>s</translation>
-    </message>
-    <message>
-        <location line="-409"/>
-        <source>Initial alignment</source>
-        <translation>初始对准</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Longest still interval</source>
-        <translation>最长静止区间</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>At most this much of the first still period is averaged for roll, pitch and bias.</source>
-        <translation>初始静止段中最多取这么长的数据求平均，用于横滚、俯仰和零偏。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Shortest still interval</source>
-        <translation>最短静止区间</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>With less stillness than this the walk starts moving without a full alignment.</source>
-        <translation>静止时间少于此值时，不进行完整对准即开始运动。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Motion threshold</source>
-        <translation>运动阈值</translation>
-    </message>
-    <message>
-        <location line="-13"/>
-        <location line="+13"/>
-        <location line="+16"/>
-        <location line="+19"/>
-        <location line="+8"/>
-        <location line="+47"/>
-        <location line="+21"/>
-        <location line="+43"/>
-        <location line="+61"/>
-        <location line="+4"/>
-        <location line="+136"/>
-        <location line="+8"/>
-        <source>rad/s</source>
-        <translation>rad/s</translation>
-    </message>
-    <message>
-        <location line="-362"/>
-        <source>An angular rate above this ends the initial still period.</source>
-        <translation>角速率超过此值即结束初始静止段。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Initial gyro bias from stillness</source>
-        <translation>由静止段估计初始陀螺零偏</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Take the mean gyro reading of the still period as the initial gyro bias.</source>
-        <translation>以静止段陀螺读数的均值作为初始陀螺零偏。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Magnetic declination</source>
-        <translation>磁偏角</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+178"/>
-        <location line="+138"/>
-        <location line="+8"/>
-        <location line="+4"/>
-        <source>deg</source>
-        <translation>°</translation>
-    </message>
-    <message>
-        <location line="-327"/>
-        <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
-        <translation>真北到磁北的夹角，东偏为正；用于将磁航向换算为真航向。</translation>
-    </message>
-    <message>
-        <location line="+17"/>
-        <source>Attitude fusion</source>
-        <translation>姿态融合</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Proportional gain Kp</source>
-        <translation>比例增益 Kp</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>1/s</source>
-        <translation>1/s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Mahony filter proportional gain, about 1 / time constant of the correction.</source>
-        <translation>Mahony 滤波器比例增益，约为校正时间常数的倒数。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Integral gain Ki</source>
-        <translation>积分增益 Ki</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>1/s²</source>
-        <translation>1/s²</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Mahony filter integral gain: how fast the gyro bias estimate follows.</source>
-        <translation>Mahony 滤波器积分增益：陀螺零偏估计的跟随速度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Integral clamp</source>
-        <translation>积分限幅</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Anti-windup limit of the integral (gyro bias) term.</source>
-        <translation>积分项（陀螺零偏）的抗饱和限幅。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Accelerometer gate</source>
-        <translation>加速度计门限</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Correct from the accelerometer only while ||f| − g| is below this.</source>
-        <translation>仅当 ||f| − g| 小于此值时用加速度计校正。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope gate</source>
-        <translation>陀螺仪门限</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>And only while the angular rate is below this.</source>
-        <translation>且仅当角速率小于此值时。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Correct in stance only</source>
-        <translation>仅在支撑相校正</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Apply the accelerometer correction only when the detector says the foot is still.</source>
-        <translation>仅当检测器判定足部静止时才进行加速度计校正。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Use the magnetometer</source>
-        <translation>使用磁力计</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Correct yaw from the tilt-compensated magnetometer where the log has one.</source>
-        <translation>日志含磁力计数据时，用倾斜补偿后的磁力计校正偏航。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Magnetometer weight</source>
-        <translation>磁力计权重</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Weight w_m of the magnetometer&apos;s yaw correction.</source>
-        <translation>磁力计偏航校正的权重 w_m。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <location line="+5"/>
-        <source>Detector</source>
-        <translation>检测器</translation>
-    </message>
-    <message>
-        <location line="-3"/>
-        <source>Multi-condition (C1–C3)</source>
-        <translation>多条件 (C1–C3)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>SHOE (GLRT)</source>
-        <translation>SHOE (GLRT)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Which zero-velocity detector decides stance.</source>
-        <translation>由哪种零速检测器判定支撑相。</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Multi-condition detector</source>
-        <translation>多条件检测器</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>|a| lower bound T_a,min</source>
-        <translation>|a| 下限 T_a,min</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Condition C1: stance needs the specific force magnitude above this.</source>
-        <translation>条件 C1：支撑相要求比力模值大于此值。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>|a| upper bound T_a,max</source>
-        <translation>|a| 上限 T_a,max</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Condition C1: and below this.</source>
-        <translation>条件 C1：且小于此值。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Variance window</source>
-        <translation>方差窗口</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Length of the centred window over which the |a| variance is taken.</source>
-        <translation>计算 |a| 方差所用中心窗口的长度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>|a| variance threshold T_σa</source>
-        <translation>|a| 方差阈值 T_σa</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>(m/s²)²</source>
-        <translation>(m/s²)²</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Condition C2: stance needs the windowed variance of |a| below this.</source>
-        <translation>条件 C2：支撑相要求 |a| 的窗口方差小于此值。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Angular rate threshold T_ω</source>
-        <translation>角速率阈值 T_ω</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Condition C3: stance needs |ω| below this (0.87 rad/s = 50 deg/s).</source>
-        <translation>条件 C3：支撑相要求 |ω| 小于此值（0.87 rad/s = 50 °/s）。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Median filter window</source>
-        <translation>中值滤波窗口</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The binary stance decision is median-filtered over this long.</source>
-        <translation>对二值支撑相判决在此时长内做中值滤波。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Shortest stance</source>
-        <translation>最短支撑相</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stance runs shorter than this are dropped.</source>
-        <translation>短于此值的支撑相段将被舍弃。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>SHOE detector</source>
-        <translation>SHOE 检测器</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>SHOE window W</source>
-        <translation>SHOE 窗口 W</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Length of the window of the generalised likelihood ratio test.</source>
-        <translation>广义似然比检验 (GLRT) 的窗口长度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>SHOE σ_a</source>
-        <translation>SHOE σ_a</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Accelerometer noise weight of the SHOE statistic.</source>
-        <translation>SHOE 统计量中加速度计噪声的权重。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>SHOE σ_ω</source>
-        <translation>SHOE σ_ω</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Gyroscope noise weight of the SHOE statistic (0.1 deg/s by default).</source>
-        <translation>SHOE 统计量中陀螺仪噪声的权重（默认 0.1 °/s）。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>SHOE threshold γ</source>
-        <translation>SHOE 阈值 γ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stance while the SHOE statistic stays below this.</source>
-        <translation>SHOE 统计量低于此值时判为支撑相。</translation>
-    </message>
-    <message>
-        <location line="+43"/>
-        <source>KF</source>
-        <translation>KF</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Process noise densities</source>
-        <translation>过程噪声密度</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Accelerometer noise σ_a</source>
-        <translation>加速度计噪声 σ_a</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>m/s²/√Hz</source>
-        <translation>m/s²/√Hz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>White noise density of the specific force.</source>
-        <translation>比力的白噪声密度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope noise σ_g</source>
-        <translation>陀螺仪噪声 σ_g</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>rad/s/√Hz</source>
-        <translation>rad/s/√Hz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>White noise density of the angular rate.</source>
-        <translation>角速率的白噪声密度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Accelerometer bias walk σ_ba</source>
-        <translation>加速度计零偏游走 σ_ba</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>m/s²/√s</source>
-        <translation>m/s²/√s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Random-walk density of the accelerometer bias.</source>
-        <translation>加速度计零偏的随机游走密度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope bias walk σ_bg</source>
-        <translation>陀螺仪零偏游走 σ_bg</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>rad/s/√s</source>
-        <translation>rad/s/√s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Random-walk density of the gyroscope bias.</source>
-        <translation>陀螺仪零偏的随机游走密度。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Initial uncertainty (standard deviations)</source>
-        <translation>初始不确定度（标准差）</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Position</source>
-        <translation>位置</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+26"/>
-        <source>m</source>
-        <translation>m</translation>
-    </message>
-    <message>
-        <location line="-26"/>
-        <source>Initial position uncertainty.</source>
-        <translation>初始位置不确定度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Velocity</source>
-        <translation>速度</translation>
-    </message>
-    <message>
-        <location line="-199"/>
-        <location line="+199"/>
-        <location line="+16"/>
-        <source>m/s</source>
-        <translation>m/s</translation>
-    </message>
-    <message>
-        <location line="-16"/>
-        <source>Initial velocity uncertainty.</source>
-        <translation>初始速度不确定度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Attitude</source>
-        <translation>姿态</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial roll, pitch and yaw uncertainty.</source>
-        <translation>初始横滚、俯仰和偏航不确定度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Accelerometer bias</source>
-        <translation>加速度计零偏</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial accelerometer bias uncertainty.</source>
-        <translation>初始加速度计零偏不确定度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope bias</source>
-        <translation>陀螺仪零偏</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>deg/s</source>
-        <translation>°/s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial gyroscope bias uncertainty.</source>
-        <translation>初始陀螺仪零偏不确定度。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Measurements</source>
-        <translation>量测</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Zero-velocity noise σ_zv</source>
-        <translation>零速量测噪声 σ_zv</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Standard deviation of the zero-velocity measurement in stance.</source>
-        <translation>支撑相中零速量测的标准差。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Position hold in stance</source>
-        <translation>支撑相位置保持</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Add a pseudo-measurement that the foot does not move during a stance.</source>
-        <translation>加入伪量测：支撑相期间足部位置不变。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Position hold noise</source>
-        <translation>位置保持噪声</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Standard deviation of the position hold pseudo-measurement.</source>
-        <translation>位置保持伪量测的标准差。</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Zero angular-rate update</source>
-        <translation>零角速率修正 (ZARU)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>In stance, also measure that the angular rate is zero (observes the gyro bias).</source>
-        <translation>在支撑相中同时量测角速率为零（可观测陀螺零偏）。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Zero angular-rate noise</source>
-        <translation>零角速率量测噪声</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Standard deviation of the zero angular-rate measurement.</source>
-        <translation>零角速率量测的标准差。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Zero angular-rate gate</source>
-        <translation>零角速度门限</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Only while the bias-corrected rate is below this (the foot not turning); 0 always.</source>
-        <translation>仅当去除零偏后的角速度低于此值（脚没有转动）时；0 表示始终。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Zero angular-rate updates</source>
-        <translation>零角速度更新频率</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Hz</source>
-        <translation>Hz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Accepted samples are averaged into this many updates a second; 0 updates at each.</source>
-        <translation>通过门限的样本平均为每秒这么多次更新；0 表示每个样本都更新。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Innovation clip</source>
-        <translation>新息截断</translation>
-    </message>
-    <message>
-        <location line="-216"/>
-        <location line="+216"/>
-        <location line="+34"/>
-        <location line="+39"/>
-        <source>σ</source>
-        <translation>σ</translation>
-    </message>
-    <message>
-        <location line="-325"/>
-        <source>A longer step, short of a gap, is integrated as this long.</source>
-        <translation>更长但未构成间断的步长按此长度积分。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gap in the data</source>
-        <translation>数据间断</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A longer step (lost rows, a reconnect) is never integrated: the estimators hold until the next stance and resume there.</source>
-        <translation>更长的步长（丢失的行、重新连接）从不积分：估计器保持状态，直到下一次静止并在那里恢复。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Gap speed uncertainty</source>
-        <translation>间断速度不确定度</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Walking-speed uncertainty that widens the position covariance over a gap.</source>
-        <translation>在间断期间扩大位置协方差的步行速度不确定度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gap heading uncertainty</source>
-        <translation>间断航向不确定度</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Heading uncertainty gained per second of gap.</source>
-        <translation>间断每秒增加的航向不确定度。</translation>
-    </message>
-    <message>
-        <location line="+23"/>
-        <source>Quiet start test</source>
-        <translation>静止起始检验</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</source>
-        <translation>当角速率偏离其前段离散度的此倍数时，静止窗口结束（0：整个窗口）。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Quiet start floor</source>
-        <translation>静止起始下限</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The quiet start test never fires below this rate deviation.</source>
-        <translation>角速率偏差低于此值时，静止起始检验从不触发。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Quiet start guard</source>
-        <translation>静止起始保护</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Dropped before the first motion the quiet start test finds.</source>
-        <translation>在静止起始检验发现的首次运动之前舍弃的时间。</translation>
-    </message>
-    <message>
-        <location line="+97"/>
-        <source>Adaptive threshold</source>
-        <translation>自适应阈值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Adapt to the walk</source>
-        <translation>适应步行</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Scale the thresholds by tau from the quietest window of the last stride.</source>
-        <translation>用上一步幅中最安静窗口得到的 tau 缩放阈值。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Adaptation window</source>
-        <translation>自适应窗口</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Searched for the quietest window; at least one stride.</source>
-        <translation>在其中搜索最安静的窗口；至少一个步幅。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Quietest window</source>
-        <translation>最安静窗口</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Length of the quietest window whose level sets tau.</source>
-        <translation>其水平决定 tau 的最安静窗口的长度。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Adaptation gain</source>
-        <translation>自适应增益</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+4"/>
-        <location line="+11"/>
-        <location line="+4"/>
-        <source>×</source>
-        <translation>×</translation>
-    </message>
-    <message>
-        <location line="-18"/>
-        <source>tau = this times the quiet level (never below 1).</source>
-        <translation>tau = 此值乘以安静水平（从不低于 1）。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Largest adapted tau</source>
-        <translation>最大自适应 tau</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The adapted thresholds never exceed this many times the fixed ones.</source>
-        <translation>自适应阈值从不超过固定阈值的此倍数。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Stance watchdog</source>
-        <translation>静止看门狗</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Raise tau while the foot walks without an accepted stance.</source>
-        <translation>当脚行走而没有检测到静止时提高 tau。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Watchdog after</source>
-        <translation>看门狗触发于</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>strides</source>
-        <translation>步幅</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Stride periods without stance before the watchdog acts.</source>
-        <translation>看门狗动作前无静止的步幅周期数。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Watchdog boost</source>
-        <translation>看门狗提升</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Factor tau is raised by at each action.</source>
-        <translation>每次动作时 tau 提高的倍数。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Watchdog largest tau</source>
-        <translation>看门狗最大 tau</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The watchdog never raises tau above this.</source>
-        <translation>看门狗从不把 tau 提高到此值以上。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gait rate</source>
-        <translation>步态角速率</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Peak rate of the last window above which the foot is taken to be walking.</source>
-        <translation>上一窗口的峰值角速率高于此值时，认为脚在行走。</translation>
-    </message>
-    <message>
-        <location line="+53"/>
-        <source>Heading as consider state</source>
-        <translation>航向作为考虑状态</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Zero-velocity updates leave yaw and the vertical gyro bias alone (Schmidt).</source>
-        <translation>零速更新不修正偏航和垂直陀螺零偏（Schmidt）。</translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>Limit |v_i| to this many sqrt(S_ii); 0 turns clipping off (the paper&apos;s KF).</source>
-        <translation>将 |v_i| 限制在 sqrt(S_ii) 的此倍数以内；0 表示不截断（即论文中的 KF）。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>OEKF</source>
-        <translation>OEKF</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Adaptive measurement noise (Sage-Husa)</source>
-        <translation>自适应量测噪声 (Sage-Husa)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Estimate R (Sage-Husa)</source>
-        <translation>估计 R (Sage-Husa)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Estimate the zero-velocity noise R from the innovations.</source>
-        <translation>由新息估计零速量测噪声 R。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Forgetting factor b</source>
-        <translation>遗忘因子 b</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Forgetting factor of the weights d_k; closer to 1 remembers longer.</source>
-        <translation>权重 d_k 的遗忘因子；越接近 1 记忆越长。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>R lower clamp</source>
-        <translation>R 下限</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <location line="+4"/>
-        <source>(m/s)²</source>
-        <translation>(m/s)²</translation>
-    </message>
-    <message>
-        <location line="-3"/>
-        <source>The estimated R diagonal never goes below this.</source>
-        <translation>估计的 R 对角元不低于此值。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>R upper clamp</source>
-        <translation>R 上限</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The estimated R diagonal never goes above this.</source>
-        <translation>估计的 R 对角元不高于此值。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Updates skipped per stance</source>
-        <translation>每个支撑相跳过的更新数</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>updates</source>
-        <translation>次更新</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The first updates of each stance are not used to estimate R.</source>
-        <translation>每个支撑相最初的这些更新不用于估计 R。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source>Outlier test</source>
-        <translation>野值检验</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Innovation orthogonality test with an activation weight per component.</source>
-        <translation>新息正交性检验，每个分量一个激活权重。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Weight acts on R</source>
-        <translation>权重作用于 R</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>On: R_ii / f_i² with the optimal gain; off: the gain is scaled (a Huber limiter).</source>
-        <translation>开：以最优增益使用 R_ii / f_i²；关：缩放增益（Huber 限幅）。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gate κ</source>
-        <translation>门限 κ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Outlier gate in standard deviations: ε_i = (κ² − 1) G_i.</source>
-        <translation>以标准差计的野值门限：ε_i = (κ² − 1) G_i。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Divergence test and strong tracking</source>
-        <translation>发散检验与强跟踪</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Divergence test</source>
-        <translation>发散检验</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Covariance matching test; on divergence the covariance is faded.</source>
-        <translation>协方差匹配检验；发散时对协方差进行渐消。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Reserve coefficient λ</source>
-        <translation>储备系数 λ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Divergence when vᵀv &gt; λ tr(S); must lie between (κ² + 2)/3 and κ² to fire.</source>
-        <translation>当 vᵀv &gt; λ tr(S) 时判为发散；须介于 (κ² + 2)/3 与 κ² 之间才会触发。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Forgetting factor ρ</source>
-        <translation>遗忘因子 ρ</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Forgetting of the innovation covariance V_k.</source>
-        <translation>新息协方差 V_k 的遗忘因子。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Softening factor β</source>
-        <translation>弱化因子 β</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Softening factor of the fading factor; larger fades less.</source>
-        <translation>渐消因子的弱化因子；越大渐消越弱。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Fading factor cap μ_max</source>
-        <translation>渐消因子上限 μ_max</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The fading factor never exceeds this.</source>
-        <translation>渐消因子不超过此值。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Fade velocity only</source>
-        <translation>仅渐消速度</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Fade the velocity block only; off fades position, velocity, roll and pitch.</source>
-        <translation>仅对速度块渐消；关闭时对位置、速度、横滚和俯仰渐消。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Trust the measurement on divergence</source>
-        <translation>发散时信任量测</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>On divergence use the unclipped innovation (all weights 1).</source>
-        <translation>发散时使用未截断的新息（所有权重为 1）。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source>Slide test</source>
-        <translation>滑动检验</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A foot sliding in stance: innovations that point one way while the IMU sees the foot accelerate. The OEKF then rolls back and coasts on the INS.</source>
-        <translation>支撑期内脚在滑动：新息持续指向同一方向，同时 IMU 测到脚在加速。此时 OEKF 回退并仅靠惯导推算。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Test window</source>
-        <translation>检验窗口</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The innovations of this long a window are summed and tested together.</source>
-        <translation>对这一时长窗口内的新息求和后一起检验。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Slide threshold</source>
-        <translation>滑动阈值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The window&apos;s sum, in its standard deviations, that makes a slide.</source>
-        <translation>窗口新息和（以其标准差计）超过此值即判为滑动。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Longest coast</source>
-        <translation>最长推算时间</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>After coasting this long the zero-velocity updates resume.</source>
-        <translation>推算超过此时长后恢复零速更新。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Acceleration of a moving foot</source>
-        <translation>脚运动的加速度</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Horizontal acceleration above this shows the foot moving.</source>
-        <translation>水平加速度高于此值表示脚在运动。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Slide refractory time</source>
-        <translation>滑动不应期</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>No second slide is called within this time of one (a slide is rare).</source>
-        <translation>在一次滑动后的此时间内不判定第二次滑动（滑动很少见）。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Magnetometer</source>
-        <translation>磁力计</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Heading aiding</source>
-        <translation>航向辅助</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Correct KF and OEKF heading from the magnetometer in stance (only with a magnetometer).</source>
-        <translation>在支撑相中用磁力计校正 KF 和 OEKF 的航向（仅在有磁力计时）。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Heading noise</source>
-        <translation>航向噪声</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Standard deviation of the magnetic heading measurement.</source>
-        <translation>磁航向量测的标准差。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Field magnitude tolerance</source>
-        <translation>磁场强度容差</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>× reference</source>
-        <translation>× 参考值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Refuse readings whose |m| differs from the reference by more than this fraction.</source>
-        <translation>拒绝 |m| 与参考值相差超过此比例的读数。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Dip tolerance</source>
-        <translation>磁倾角容差</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Refuse readings whose dip angle differs from the reference by more than this.</source>
-        <translation>拒绝磁倾角与参考值相差超过此值的读数。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Heading innovation gate</source>
-        <translation>航向新息门限</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Refuse heading corrections larger than this.</source>
-        <translation>拒绝大于此值的航向校正。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Stance before aiding</source>
-        <translation>辅助前支撑时长</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Aid only after the stance has lasted this long.</source>
-        <translation>支撑相持续达到此时长后才进行辅助。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Prefilter</source>
-        <translation>预滤波</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Impulse rejection</source>
-        <translation>脉冲剔除</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Reject impulses</source>
-        <translation>剔除脉冲</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A single sample between two still ones that stands off their mean is a glitch; it is replaced by that mean.</source>
-        <translation>两个静止样本之间偏离其均值的单个样本是毛刺，用该均值替换。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Still: | |a| − g | below</source>
-        <translation>静止：| |a| − g | 小于</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A neighbour is still when its specific force is this close to g.</source>
-        <translation>相邻样本的比力与 g 相差在此范围内即为静止。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Still: |ω| below</source>
-        <translation>静止：|ω| 小于</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>And its angular rate below this.</source>
-        <translation>且其角速度小于此值。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Accelerometer impulse above</source>
-        <translation>加速度计脉冲大于</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>A sample this far from its neighbours&apos; mean is an impulse.</source>
-        <translation>与相邻样本均值相差这么多的样本即为脉冲。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Gyroscope impulse above</source>
-        <translation>陀螺仪脉冲大于</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Or with an angular rate this far from theirs.</source>
-        <translation>或其角速度与相邻样本相差这么多。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source>Wavelet denoising</source>
-        <translation>小波去噪</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Denoise accelerometer and gyroscope before the pipeline (off by default).</source>
-        <translation>在处理流程之前对加速度计和陀螺仪去噪（默认关闭）。</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Wavelet</source>
-        <translation>小波</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Daubechies or symlet filter of the transform.</source>
-        <translation>变换所用的 Daubechies 或 Symlet 滤波器。</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Decomposition level J</source>
-        <translation>分解层数 J</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>levels</source>
-        <translation>层</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Number of wavelet levels; 3 or fewer for walking data.</source>
-        <translation>小波分解层数；行走数据取 3 层或更少。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Threshold rule</source>
-        <translation>阈值规则</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How the detail-coefficient threshold is chosen.</source>
-        <translation>细节系数阈值的选取方式。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>rigrsure (Stein&apos;s unbiased risk)</source>
-        <translation>rigrsure（Stein 无偏风险）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>heursure (heuristic SURE)</source>
-        <translation>heursure（启发式 SURE）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>sqtwolog (universal)</source>
-        <translation>sqtwolog（通用阈值）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>minimaxi (minimax)</source>
-        <translation>minimaxi（极小极大）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Soft thresholding</source>
-        <translation>软阈值</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Shrink coefficients towards zero (soft) instead of cutting them (hard).</source>
-        <translation>将系数向零收缩（软阈值），而不是直接截断（硬阈值）。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Noise scaling</source>
-        <translation>噪声缩放</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How the threshold is scaled by the noise level.</source>
-        <translation>阈值按噪声水平缩放的方式。</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>one (no scaling)</source>
-        <translation>one（不缩放）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>sln (first-level noise)</source>
-        <translation>sln（第一层噪声）</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>mln (level-dependent noise)</source>
-        <translation>mln（逐层噪声）</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Live block length</source>
-        <translation>实时块长度</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sliding block of the live variant; sets its delay.</source>
-        <translation>实时版本的滑动块长度；决定其延迟。</translation>
-    </message>
-    <message>
-        <location line="+22"/>
         <source>The profile was not loaded: %1</source>
         <translation>未加载参数配置：%1</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>%1: these values lie outside the range the dialog accepts and were limited to it: %2.</source>
-        <translation>%1：以下数值超出对话框允许的范围，已被限制在范围内：%2。</translation>
-    </message>
-    <message>
-        <location line="+28"/>
+        <location line="+12"/>
         <source>The profile was not saved: %1</source>
         <translation>未保存参数配置：%1</translation>
     </message>
     <message>
         <location line="+35"/>
-        <location line="+5"/>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Load profile</source>
         <translation>加载参数配置</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="-3"/>
         <source>footnav profiles (*.json);;All files (*)</source>
         <translation>footnav 参数配置 (*.json);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+7"/>
         <location line="+5"/>
         <source>Save profile</source>
         <translation>保存参数配置</translation>
