@@ -442,6 +442,8 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
               {"rate_hz", round6(stats.rateHz)},
               {"lost_samples", stats.log.lostSamples},
               {"skipped_rows", stats.log.skippedRows},
+              // A byte stream read as a file: records its receiver could not use.
+              {"damaged_records", stats.log.streamDamaged},
               // Beside cli.md's keys: accelerometer samples at the sensor's range
               // (x-IMU3), and what the pipeline changed or clamped.
               {"accel_clipped_samples", stats.log.clippedSamples},

@@ -81,7 +81,13 @@ io::WalkLog readWalkLog(const std::string& path, const io::ReadOptions& read, st
 }
 
 std::string skippedRowsSentence(const io::LogStats& st) {
-  if (st.skippedRows == 0) return {};
+  std::string damaged;
+  if (st.streamDamaged > 0) {
+    damaged = std::to_string(st.streamDamaged) +
+              " damaged stream records skipped (bad check sums, unparsable lines, impossible "
+              "values)";
+  }
+  if (st.skippedRows == 0) return damaged;
   std::vector<std::string> causes;
   const auto add = [&](std::size_t n, const char* what) {
     if (n > 0) causes.push_back(std::to_string(n) + " " + what);
@@ -98,7 +104,7 @@ std::string skippedRowsSentence(const io::LogStats& st) {
     if (i > 0) s += i + 1 == causes.size() ? " and " : ", ";
     s += causes[i];
   }
-  return s;
+  return damaged.empty() ? s : s + "; " + damaged;
 }
 
 WalkFile loadWalkFile(const WalkFileRequest& req) {

@@ -263,6 +263,7 @@ void Worker::openFile(const LoadRequest& req) {
   ReceiverCounters counters;
   counters.lostSamples = log.stats.lostSamples;
   counters.badTextLines = log.stats.badRows;
+  counters.crcErrors = log.stats.streamDamaged;  // a capture's damaged records, as live
   walk->setCounters(counters);
   // Samples go compact first, then the reader's copy is freed (memory budget).
   for (const ImuSample& s : log.samples) walk->samples.append(toRecord(s));

@@ -63,6 +63,10 @@ struct LogStats {
   /// precede counts their lost_samples when seq does not show more.
   std::size_t recordedGaps = 0;
   std::size_t clippedSamples = 0;     ///< accelerometer at the sensor's range (x-IMU3 streams)
+  /// Byte streams read as files: records the receiver could not use (frames
+  /// with a bad CRC, text lines that did not parse, samples with impossible
+  /// values). The link's damage, counted and never fatal; not rows of a log.
+  std::size_t streamDamaged = 0;
   std::vector<std::string> warnings;  ///< first few messages "FILE:LINE: ...", capped
 };
 

@@ -35,13 +35,12 @@ void decodeFnb1OrText(std::span<const std::uint8_t> bytes, const std::string& na
   st.lostSamples = c.lostSamples;
   st.duplicateRows = c.duplicateSamples;
   st.nonIncreasingRows = c.nonIncreasingTime;
-  if (kind == StreamKind::Text) {
-    st.rows = c.textLines + c.badTextLines;
-    st.badRows = c.badTextLines;
-  } else {
-    st.rows = c.samples + c.rejectedSamples + c.duplicateSamples + c.nonIncreasingTime;
-  }
-  st.skippedRows = st.badRows + c.rejectedSamples + c.duplicateSamples + c.nonIncreasingTime;
+  // Rows are samples the receiver decoded (kept, repeated or not advancing);
+  // what it could not decode is the link's damage (streamDamaged).
+  st.skippedRows = c.duplicateSamples + c.nonIncreasingTime;
+  st.rows = log.samples.size() + st.skippedRows;
+  st.streamDamaged = c.rejectedSamples +
+                     (kind == StreamKind::Text ? c.badTextLines : c.crcErrors + c.badLengthFrames);
   if (kind == StreamKind::Fnb1 && (c.crcErrors > 0 || c.bytesSkipped > 0)) {
     say(st, name,
         "FNB1 stream: " + n(c.crcErrors) + " frames with a bad CRC, " + n(c.bytesSkipped) +
@@ -82,9 +81,10 @@ void decodeOpenShoe(std::span<const std::uint8_t> bytes, const std::string& name
   dec.finish();
   const openshoe::DecoderCounters& c = dec.counters();
   LogStats& st = log.stats;
-  st.rows = c.samples + c.rejectedSamples + c.duplicatePackages;
   st.duplicateRows = c.duplicatePackages;
-  st.skippedRows = c.rejectedSamples + c.duplicatePackages;
+  st.skippedRows = c.duplicatePackages;
+  st.rows = log.samples.size() + st.skippedRows;
+  st.streamDamaged = c.rejectedSamples + c.checksumErrors;
   st.lostSamples = c.lostPackages;
   if (c.checksumErrors > 0 || c.bytesSkipped > 0) {
     say(st, name,

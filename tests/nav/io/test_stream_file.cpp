@@ -45,7 +45,8 @@ TEST(StreamFile, ATextCaptureWithBrokenLinesOpensAsAWalk) {
     o.skipBadRows = skip;
     const WalkLog log = readLog(kVectors + "text.txt", o);
     EXPECT_EQ(log.format, LogFormat::Text);
-    EXPECT_EQ(log.stats.badRows, 4u);
+    EXPECT_EQ(log.stats.badRows, 0u);        // the link's damage, not bad rows of a log
+    EXPECT_EQ(log.stats.streamDamaged, 4u);  // the four broken lines
     expectSameSamples(log, readLog(kVectors + "text.csv"));
   }
 }
