@@ -158,6 +158,13 @@ double RunCollector::stationaryFraction() const {
   return m_count > 0 ? static_cast<double>(m_stance) / static_cast<double>(m_count) : 0.0;
 }
 
+std::function<void(std::size_t, std::size_t, std::vector<ImuSample>&)> storeFetch(
+    const Walk& walk) {
+  return [&walk](std::size_t from, std::size_t to, std::vector<ImuSample>& out) {
+    for (std::size_t k = from; k < to; ++k) out.push_back(toSample(walk.samples[k]));
+  };
+}
+
 RunSetup runSetupFor(const Walk& walk, const PipelineConfig& cfg) {
   RunSetup s;
   s.config = cfg;
@@ -170,13 +177,8 @@ RunSetup runSetupFor(const Walk& walk, const PipelineConfig& cfg) {
 
 double nominalRateHz(double announcedHz, std::span<const ImuSample> samples) {
   if (announcedHz > 0.0) return announcedHz;
-  std::vector<double> dt;
-  dt.reserve(samples.size());
-  for (std::size_t i = 1; i < samples.size(); ++i) dt.push_back(samples[i].t - samples[i - 1].t);
-  if (dt.empty()) return 100.0;
-  const auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
-  std::nth_element(dt.begin(), mid, dt.end());
-  return *mid > 0.0 ? 1.0 / *mid : 100.0;
+  const double median = io::medianRateHz(samples);  // the readers' own guess
+  return median > 0.0 ? median : 100.0;
 }
 
 bool needsHeadingAlignment(const RunSetup& setup, bool hasMag) {
@@ -381,6 +383,16 @@ void RunHost::push(std::span<const ImuSample> samples, double announcedRateHz) {
   m_busySeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+void RunHost::pushStored(std::size_t count, const Fetch& fetch, double announcedRateHz) {
+  std::vector<ImuSample> block;
+  constexpr std::size_t kBlock = 2048;
+  for (std::size_t i = 0; i < count; i += kBlock) {
+    block.clear();
+    fetch(i, std::min(count, i + kBlock), block);
+    push(block, announcedRateHz);
+  }
+}
+
 void RunHost::finish(double announcedRateHz) {
   if (m_finished) return;
   m_finished = true;
@@ -525,18 +537,11 @@ WalkRun runWalkAgain(const Walk& walk) {
   RunCollector& run = *out.run;
   RunHost host(out.setup, [&run](const std::vector<NavEpoch>& b) { run.addAll(b); });
   const std::size_t n = walk.samples.size();
-  const auto fetch = [&walk](std::size_t from, std::size_t to, std::vector<ImuSample>& v) {
-    for (std::size_t k = from; k < to; ++k) v.push_back(toSample(walk.samples[k]));
-  };
+  const auto fetch = storeFetch(walk);
   if (walk.origin() == Walk::Origin::File) {
     (void)host.runRecorded(n, fetch, walk.rateHz, walk.hasMag);
   } else {
-    std::vector<ImuSample> block;
-    for (std::size_t i = 0; i < n; i += 2048) {
-      block.clear();
-      fetch(i, std::min(n, i + 2048), block);
-      host.push(block, walk.rateHz);
-    }
+    host.pushStored(n, fetch, walk.rateHz);
     host.finish(walk.rateHz);
   }
   run.close();

@@ -48,6 +48,10 @@ struct RunSetup {
 /// pipeline's alignment), else the truth's yaw, else 0.
 [[nodiscard]] StartPose startPose(const RunSetup& setup, bool logHasMag);
 
+/// RunHost::Fetch over a window's walk store (the samples as read).
+[[nodiscard]] std::function<void(std::size_t, std::size_t, std::vector<ImuSample>&)> storeFetch(
+    const Walk& walk);
+
 /// The setup of a window's walk: its references, its source as the log name
 /// and `cfg`; config_source "defaults" when cfg is the default, else "settings".
 [[nodiscard]] RunSetup runSetupFor(const Walk& walk, const PipelineConfig& cfg);
@@ -149,6 +153,8 @@ class RunHost {
   /// A stream: the next samples as they come. `announcedRateHz` > 0 once the
   /// module said its rate.
   void push(std::span<const ImuSample> samples, double announcedRateHz = 0.0);
+  /// push() over `count` stored samples, block by block (a live walk run again).
+  void pushStored(std::size_t count, const Fetch& fetch, double announcedRateHz);
   /// End of the stream: the held and last epochs go out.
   void finish(double announcedRateHz = 0.0);
 

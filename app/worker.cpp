@@ -62,14 +62,8 @@ class Worker::Processor {
   /// A stored walk, whole (a file, its re-run): RunHost::runRecorded over the
   /// store. `progress(i)` is asked every block; false stops early.
   bool runStored(std::size_t count, const std::function<bool(std::size_t)>& progress) {
-    const ChunkedStore<SampleRec>& samples = m_walk.samples;
-    return m_host.runRecorded(
-        count,
-        [&samples](std::size_t from, std::size_t to, std::vector<ImuSample>& out) {
-          for (std::size_t k = from; k < to; ++k) out.push_back(toSample(samples[k]));
-        },
-        m_walk.rateHz, m_walk.hasMag,
-        [&progress](std::size_t i, std::size_t) { return progress(i); });
+    return m_host.runRecorded(count, storeFetch(m_walk), m_walk.rateHz, m_walk.hasMag,
+                              [&progress](std::size_t i, std::size_t) { return progress(i); });
   }
 
   /// A stream (live, or the re-run of a walk that was live): samples as they come.
@@ -77,14 +71,7 @@ class Worker::Processor {
     m_host.push(s, announcedRateHz);
   }
   void pushStored(std::size_t count, double rateHz) {
-    std::vector<ImuSample> block;
-    constexpr std::size_t kBlock = 2048;
-    for (std::size_t i = 0; i < count; i += kBlock) {
-      block.clear();
-      for (std::size_t k = i; k < std::min(count, i + kBlock); ++k)
-        block.push_back(toSample(m_walk.samples[k]));
-      m_host.push(block, rateHz);
-    }
+    m_host.pushStored(count, storeFetch(m_walk), rateHz);
   }
 
   /// The end of the walk (file) or of the stream.

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <iosfwd>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -62,7 +63,7 @@ struct LogStats {
   /// `# gap:` lines (outages the recorder wrote, docs/link.md); the gap they
   /// precede counts their lost_samples when seq does not show more.
   std::size_t recordedGaps = 0;
-  std::size_t clippedSamples = 0;     ///< accelerometer at the sensor's range (x-IMU3 streams)
+  std::size_t clippedSamples = 0;  ///< accelerometer at the sensor's range (x-IMU3 streams)
   /// Byte streams read as files: records the receiver could not use (frames
   /// with a bad CRC, text lines that did not parse, samples with impossible
   /// values). The link's damage, counted and never fatal; not rows of a log.
@@ -90,7 +91,7 @@ struct ReadOptions {
 
 /// 1 / the median sample interval (0 with fewer than two samples or no
 /// interval): the one rate guess of every reader, the window and the CLI.
-[[nodiscard]] double medianRateHz(const std::vector<ImuSample>& samples);
+[[nodiscard]] double medianRateHz(std::span<const ImuSample> samples);
 
 /// Reads a walk log from a file (any supported layout, and the byte streams
 /// of nav/io/stream_file.hpp, told apart by content). Throws InputError.

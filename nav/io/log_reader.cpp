@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -262,7 +263,7 @@ class RowParser {
          a.hasSeq == b.hasSeq && a.seq == b.seq;
 }
 
-[[nodiscard]] double medianInterval(const std::vector<ImuSample>& samples) {
+[[nodiscard]] double medianInterval(std::span<const ImuSample> samples) {
   if (samples.size() < 2) return 0.0;
   std::vector<double> dts;
   dts.reserve(samples.size() - 1);
@@ -438,7 +439,7 @@ void decideRate(WalkLog& log, const std::string& name) {
 
 }  // namespace
 
-double medianRateHz(const std::vector<ImuSample>& samples) {
+double medianRateHz(std::span<const ImuSample> samples) {
   const double dt = medianInterval(samples);
   return dt > 0.0 ? 1.0 / dt : 0.0;
 }
