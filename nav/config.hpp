@@ -139,9 +139,11 @@ struct OekfConfig {
   /// the weighted innovation obeys v~^T v~ <= kappa^2 tr(S), so lambda must lie
   /// in ((kappa^2 + m - 1)/m, kappa^2) = (3.67, 9) for m = 3 for the test to
   /// fire at all: 7 fires when the whole innovation vector is off (divergence),
-  /// never on a single clipped component (an outlier). algorithms.md 8 proposes
-  /// 10, which with kappa = 3 can never fire; see docs/decisions.md.
-  double lambda = 7.0;
+  /// never on a single clipped component (an outlier). The default is
+  /// algorithms.md 8's 10, which with kappa = 3 never fires: measured on the
+  /// robustness suite, the fading it triggers at stance onsets made the OEKF
+  /// worse than the KF (docs/decisions.md "The divergence test's fading").
+  double lambda = 10.0;
   double rho = 0.95;              ///< forgetting of the innovation covariance V_k
   double beta = 1.0;              ///< softening factor
   double muMax = 10.0;            ///< cap of the fading factor
@@ -211,6 +213,12 @@ struct PipelineConfig {
   double dtMinFactor = 0.5;
   double dtMaxFactor = 2.0;
   double maxStepSeconds = 0.5;  ///< s, a longer step (short of a gap) is integrated as this
+  /// Integrate with the sensor's regular clock behind the time stamps: each
+  /// step is the whole number of nominal periods nearest to the stamps' step,
+  /// the clock's phase following the stamps' mean, so jitter is left out and
+  /// lost samples kept (SampleClock, docs/decisions.md "A regular sensor
+  /// clock"). Off: the stamps' own steps.
+  bool regularClock = true;
   /// A step longer than this is a gap in the data (lost rows, a NaN block, a
   /// time jump, a reconnect): never integrated. Every estimator holds its
   /// state until the next stance, then resumes there with the displacement

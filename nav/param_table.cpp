@@ -126,6 +126,11 @@ std::vector<Param> ParamRows::build() {
       "maxStepSeconds", tr("Longest integrated step"), tr("s"),
       tr("A longer step, short of a gap, is integrated as this long."),
       [](auto& c) -> auto& { return c.maxStepSeconds; }, 1e-3, 60.0);
+  flag(
+      "regularClock", tr("Regular sensor clock"),
+      tr("Integrate whole periods of the sensor's clock behind the time stamps: jitter left out, "
+         "lost samples kept."),
+      [](auto& c) -> auto& { return c.regularClock; });
   real(
       "gapSeconds", tr("Gap in the data"), tr("s"),
       tr("A longer step (lost rows, a reconnect) is never integrated: the estimators hold until "

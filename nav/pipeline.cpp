@@ -6,6 +6,7 @@
 #include "nav/attitude/fusion.hpp"
 #include "nav/attitude/rotation.hpp"
 #include "nav/filters/estimators.hpp"
+#include "nav/ins/sample_clock.hpp"
 #include "nav/zupt/detector.hpp"
 
 #include <algorithm>
@@ -129,6 +130,7 @@ struct Pipeline::Impl {
 
   void run(const ImuSample& s, const DetectorStats& st, std::vector<NavEpoch>& out) {
     double dt = first ? 0.0 : s.t - lastT;
+    if (first) clock.restart(s.t);
     first = false;
     const double prevT = lastT;
     lastT = s.t;
@@ -166,6 +168,9 @@ struct Pipeline::Impl {
       fusion.setAttitude(Eigen::AngleAxisd(g.turn, Vec3::UnitZ()) * level);
       pendingResume = g;
       dt = 0.0;
+      clock.restart(s.t);
+    } else if (cfg.regularClock && dt > 0.0) {
+      dt = clock.step(s.t);
     }
     dt = std::clamp(dt, 0.0, cfg.maxStepSeconds);
 
@@ -273,6 +278,7 @@ struct Pipeline::Impl {
   std::size_t stillCount = 0;
   bool first = true;
   double lastT = 0.0;
+  SampleClock clock{1.0 / rateHz};
   bool prevStance = false;
   std::size_t stanceSamples = 0;
   std::size_t clamped = 0;

@@ -473,7 +473,7 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+76"/>
+        <location line="+81"/>
         <location line="+27"/>
         <location line="+4"/>
         <location line="+29"/>
@@ -485,7 +485,7 @@
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-391"/>
+        <location line="-396"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>Local gravity, the same value in the detector and the mechanization.</translation>
     </message>
@@ -522,7 +522,7 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+4"/>
+        <location line="+9"/>
         <location line="+14"/>
         <location line="+4"/>
         <location line="+25"/>
@@ -541,12 +541,22 @@
         <translation>s</translation>
     </message>
     <message>
-        <location line="-418"/>
+        <location line="-423"/>
         <source>A longer step, short of a gap, is integrated as this long.</source>
         <translation>A longer step, short of a gap, is integrated as this long.</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Regular sensor clock</source>
+        <translation>Regular sensor clock</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Integrate whole periods of the sensor&apos;s clock behind the time stamps: jitter left out, lost samples kept.</source>
+        <translation>Integrate whole periods of the sensor&apos;s clock behind the time stamps: jitter left out, lost samples kept.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Gap in the data</source>
         <translation>Gap in the data</translation>
     </message>
@@ -1778,7 +1788,7 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+215"/>
+        <location filename="../app/worker.cpp" line="+202"/>
         <source>Reading</source>
         <translation>Reading</translation>
     </message>
@@ -1793,7 +1803,7 @@
         <translation>%1 holds no samples.</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+51"/>
         <source>Processing</source>
         <translation>Processing</translation>
     </message>

@@ -470,7 +470,7 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+76"/>
+        <location line="+81"/>
         <location line="+27"/>
         <location line="+4"/>
         <location line="+29"/>
@@ -482,7 +482,7 @@
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-391"/>
+        <location line="-396"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
     </message>
@@ -519,7 +519,7 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+4"/>
+        <location line="+9"/>
         <location line="+14"/>
         <location line="+4"/>
         <location line="+25"/>
@@ -538,12 +538,22 @@
         <translation>s</translation>
     </message>
     <message>
-        <location line="-418"/>
+        <location line="-423"/>
         <source>A longer step, short of a gap, is integrated as this long.</source>
         <translation>更长但未构成间断的步长按此长度积分。</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>Regular sensor clock</source>
+        <translation>规则传感器时钟</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Integrate whole periods of the sensor&apos;s clock behind the time stamps: jitter left out, lost samples kept.</source>
+        <translation>按时间戳背后传感器时钟的整周期积分：去除抖动，保留丢失的采样。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Gap in the data</source>
         <translation>数据间断</translation>
     </message>
@@ -1775,7 +1785,7 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+215"/>
+        <location filename="../app/worker.cpp" line="+202"/>
         <source>Reading</source>
         <translation>读取中</translation>
     </message>
@@ -1790,7 +1800,7 @@
         <translation>%1 中没有样本。</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+51"/>
         <source>Processing</source>
         <translation>处理中</translation>
     </message>

@@ -57,7 +57,7 @@ class TestCliParams : public QObject {
       const QJsonObject o = v.toObject();
       QVERIFY(o.contains(QStringLiteral("help")) && o.contains(QStringLiteral("range")));
       if (o[QStringLiteral("key")] == QStringLiteral("oekf.lambda")) {
-        QCOMPARE(o[QStringLiteral("default")].toDouble(), 7.0);
+        QCOMPARE(o[QStringLiteral("default")].toDouble(), 10.0);
         QCOMPARE(o[QStringLiteral("value")].toDouble(), 5.0);
         QCOMPARE(o[QStringLiteral("max")].toDouble(), 1e6);
         seen = true;

@@ -91,7 +91,7 @@ class TestExportReport : public QObject {
     for (const char* s :
          {"walk.csv", "INS", "KF", "OEKF", "(Table 4)", "East RMSE", "North residual rate", "CEP95",
           "East error", "North error", "lost samples", "frames ok", "detector.accVarMax = 0.15",
-          "oekf.lambda = 7", "oekf.rho = 0.95", "kf.sigmaZupt = 0.01 m/s",
+          "oekf.lambda = 10", "oekf.rho = 0.95", "kf.sigmaZupt = 0.01 m/s",
           "detector.gyroMax = 0.25 rad/s", "detector.type = multi-condition"}) {
       QVERIFY2(text.contains(QString::fromUtf8(s)), s);
     }

@@ -69,7 +69,7 @@ class TestSettingsDialog : public QObject {
     SettingsDialog dlg;
     QCOMPARE(dlg.findChild<QLabel*>("detector.accVarMax.default")->text(),
              QStringLiteral("default: 0.15"));
-    QCOMPARE(dlg.findChild<QLabel*>("oekf.lambda.default")->text(), QStringLiteral("default: 7"));
+    QCOMPARE(dlg.findChild<QLabel*>("oekf.lambda.default")->text(), QStringLiteral("default: 10"));
     QCOMPARE(dlg.findChild<QLabel*>("kf.noise.accBiasWalk.default")->text(),
              QStringLiteral("default: 0.0001"));
     QVERIFY(dlg.editor("kf.noise.gyroNoise")->toolTip().contains(QStringLiteral("rad/s/√Hz")));

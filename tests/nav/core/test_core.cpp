@@ -374,6 +374,7 @@ TEST(Oekf, FadingFactorRisesWhenTheModelIsWrong) {
   FilterHarness h;
   h.kf.noise.accNoise = 1e-4;  // far too confident a model
   h.oekf.sageHusa = false;
+  h.oekf.lambda = 7.0;  // inside (3.67, 9), where the clipped innovation can fire it
   OekfEstimator oekf(h.kf, h.oekf, h.mag, kG);
   oekf.reset(h.init);
   StepContext ctx;
