@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -126,8 +127,14 @@ int main(int argc, char** argv) {
     const robustness::WalkSpec& w = design[static_cast<std::size_t>(dumpSeed - 1)];
     sim::SimConfig sc = w.sim;
     const sim::SimResult r = sim::simulate(sc);
-    io::writeLogFile(dumpDir + "/walk.csv", r.log);
-    io::writeTruthFile(dumpDir + "/truth.csv", r.truth);
+    try {
+      std::filesystem::create_directories(dumpDir);
+      io::writeLogFile(dumpDir + "/walk.csv", r.log);
+      io::writeTruthFile(dumpDir + "/truth.csv", r.truth);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "footnav_robustness: --dump: %s\n", e.what());
+      return 3;
+    }
     std::fprintf(stderr, "walk %d: %s %s %s Hz %s (faults %s), %zu rows, %.1f s\n", w.seed,
                  w.gait.c_str(), w.imu.c_str(), w.rate.c_str(), w.fault.c_str(),
                  sc.faults.toString().c_str(), r.log.samples.size(),
