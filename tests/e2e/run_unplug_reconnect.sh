@@ -8,6 +8,9 @@ start_record --out "$WORK/rec.csv" --reconnect-timeout 5
 stop_record_at_end_of_stream
 [ "$REC_STATUS" -eq 0 ] || fail "record failed"
 grep -q "Reconnected" "$WORK/rec.err" || fail "record did not reconnect"
+# The device prints its counters once it has seen the receiver close the
+# port, which can be after record has exited: wait for them.
+wait_for_text "$WORK/vd.err" "counters:" 10
 sent=$(counter "$WORK/vd.err" samples_sent)
 outage=$(counter "$WORK/vd.err" unplugged_samples)
 got=$(counter "$WORK/rec.err" samples)

@@ -11,6 +11,7 @@ wait "$VD"; vrc=$?
 [ "$vrc" -eq 0 ] || fail "virtual-device exited $vrc"
 grep -q "stopped: interrupted" "$WORK/rec.err" || fail "record did not say why it stopped"
 "$COMPARE" --sim paper 100 4 "$WORK/rec.csv" || fail "recorded log differs from what was sent"
+wait_for_text "$WORK/vd.err" "counters:" 10  # printed after the receiver closes the port
 sent=$(counter "$WORK/vd.err" samples_sent)
 got=$(counter "$WORK/rec.err" samples)
 lost=$(counter "$WORK/rec.err" lost_samples)

@@ -10,6 +10,7 @@ stop_record_at_end_of_stream
 [ "$REC_STATUS" -eq 0 ] || fail "record exited $REC_STATUS after SIGINT"
 wait "$VD"
 grep -q "protocol=x-imu3 form=mixed" "$WORK/rec.err" || fail "the stream did not switch from ASCII to binary"
+wait_for_text "$WORK/vd.err" "counters:" 10  # printed after the receiver closes the port
 sent=$(counter "$WORK/vd.err" samples_sent)
 got=$(counter "$WORK/rec.err" samples)
 lost=$(counter "$WORK/rec.err" lost_samples)

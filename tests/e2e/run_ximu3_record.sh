@@ -18,6 +18,7 @@ grep -q "^# device: .*serial_number=0F00DF00" "$WORK/rec.csv" || fail "no serial
 grep -q "^# device: .*firmware_version=v1.0.0" "$WORK/rec.csv" || fail "no firmware in the log header"
 grep -q "^# rate_hz: 400" "$WORK/rec.csv" || fail "the log header does not say 400 Hz"
 "$COMPARE" --sim paper 400 5 "$WORK/rec.csv" --ximu3 || fail "recorded log differs from what was sent"
+wait_for_text "$WORK/vd.err" "counters:" 10  # printed after the receiver closes the port
 sent=$(counter "$WORK/vd.err" samples_sent)
 got=$(counter "$WORK/rec.err" samples)
 lost=$(counter "$WORK/rec.err" lost_samples)
