@@ -462,6 +462,8 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
               {"impulses_replaced", stats.impulsesReplaced},
               {"irregular_steps", stats.irregularSteps},
               {"missing_rows", stats.log.missingRows},
+              // t jumps with seq running on, read as one period (LogStats::clockJumps).
+              {"clock_jumps", stats.log.clockJumps},
               // Gaps never integrated: held until the next stance (Pipeline::counters).
               {"gaps", stats.counters.gaps},
               {"gap_s", round6(stats.counters.gapSeconds)},

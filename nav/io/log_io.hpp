@@ -64,6 +64,10 @@ struct LogStats {
   /// precede counts their lost_samples when seq does not show more.
   std::size_t recordedGaps = 0;
   std::size_t clippedSamples = 0;  ///< accelerometer at the sensor's range (x-IMU3 streams)
+  /// Forward jumps of t (> 0.1 s and 10 periods) across which seq runs on with
+  /// no `# gap:` record: the clock jumped, not the data. t after each is moved
+  /// back so the step is one period (log-format.md notes, docs/decisions.md).
+  std::size_t clockJumps = 0;
   /// Byte streams read as files: records the receiver could not use (frames
   /// with a bad CRC, text lines that did not parse, samples with impossible
   /// values). The link's damage, counted and never fatal; not rows of a log.
@@ -97,6 +101,11 @@ struct ReadOptions {
 /// of nav/io/stream_file.hpp, told apart by content). Throws InputError.
 [[nodiscard]] WalkLog readLog(const std::string& path, const ReadOptions& opts = {});
 /// Same, from text already in memory; `name` is used in messages.
+/// What the footnav log reader does to t after reading (LogStats::clockJumps),
+/// for a WalkLog made elsewhere (a simulation, a test): a forward jump of t
+/// across which seq runs on is read as one period. No recorded outages.
+void foldClockJumps(WalkLog& log);
+
 [[nodiscard]] WalkLog parseLog(std::string_view text, const std::string& name,
                                const ReadOptions& opts = {});
 

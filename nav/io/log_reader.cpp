@@ -295,6 +295,40 @@ struct GapRecord {
   return lost;
 }
 
+/// A forward jump of t across which the module's sequence counter runs on
+/// (b.seq = a.seq + 1) and no outage was recorded: no sample is missing, so
+/// no time passed in the module between the two; a host clock that was set,
+/// a stamp that stalled. Read as one period (LogStats::clockJumps): the
+/// navigation would otherwise take it for a gap and bridge it with the
+/// walking speed. A recorded outage (`# gap:`) is left alone: a module that
+/// pauses while unplugged keeps its seq, but the foot walked on.
+void foldClockJumps(WalkLog& log, const std::vector<std::size_t>& lines, const std::string& name,
+                    const std::vector<GapRecord>& recorded) {
+  if (log.rateHz <= 0.0 || log.samples.size() < 2) return;
+  const double period = 1.0 / log.rateHz;
+  const double jump = std::max(0.1, 10.0 * period);
+  auto rec = recorded.begin();
+  double shift = 0.0;
+  double prevRaw = log.samples.front().t;
+  for (std::size_t i = 1; i < log.samples.size(); ++i) {
+    ImuSample& b = log.samples[i];
+    const ImuSample& a = log.samples[i - 1];
+    const double raw = b.t;
+    const double dt = raw - prevRaw;
+    prevRaw = raw;
+    while (rec != recorded.end() && rec->before < i) ++rec;
+    const bool recordedHere = rec != recorded.end() && rec->before == i;
+    if (a.hasSeq && b.hasSeq && b.seq == a.seq + 1 && dt > jump && !recordedHere) {
+      shift += dt - period;
+      if (log.stats.clockJumps++ < 5) {
+        addWarning(log.stats, where(name, lines[i]) + "t jumps by " + std::to_string(dt) +
+                                  " s while seq runs on (no sample lost): read as one period");
+      }
+    }
+    b.t = raw - shift;
+  }
+}
+
 void countGaps(WalkLog& log, const std::vector<std::size_t>& lines, const std::string& name,
                const std::vector<GapRecord>& recorded = {}) {
   if (log.rateHz <= 0.0) return;
@@ -621,10 +655,17 @@ WalkLog parseLogText(std::string_view text, const std::string& name, const ReadO
                            [](const ImuSample& x) { return x.hasMag(); });
   finishMeta(log, name, zeroVelRows, zeroVelOn);
   decideRate(log, name);
+  foldClockJumps(log, sampleLines, name, recordedGaps);
   countGaps(log, sampleLines, name, recordedGaps);
   return log;
 }
 
 }  // namespace
+
+void foldClockJumps(WalkLog& log) {
+  std::vector<std::size_t> rows(log.samples.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i + 1;
+  foldClockJumps(log, rows, "log", {});
+}
 
 }  // namespace footnav::io

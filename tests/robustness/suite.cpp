@@ -1,6 +1,7 @@
 #include "suite.hpp"
 
 #include "nav/eval/metrics.hpp"
+#include "nav/io/log_io.hpp"
 #include "nav/sim/random.hpp"
 
 #include <nlohmann/json.hpp>
@@ -261,7 +262,22 @@ std::vector<WalkSpec> design(int walks) {
 }
 
 WalkResult runWalk(const WalkSpec& spec, const PipelineConfig& cfg) {
-  const sim::SimResult r = sim::simulate(spec.sim);
+  sim::SimResult r = sim::simulate(spec.sim);
+  // As the footnav log reader reads the log written from it: a clock jump
+  // with seq running on is read as one period. The truth followed the
+  // log's clock across the jump, so it moves back with it.
+  std::vector<double> rawT;
+  rawT.reserve(r.log.samples.size());
+  for (const ImuSample& s : r.log.samples) rawT.push_back(s.t);
+  io::foldClockJumps(r.log);
+  if (r.log.stats.clockJumps > 0) {
+    for (TruthPoint& tp : r.truth) {
+      const auto it = std::upper_bound(rawT.begin(), rawT.end(), tp.t);
+      if (it == rawT.begin()) continue;
+      const auto i = static_cast<std::size_t>(it - rawT.begin()) - 1;
+      tp.t -= rawT[i] - r.log.samples[i].t;
+    }
+  }
   WalkResult w;
   w.seed = spec.seed;
   w.gait = spec.gait;

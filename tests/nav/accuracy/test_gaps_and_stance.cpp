@@ -2,6 +2,7 @@
 // adaptive stance detector with its watchdog finds stances that the fixed
 // thresholds miss (DetectorConfig::adaptive, watchdog).
 #include "nav/eval/metrics.hpp"
+#include "nav/io/log_io.hpp"
 #include "nav/pipeline.hpp"
 #include "nav/sim/simulator.hpp"
 #include "nav/zupt/detector.hpp"
@@ -78,6 +79,31 @@ TEST(Gaps, NeverIntegratedAndCounted) {
   blind.gapSeconds = 100.0;  // the old behaviour: integrated as one clamped step
   const Result b = run(gapped, blind, w.log.rateHz, start);
   EXPECT_GT(rmse(b.epochs, 2, w.truth), rmse(r.epochs, 2, w.truth));
+}
+
+TEST(Gaps, AClockJumpWithNoSampleLostIsNotAGap) {
+  // t jumps 1.5 s forward while the sequence counter runs on: the samples are
+  // contiguous, only the clock jumped. The reader reads it as one period
+  // (io::foldClockJumps), so the navigation sees no gap.
+  const sim::SimResult w = squareWalk(true);
+  ASSERT_TRUE(w.log.samples.front().hasSeq);
+  io::WalkLog jumped = w.log;
+  const std::size_t n = jumped.samples.size();
+  for (std::size_t i = n * 35 / 100; i < n; ++i) jumped.samples[i].t += 1.5;
+  io::WalkLog folded = jumped;
+  io::foldClockJumps(folded);
+  EXPECT_EQ(folded.stats.clockJumps, 1u);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(folded.samples[i].t, w.log.samples[i].t, 1e-9);
+  StartPose start;
+  start.position = w.truth.front().p;
+  const Result r = run(folded.samples, PipelineConfig{}, w.log.rateHz, start);
+  EXPECT_EQ(r.counters.gaps, 0u);
+  // Without a sequence counter nothing tells the jump from lost data: a gap.
+  for (ImuSample& s : jumped.samples) s.hasSeq = false;
+  io::WalkLog noSeq = jumped;
+  io::foldClockJumps(noSeq);
+  EXPECT_EQ(noSeq.stats.clockJumps, 0u);
+  EXPECT_EQ(run(noSeq.samples, PipelineConfig{}, w.log.rateHz, start).counters.gaps, 1u);
 }
 
 TEST(Gaps, CleanWalkUnchanged) {

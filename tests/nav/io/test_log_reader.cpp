@@ -140,6 +140,33 @@ TEST(FootnavReader, SeqCountsLossesWhenPresent) {
   EXPECT_EQ(log.stats.gaps, 1u);
 }
 
+TEST(FootnavReader, AClockJumpWithSeqRunningOnIsReadAsOnePeriod) {
+  std::string text = "# footnav log v1\n# rate_hz: 100\nt,ax,ay,az,gx,gy,gz,seq\n";
+  for (int i = 0; i < 20; ++i) {
+    const double t = 0.01 * i + (i >= 10 ? 2.0 : 0.0);  // the clock jumps 2 s at row 10
+    text += std::to_string(t) + ",0,0,9.8,0,0,0," + std::to_string(100 + i) + "\n";
+  }
+  const WalkLog log = parseLog(text, "jump.csv");
+  EXPECT_EQ(log.stats.clockJumps, 1u);
+  EXPECT_EQ(log.stats.gaps, 0u);
+  EXPECT_NEAR(log.samples[10].t - log.samples[9].t, 0.01, 1e-9);
+  EXPECT_NEAR(log.samples.back().t, 0.19, 1e-9);
+  ASSERT_FALSE(log.stats.warnings.empty());
+  EXPECT_EQ(log.stats.warnings[0].rfind("jump.csv:14: t jumps by", 0), 0u) << log.stats.warnings[0];
+  // A recorded outage there: a module that paused keeps its seq, but time
+  // passed; t stays as it is and the record's count is the gap.
+  std::string paused = "# footnav log v1\n# rate_hz: 100\nt,ax,ay,az,gx,gy,gz,seq\n";
+  for (int i = 0; i < 20; ++i) {
+    if (i == 10) paused += "# gap: from_s=0.09, to_s=2.1, lost_samples=200, cause=unplugged\n";
+    const double t = 0.01 * i + (i >= 10 ? 2.0 : 0.0);
+    paused += std::to_string(t) + ",0,0,9.8,0,0,0," + std::to_string(100 + i) + "\n";
+  }
+  const WalkLog p = parseLog(paused, "paused.csv");
+  EXPECT_EQ(p.stats.clockJumps, 0u);
+  EXPECT_NEAR(p.samples[10].t - p.samples[9].t, 2.01, 1e-9);
+  EXPECT_EQ(p.stats.gaps, 1u);
+}
+
 TEST(FootnavReader, NonIncreasingAndDuplicateRowsSkippedAndCounted) {
   std::string text = kHead + row(0.00) + row(0.01) + row(0.01) + row(0.005) + row(0.02);
   const WalkLog log = parseLog(text, "order.csv");
