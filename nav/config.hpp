@@ -78,6 +78,12 @@ struct DetectorConfig {
   double watchdogBoost = 1.3;
   double watchdogMax = 8.0;
   double gaitGyro = 1.5;  ///< rad/s, a swing's rate: below it the foot is not walking
+  /// s, the shortest foot-flat the watchdog looks for (0: off). When it has
+  /// acted twice with no stance between (a run, a fast walk whose flat is
+  /// shorter than the windows), the variance and median windows shrink to a
+  /// third of this and the shortest stance to this, until the full windows
+  /// find stance again (docs/decisions.md "Short stances").
+  double watchdogShortStance = 0.03;
 };
 
 /// Continuous-time noise densities of the error-state model (2.2).

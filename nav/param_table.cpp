@@ -304,6 +304,11 @@ std::vector<Param> ParamRows::build() {
       "detector.gaitGyro", tr("Gait rate"), tr("rad/s"),
       tr("Peak rate of the last window above which the foot is taken to be walking."),
       [](auto& c) -> auto& { return c.detector.gaitGyro; }, 0.0, 1000.0);
+  real(
+      "detector.watchdogShortStance", tr("Shortest stance the watchdog seeks"), tr("s"),
+      tr("After two watchdog actions without stance the windows shrink to find a flat this short "
+         "(a run); 0 turns this off."),
+      [](auto& c) -> auto& { return c.detector.watchdogShortStance; }, 0.0, 1.0);
   page(tr("KF"));
   section(tr("Process noise densities"));
   real(

@@ -477,7 +477,7 @@
         <location line="+27"/>
         <location line="+4"/>
         <location line="+29"/>
-        <location line="+82"/>
+        <location line="+87"/>
         <location line="+125"/>
         <location line="+41"/>
         <location line="+8"/>
@@ -485,7 +485,7 @@
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-396"/>
+        <location line="-401"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>Local gravity, the same value in the detector and the mechanization.</translation>
     </message>
@@ -532,7 +532,8 @@
         <location line="+5"/>
         <location line="+21"/>
         <location line="+4"/>
-        <location line="+174"/>
+        <location line="+32"/>
+        <location line="+147"/>
         <location line="+8"/>
         <location line="+8"/>
         <location line="+26"/>
@@ -541,7 +542,7 @@
         <translation>s</translation>
     </message>
     <message>
-        <location line="-423"/>
+        <location line="-428"/>
         <source>A longer step, short of a gap, is integrated as this long.</source>
         <translation>A longer step, short of a gap, is integrated as this long.</translation>
     </message>
@@ -572,13 +573,13 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+190"/>
+        <location line="+195"/>
         <location line="+16"/>
         <source>m/s</source>
         <translation>m/s</translation>
     </message>
     <message>
-        <location line="-205"/>
+        <location line="-210"/>
         <source>Walking-speed uncertainty that widens the position covariance over a gap.</source>
         <translation>Walking-speed uncertainty that widens the position covariance over a gap.</translation>
     </message>
@@ -596,7 +597,7 @@
         <location line="+39"/>
         <location line="+21"/>
         <location line="+45"/>
-        <location line="+62"/>
+        <location line="+67"/>
         <location line="+4"/>
         <location line="+137"/>
         <location line="+8"/>
@@ -604,7 +605,7 @@
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-370"/>
+        <location line="-375"/>
         <source>Heading uncertainty gained per second of gap.</source>
         <translation>Heading uncertainty gained per second of gap.</translation>
     </message>
@@ -660,7 +661,7 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+168"/>
+        <location line="+173"/>
         <location line="+143"/>
         <location line="+8"/>
         <location line="+4"/>
@@ -668,7 +669,7 @@
         <translation>deg</translation>
     </message>
     <message>
-        <location line="-322"/>
+        <location line="-327"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>Angle from true to magnetic north, east positive; turns magnetic heading into true.</translation>
     </message>
@@ -679,14 +680,14 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+209"/>
+        <location line="+214"/>
         <location line="+35"/>
         <location line="+41"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location line="-284"/>
+        <location line="-289"/>
         <source>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</source>
         <translation>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</translation>
     </message>
@@ -1070,7 +1071,17 @@
         <translation>Peak rate of the last window above which the foot is taken to be walking.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Shortest stance the watchdog seeks</source>
+        <translation>Shortest stance the watchdog seeks</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After two watchdog actions without stance the windows shrink to find a flat this short (a run); 0 turns this off.</source>
+        <translation>After two watchdog actions without stance the windows shrink to find a flat this short (a run); 0 turns this off.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>KF</source>
         <translation>KF</translation>
     </message>

@@ -474,7 +474,7 @@
         <location line="+27"/>
         <location line="+4"/>
         <location line="+29"/>
-        <location line="+82"/>
+        <location line="+87"/>
         <location line="+125"/>
         <location line="+41"/>
         <location line="+8"/>
@@ -482,7 +482,7 @@
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-396"/>
+        <location line="-401"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
     </message>
@@ -529,7 +529,8 @@
         <location line="+5"/>
         <location line="+21"/>
         <location line="+4"/>
-        <location line="+174"/>
+        <location line="+32"/>
+        <location line="+147"/>
         <location line="+8"/>
         <location line="+8"/>
         <location line="+26"/>
@@ -538,7 +539,7 @@
         <translation>s</translation>
     </message>
     <message>
-        <location line="-423"/>
+        <location line="-428"/>
         <source>A longer step, short of a gap, is integrated as this long.</source>
         <translation>更长但未构成间断的步长按此长度积分。</translation>
     </message>
@@ -569,13 +570,13 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+190"/>
+        <location line="+195"/>
         <location line="+16"/>
         <source>m/s</source>
         <translation>m/s</translation>
     </message>
     <message>
-        <location line="-205"/>
+        <location line="-210"/>
         <source>Walking-speed uncertainty that widens the position covariance over a gap.</source>
         <translation>在间断期间扩大位置协方差的步行速度不确定度。</translation>
     </message>
@@ -593,7 +594,7 @@
         <location line="+39"/>
         <location line="+21"/>
         <location line="+45"/>
-        <location line="+62"/>
+        <location line="+67"/>
         <location line="+4"/>
         <location line="+137"/>
         <location line="+8"/>
@@ -601,7 +602,7 @@
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-370"/>
+        <location line="-375"/>
         <source>Heading uncertainty gained per second of gap.</source>
         <translation>间断每秒增加的航向不确定度。</translation>
     </message>
@@ -657,7 +658,7 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+168"/>
+        <location line="+173"/>
         <location line="+143"/>
         <location line="+8"/>
         <location line="+4"/>
@@ -665,7 +666,7 @@
         <translation>°</translation>
     </message>
     <message>
-        <location line="-322"/>
+        <location line="-327"/>
         <source>Angle from true to magnetic north, east positive; turns magnetic heading into true.</source>
         <translation>真北到磁北的夹角，东偏为正；用于将磁航向换算为真航向。</translation>
     </message>
@@ -676,14 +677,14 @@
     </message>
     <message>
         <location line="+0"/>
-        <location line="+209"/>
+        <location line="+214"/>
         <location line="+35"/>
         <location line="+41"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location line="-284"/>
+        <location line="-289"/>
         <source>The still window ends where the rate leaves this many spreads of its first part (0: the whole window).</source>
         <translation>当角速率偏离其前段离散度的此倍数时，静止窗口结束（0：整个窗口）。</translation>
     </message>
@@ -1067,7 +1068,17 @@
         <translation>上一窗口的峰值角速率高于此值时，认为脚在行走。</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Shortest stance the watchdog seeks</source>
+        <translation>看门狗寻找的最短静止</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After two watchdog actions without stance the windows shrink to find a flat this short (a run); 0 turns this off.</source>
+        <translation>看门狗两次动作仍无静止时，窗口缩短以找到这么短的着地平放（如跑步）；0 表示关闭。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>KF</source>
         <translation>KF</translation>
     </message>

@@ -6,6 +6,11 @@
 
 namespace footnav {
 namespace {
+/// Two watchdog actions this many stride periods apart (or closer) are a gait
+/// whose stances the full windows keep missing, not one odd stride.
+constexpr std::size_t kShortWithinStrides = 4;
+/// Stances the full windows hold, in a row, that end the short-stance mode.
+constexpr std::size_t kFullStancesToLeave = 3;
 /// Half-width of a centred window of `seconds` (at least `minHalf`).
 std::size_t halfWindow(double seconds, double rateHz, std::size_t minHalf) {
   const double n = seconds * rateHz;
@@ -28,8 +33,14 @@ ZuptDetector::ZuptDetector(const DetectorConfig& cfg, double gravity, double rat
       // The variance is plotted for both detectors: look ahead far enough for it.
       m_half(std::max(m_varHalf, m_shoeHalf)),
       m_medianHalf(halfWindow(cfg.medianWindow, rateHz, 0)),
-      m_minRun(std::max<std::size_t>(
-          1, static_cast<std::size_t>(std::lround(cfg.minStance * rateHz)))) {}
+      m_minRun(
+          std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(cfg.minStance * rateHz)))) {
+  const double shortS = std::max(0.0, cfg.watchdogShortStance);
+  m_shortHalf = std::min(
+      m_varHalf, static_cast<std::size_t>(std::max(1L, std::lround(shortS / 3.0 * m_rateHz))));
+  m_shortMinRun = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(shortS * m_rateHz)),
+                                          1, m_minRun);
+}
 
 void ZuptDetector::push(const ImuSample& s) {
   m_in.push_back(Input{s.acc, s.gyr, s.acc.norm()});
@@ -98,6 +109,24 @@ void ZuptDetector::computeRaw(std::size_t k) {
   }
   var = n > 1.0 ? var / (n - 1.0) : 0.0;
   st.accVar = static_cast<float>(var);
+  // In short-stance mode the variance is also taken over a short centred
+  // window: a running foot is flat for ~70 ms, less than the full window,
+  // which then always spans a heel strike or a toe-off.
+  double varShort = var;
+  if (m_short) {
+    const std::size_t lo2 = k >= m_shortHalf ? k - m_shortHalf : 0;
+    const std::size_t hi2 = std::min(m_inCount - 1, k + m_shortHalf);
+    double m2 = 0.0;
+    for (std::size_t j = lo2; j <= hi2; ++j) m2 += in(j).accNorm;
+    const double n2 = static_cast<double>(hi2 - lo2 + 1);
+    m2 /= n2;
+    double v2 = 0.0;
+    for (std::size_t j = lo2; j <= hi2; ++j) {
+      const double d = in(j).accNorm - m2;
+      v2 += d * d;
+    }
+    varShort = n2 > 1.0 ? std::min(var, v2 / (n2 - 1.0)) : var;
+  }
 
   // SHOE (4.2): centred window of W = 2h+1 samples.
   const std::size_t slo = k >= m_shoeHalf ? k - m_shoeHalf : 0;
@@ -121,15 +150,28 @@ void ZuptDetector::computeRaw(std::size_t k) {
   // Each condition as a ratio (< 1: it holds), s the largest: s < 1 is
   // exactly the AND of eqs. 6-8 (or SHOE's T < gamma).
   double stat = 0.0;
+  double statFull = 0.0;
   if (m_cfg.type == DetectorType::Shoe) {
-    stat = std::sqrt(std::max(0.0, t / w) / m_cfg.shoeGamma);
+    stat = statFull = std::sqrt(std::max(0.0, t / w) / m_cfg.shoeGamma);
   } else {
     const double mid = 0.5 * (m_cfg.accMin + m_cfg.accMax);
     const double half = std::max(1e-9, 0.5 * (m_cfg.accMax - m_cfg.accMin));
-    stat = std::max({std::abs(x.accNorm - mid) / half, var / m_cfg.accVarMax,
-                     static_cast<double>(st.gyroNorm) / m_cfg.gyroMax});
+    const double accR = std::abs(x.accNorm - mid) / half;
+    const double gyrR = static_cast<double>(st.gyroNorm) / m_cfg.gyroMax;
+    statFull = std::max({accR, var / m_cfg.accVarMax, gyrR});
+    stat = m_short ? std::max({accR, varShort / m_cfg.accVarMax, gyrR}) : statFull;
   }
   const double tau = threshold(stat, st.gyroNorm);
+  // The full windows hold stance again: the gait has ordinary stances.
+  // Three stances in a row that the full windows hold: the gait has
+  // ordinary stances again (a watchdog action starts the count afresh).
+  if (m_short) {
+    m_fullRun = statFull < tau ? m_fullRun + 1 : 0;
+    if (m_fullRun == m_minRun && ++m_fullStances >= kFullStancesToLeave) {
+      m_short = false;
+      m_fullStances = 0;
+    }
+  }
   st.stat = static_cast<float>(stat);
   st.threshold = static_cast<float>(tau);
   st.watchdog = m_boostedNow;
@@ -180,6 +222,7 @@ void ZuptDetector::watch(std::size_t k, bool stance) {
     }
     m_lastStanceStart = k;
     m_seenStance = true;
+    m_actionsSinceStance = 0;
     // Stances are back: the boost relaxes, a step per stance.
     m_boost = std::max(1.0, m_boost / std::sqrt(m_cfg.watchdogBoost));
   }
@@ -192,6 +235,15 @@ void ZuptDetector::watch(std::size_t k, bool stance) {
   const bool walking = !m_maxW.empty() && m_maxW.front().second > m_cfg.gaitGyro;
   if (!walking || k < m_lastStanceEnd + late || k < m_nextBoostAt) return;
   if (m_boost * m_cfg.watchdogBoost > m_cfg.watchdogMax + 1e-9) return;
+  // A second action with no stance between: the flat is shorter than the
+  // windows can see, not only quieter than the thresholds.
+  const bool again = m_watchdogActions > 0 && k < m_lastActionAt + kShortWithinStrides * period;
+  if ((++m_actionsSinceStance >= 2 || again) && m_cfg.watchdogShortStance > 0.0 &&
+      m_cfg.type == DetectorType::MultiCondition) {
+    m_short = true;
+  }
+  m_lastActionAt = k;
+  m_fullStances = 0;
   m_boost *= m_cfg.watchdogBoost;
   ++m_watchdogActions;
   m_boostedNow = true;
@@ -200,8 +252,9 @@ void ZuptDetector::watch(std::size_t k, bool stance) {
 
 void ZuptDetector::computeMedian(std::size_t k) {
   // Median of a binary sequence = majority vote over the (truncated) window.
-  const std::size_t lo = std::max(k >= m_medianHalf ? k - m_medianHalf : 0, m_rawBase);
-  const std::size_t hi = std::min(m_rawNext - 1, k + m_medianHalf);
+  const std::size_t mh = m_short ? std::min(m_medianHalf, m_shortHalf) : m_medianHalf;
+  const std::size_t lo = std::max(k >= mh ? k - mh : 0, m_rawBase);
+  const std::size_t hi = std::min(m_rawNext - 1, k + mh);
   std::size_t votes = 0;
   for (std::size_t j = lo; j <= hi; ++j) votes += m_raw[j - m_rawBase].raw ? 1 : 0;
   m_med.push_back(2 * votes > (hi - lo + 1) ? 1 : 0);
@@ -210,11 +263,12 @@ void ZuptDetector::computeMedian(std::size_t k) {
 void ZuptDetector::computeFinal(std::size_t k) {
   DetectorStats st = m_raw[k - m_rawBase];
   bool stance = med(k);
-  if (stance && m_minRun > 1) {
+  const std::size_t minRun = m_short ? m_shortMinRun : m_minRun;
+  if (stance && minRun > 1) {
     std::size_t run = 1;
-    for (std::size_t j = k; j > m_medBase && run < m_minRun && med(j - 1); --j) ++run;
-    for (std::size_t j = k + 1; j < m_medNext && run < m_minRun && med(j); ++j) ++run;
-    stance = run >= m_minRun;
+    for (std::size_t j = k; j > m_medBase && run < minRun && med(j - 1); --j) ++run;
+    for (std::size_t j = k + 1; j < m_medNext && run < minRun && med(j); ++j) ++run;
+    stance = run >= minRun;
   }
   st.stance = stance;
   watch(k, stance);

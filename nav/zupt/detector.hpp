@@ -31,6 +31,8 @@ class ZuptDetector {
 
   [[nodiscard]] std::size_t latency() const { return m_half + m_medianHalf + (m_minRun - 1); }
   [[nodiscard]] std::size_t varianceHalfWindow() const { return m_varHalf; }
+  /// True while the watchdog's short-stance windows are in use.
+  [[nodiscard]] bool shortStanceMode() const { return m_short; }
   [[nodiscard]] std::size_t shoeHalfWindow() const { return m_shoeHalf; }
   [[nodiscard]] std::size_t medianHalfWindow() const { return m_medianHalf; }
   [[nodiscard]] std::size_t minRun() const { return m_minRun; }
@@ -83,6 +85,16 @@ class ZuptDetector {
   std::size_t m_watchdogActions = 0;
   std::size_t m_longestNoStance = 0;
   bool m_boostedNow = false;
+  // Short-stance mode (DetectorConfig::watchdogShortStance): on after a
+  // second watchdog action without stance or within four strides of the
+  // last, off once the full windows hold three stances in a row.
+  bool m_short = false;
+  std::size_t m_fullRun = 0;
+  std::size_t m_actionsSinceStance = 0;
+  std::size_t m_lastActionAt = 0;
+  std::size_t m_fullStances = 0;
+  std::size_t m_shortHalf = 0;
+  std::size_t m_shortMinRun = 1;
   std::size_t m_varHalf;
   std::size_t m_shoeHalf;
   std::size_t m_half;

@@ -177,5 +177,34 @@ TEST(Stance, WatchdogActsWhenTheFootWalksWithoutStance) {
   EXPECT_TRUE(flagged);
 }
 
+TEST(Stance, ShortStancesOfARunAreFound) {
+  // The middle third of the walk runs: the foot is flat for ~70 ms, less
+  // than the 0.15 s variance window, so the full windows find no stance
+  // there. After the watchdog has acted twice the short windows do.
+  sim::SimConfig c;
+  c.route = "corridor";
+  c.seed = 7;
+  c.rateHz = 200.0;
+  c.gait = sim::GaitConfig::preset("run");
+  const sim::SimResult w = sim::simulate(c);
+  StartPose start;
+  start.position = w.truth.front().p;
+  PipelineConfig off;
+  off.detector.watchdogShortStance = 0.0;
+  const Result r0 = run(w.log.samples, off, w.log.rateHz, start);
+  const Result r = run(w.log.samples, PipelineConfig{}, w.log.rateHz, start);
+  EXPECT_GT(r0.counters.longestNoStanceSeconds, 5.0);
+  EXPECT_LT(r.counters.longestNoStanceSeconds, 0.5 * r0.counters.longestNoStanceSeconds);
+  EXPECT_LT(rmse(r.epochs, 1, w.truth), 0.7 * rmse(r0.epochs, 1, w.truth));
+  // Ordinary walking never enters the mode: the square walk is unchanged.
+  const sim::SimResult sq = squareWalk(true);
+  const Result a = run(sq.log.samples, off, sq.log.rateHz);
+  const Result b = run(sq.log.samples, PipelineConfig{}, sq.log.rateHz);
+  ASSERT_EQ(a.epochs.size(), b.epochs.size());
+  for (std::size_t i = 0; i < a.epochs.size(); ++i) {
+    ASSERT_EQ(a.epochs[i].detector.stance, b.epochs[i].detector.stance) << i;
+  }
+}
+
 }  // namespace
 }  // namespace footnav
