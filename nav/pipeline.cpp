@@ -163,6 +163,8 @@ struct Pipeline::Impl {
           magneticGate(level, s.mag, alignment.magFieldUt, alignment.magDipDeg,
                        cfg.magAiding.fieldTolerance, cfg.magAiding.dipToleranceDeg)) {
         g.turn = magneticYawError(level, s.mag, cfg.alignment.declinationDeg * kDegToRad);
+        g.mag = s.mag;
+        g.declinationRad = cfg.alignment.declinationDeg * kDegToRad;
       }
       ins.resumeAfterGap(g);
       fusion.setAttitude(Eigen::AngleAxisd(g.turn, Vec3::UnitZ()) * level);

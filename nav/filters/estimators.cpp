@@ -147,9 +147,17 @@ void KfEstimator::reset(const EstimatorInit& init) {
 
 void KfEstimator::resumeAfterGap(const GapResume& g) {
   double seconds = 0.0;
-  const Vec3 p = resumePosition(g.t, g.turn, seconds);
-  m_core.resumeAfterGap(p - m_core.state().p, relevelKeepingYaw(m_core.state().q, g.up),
-                        g.speedSigma * seconds, g.yawRateSigma * seconds);
+  // The heading after the gap: where the magnetometer measured it (against
+  // this filter's own levelled attitude), the turn it shows is taken now and
+  // half of it for the walking direction over the gap; else the pre-gap yaw.
+  Quat q = relevelKeepingYaw(m_core.state().q, g.up);
+  double turn = 0.0;
+  if (m_mag.enabled && g.mag.allFinite()) {
+    turn = magneticYawError(q, g.mag, g.declinationRad);
+    q = (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * q).normalized();
+  }
+  const Vec3 p = resumePosition(g.t, turn, seconds);
+  m_core.resumeAfterGap(p - m_core.state().p, q, g.speedSigma * seconds, g.yawRateSigma * seconds);
   m_holdPosition = m_core.state().p;
   m_zaruCount = 0;
   m_zaruSum.setZero();

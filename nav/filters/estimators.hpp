@@ -37,6 +37,11 @@ struct GapResume {
   /// without one): the walking direction is taken to have turned half of it
   /// by the middle of the gap.
   double turn = 0.0;
+  /// The resume sample's magnetometer reading, body frame, uT, where it
+  /// passed the field and dip gates (NaN otherwise): the KF and OEKF take
+  /// their own turn from it against their own attitude.
+  Vec3 mag = Vec3::Constant(kNaN);
+  double declinationRad = 0.0;
   double speedSigma = 0.3;    ///< m/s
   double yawRateSigma = 0.2;  ///< rad/s
 };

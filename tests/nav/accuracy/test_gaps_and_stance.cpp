@@ -1,6 +1,7 @@
 // Gaps in the data are never integrated (PipelineConfig::gapSeconds), and the
 // adaptive stance detector with its watchdog finds stances that the fixed
 // thresholds miss (DetectorConfig::adaptive, watchdog).
+#include "nav/attitude/rotation.hpp"
 #include "nav/eval/metrics.hpp"
 #include "nav/io/log_io.hpp"
 #include "nav/pipeline.hpp"
@@ -104,6 +105,45 @@ TEST(Gaps, AClockJumpWithNoSampleLostIsNotAGap) {
   io::foldClockJumps(noSeq);
   EXPECT_EQ(noSeq.stats.clockJumps, 0u);
   EXPECT_EQ(run(noSeq.samples, PipelineConfig{}, w.log.rateHz, start).counters.gaps, 1u);
+}
+
+TEST(Gaps, AMagnetometerGivesTheFiltersTheTurnAGapHid) {
+  // Cut 2 s where the walker turns 90 deg (a corner of the square): the KF and
+  // OEKF resume with the magnetometer's heading, not the pre-gap one.
+  const sim::SimResult w = squareWalk(true);
+  const double rate = w.log.rateHz;
+  const auto yawAt = [&](double t) {
+    const auto it = std::lower_bound(w.truth.begin(), w.truth.end(), t,
+                                     [](const TruthPoint& p, double x) { return p.t < x; });
+    return (it == w.truth.end() ? w.truth.back() : *it).yawDeg;
+  };
+  const auto wrap = [](double d) { return std::remainder(d, 360.0); };
+  double t0 = -1.0;
+  for (double t = 5.0; t + 2.0 < w.truth.back().t - 5.0; t += 0.05) {
+    if (std::abs(wrap(yawAt(t + 2.0) - yawAt(t))) > 80.0) {
+      t0 = t;
+      break;
+    }
+  }
+  ASSERT_GT(t0, 0.0);
+  const auto i0 = static_cast<std::size_t>(t0 * rate);
+  std::vector<ImuSample> gapped(w.log.samples.begin(), w.log.samples.begin() + i0);
+  gapped.insert(gapped.end(), w.log.samples.begin() + i0 + static_cast<std::size_t>(2.0 * rate),
+                w.log.samples.end());
+  StartPose start;
+  start.position = w.truth.front().p;
+  const Result r = run(gapped, PipelineConfig{}, rate, start);
+  ASSERT_EQ(r.counters.gaps, 1u);
+  // The first epoch after the resume: heading within 10 deg of the truth's.
+  for (std::size_t i = 1; i < r.epochs.size(); ++i) {
+    if (r.epochs[i - 1].gap && !r.epochs[i].gap) {
+      for (std::size_t k = 1; k < kEstimatorCount; ++k) {
+        const double yaw = yawOf(r.epochs[i].est[k].q) * kRadToDeg;
+        EXPECT_LT(std::abs(wrap(yaw - yawAt(r.epochs[i].t))), 10.0) << "estimator " << k;
+      }
+      break;
+    }
+  }
 }
 
 TEST(Gaps, CleanWalkUnchanged) {
