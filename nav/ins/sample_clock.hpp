@@ -73,8 +73,6 @@ class SampleClock {
     return dt;
   }
 
-  [[nodiscard]] double period() const { return m_period; }
-
  private:
   static constexpr double kAmbiguous = 0.4;  ///< periods from a whole count
   static constexpr double kMeanGain = 0.01;  ///< of the stamps' mean step

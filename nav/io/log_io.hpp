@@ -101,13 +101,13 @@ struct ReadOptions {
 /// of nav/io/stream_file.hpp, told apart by content). Throws InputError.
 [[nodiscard]] WalkLog readLog(const std::string& path, const ReadOptions& opts = {});
 /// Same, from text already in memory; `name` is used in messages.
+[[nodiscard]] WalkLog parseLog(std::string_view text, const std::string& name,
+                               const ReadOptions& opts = {});
+
 /// What the footnav log reader does to t after reading (LogStats::clockJumps),
 /// for a WalkLog made elsewhere (a simulation, a test): a forward jump of t
 /// across which seq runs on is read as one period. No recorded outages.
 void foldClockJumps(WalkLog& log);
-
-[[nodiscard]] WalkLog parseLog(std::string_view text, const std::string& name,
-                               const ReadOptions& opts = {});
 
 /// Writes footnav CSV v1 (9 significant digits; magnetometer columns when hasMag).
 void writeLog(std::ostream& os, const WalkLog& log);

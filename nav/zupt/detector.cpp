@@ -89,15 +89,9 @@ void ZuptDetector::advance() {
   }
 }
 
-void ZuptDetector::computeRaw(std::size_t k) {
-  DetectorStats st;
-  const Input& x = in(k);
-  st.accNorm = static_cast<float>(x.accNorm);
-  st.gyroNorm = static_cast<float>(x.gyr.norm());
-
-  // Eq. 9 [I-5]: centred window of n = 2s+1 samples on |f|, 1/(n-1) (truncated at the ends).
-  const std::size_t lo = k >= m_varHalf ? k - m_varHalf : 0;
-  const std::size_t hi = std::min(m_inCount - 1, k + m_varHalf);
+double ZuptDetector::accNormVariance(std::size_t k, std::size_t half) const {
+  const std::size_t lo = k >= half ? k - half : 0;
+  const std::size_t hi = std::min(m_inCount - 1, k + half);
   double mean = 0.0;
   for (std::size_t j = lo; j <= hi; ++j) mean += in(j).accNorm;
   const double n = static_cast<double>(hi - lo + 1);
@@ -107,26 +101,22 @@ void ZuptDetector::computeRaw(std::size_t k) {
     const double d = in(j).accNorm - mean;
     var += d * d;
   }
-  var = n > 1.0 ? var / (n - 1.0) : 0.0;
+  return n > 1.0 ? var / (n - 1.0) : 0.0;
+}
+
+void ZuptDetector::computeRaw(std::size_t k) {
+  DetectorStats st;
+  const Input& x = in(k);
+  st.accNorm = static_cast<float>(x.accNorm);
+  st.gyroNorm = static_cast<float>(x.gyr.norm());
+
+  // Eq. 9 [I-5]: centred window of n = 2s+1 samples on |f|, 1/(n-1) (truncated at the ends).
+  const double var = accNormVariance(k, m_varHalf);
   st.accVar = static_cast<float>(var);
   // In short-stance mode the variance is also taken over a short centred
   // window: a running foot is flat for ~70 ms, less than the full window,
   // which then always spans a heel strike or a toe-off.
-  double varShort = var;
-  if (m_short) {
-    const std::size_t lo2 = k >= m_shortHalf ? k - m_shortHalf : 0;
-    const std::size_t hi2 = std::min(m_inCount - 1, k + m_shortHalf);
-    double m2 = 0.0;
-    for (std::size_t j = lo2; j <= hi2; ++j) m2 += in(j).accNorm;
-    const double n2 = static_cast<double>(hi2 - lo2 + 1);
-    m2 /= n2;
-    double v2 = 0.0;
-    for (std::size_t j = lo2; j <= hi2; ++j) {
-      const double d = in(j).accNorm - m2;
-      v2 += d * d;
-    }
-    varShort = n2 > 1.0 ? std::min(var, v2 / (n2 - 1.0)) : var;
-  }
+  const double varShort = m_short ? std::min(var, accNormVariance(k, m_shortHalf)) : var;
 
   // SHOE (4.2): centred window of W = 2h+1 samples.
   const std::size_t slo = k >= m_shoeHalf ? k - m_shoeHalf : 0;
@@ -162,7 +152,6 @@ void ZuptDetector::computeRaw(std::size_t k) {
     stat = m_short ? std::max({accR, varShort / m_cfg.accVarMax, gyrR}) : statFull;
   }
   const double tau = threshold(stat, st.gyroNorm);
-  // The full windows hold stance again: the gait has ordinary stances.
   // Three stances in a row that the full windows hold: the gait has
   // ordinary stances again (a watchdog action starts the count afresh).
   if (m_short) {

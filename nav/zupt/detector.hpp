@@ -31,8 +31,6 @@ class ZuptDetector {
 
   [[nodiscard]] std::size_t latency() const { return m_half + m_medianHalf + (m_minRun - 1); }
   [[nodiscard]] std::size_t varianceHalfWindow() const { return m_varHalf; }
-  /// True while the watchdog's short-stance windows are in use.
-  [[nodiscard]] bool shortStanceMode() const { return m_short; }
   [[nodiscard]] std::size_t shoeHalfWindow() const { return m_shoeHalf; }
   [[nodiscard]] std::size_t medianHalfWindow() const { return m_medianHalf; }
   [[nodiscard]] std::size_t minRun() const { return m_minRun; }
@@ -51,6 +49,9 @@ class ZuptDetector {
   };
   void advance();
   void computeRaw(std::size_t k);
+  /// Sample variance of |f| over the centred window of half-width `half`
+  /// around input k (truncated at the ends).
+  [[nodiscard]] double accNormVariance(std::size_t k, std::size_t half) const;
   void computeMedian(std::size_t k);
   void computeFinal(std::size_t k);
   [[nodiscard]] const Input& in(std::size_t k) const { return m_in[k - m_inBase]; }
