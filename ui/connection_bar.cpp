@@ -1,10 +1,13 @@
 #include "ui/connection_bar.hpp"
 
 #include <QDir>
+#include <QEvent>
 #include <QFileInfo>
+#include <QHash>
 #include <QIcon>
 #include <QLineEdit>
 #include <QSettings>
+#include <QSignalBlocker>
 
 #include <algorithm>
 #include <cstdint>
@@ -30,40 +33,37 @@ QString humanBytes(qint64 b) {
 }  // namespace
 
 ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
-    : QToolBar(tr("Connection"), parent), m_ports(std::move(ports)) {
+    : QToolBar(parent), m_ports(std::move(ports)) {
   setObjectName(QStringLiteral("connectionBar"));
   setMovable(false);
-  addWidget(new QLabel(tr(" Source ")));
+  m_sourceLabel = new QLabel;
+  addWidget(m_sourceLabel);
   m_source = new QComboBox;
   m_source->setMinimumContentsLength(22);
   m_source->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   // Editable: a pseudo-terminal or a udev symlink (/dev/footmodule) is typed in.
   m_source->setEditable(true);
   m_source->setInsertPolicy(QComboBox::NoInsert);
-  m_source->lineEdit()->setPlaceholderText(tr("a port or a path, e.g. /dev/footmodule"));
-  m_source->setToolTip(
-      tr("The built-in virtual foot module, a serial port (the list follows hot-plug, with "
-         "the /dev/serial/by-id names), or any path typed in: a pseudo-terminal or a udev "
-         "symlink"));
   addWidget(m_source);
-  addWidget(new QLabel(tr("  Baud ")));
+  m_baudLabel = new QLabel;
+  addWidget(m_baudLabel);
   m_baud = new QComboBox;
   m_baud->setEditable(true);
   for (qint32 b : app::standardBauds()) m_baud->addItem(QString::number(b), b);
   m_baud->setCurrentText(QStringLiteral("921600"));
   addWidget(m_baud);
-  addWidget(new QLabel(tr("  Encoding ")));
+  m_encodingLabel = new QLabel;
+  addWidget(m_encodingLabel);
   m_encoding = new QComboBox;
-  m_encoding->addItem(tr("Auto"), QStringLiteral("auto"));
-  m_encoding->addItem(tr("Binary FNB1"), QStringLiteral("binary"));
-  m_encoding->addItem(tr("Text lines"), QStringLiteral("text"));
-  // A real x-IMU3 is found by Auto too; this forces it (and makes the demo one).
-  m_encoding->addItem(tr("x-IMU3"), QStringLiteral("x-imu3"));
+  m_encoding->setObjectName(QStringLiteral("encoding"));
+  // Their texts: retranslateUi, by this order.
+  for (const char* code : {"auto", "binary", "text", "x-imu3"}) {
+    m_encoding->addItem(QString(), QString::fromLatin1(code));
+  }
   addWidget(m_encoding);
   addSeparator();
   m_connect = new QToolButton;
   m_connect->setIcon(QIcon(QStringLiteral(":/footnav/icons/connect.svg")));
-  m_connect->setText(tr("Connect"));
   m_connect->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   addWidget(m_connect);
   connect(m_connect, &QToolButton::clicked, this, [this] {
@@ -82,10 +82,8 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   addSeparator();
   m_record = new QToolButton;
   m_record->setIcon(QIcon(QStringLiteral(":/footnav/icons/record.svg")));
-  m_record->setText(tr("Record"));
   m_record->setCheckable(true);
   m_record->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  m_record->setToolTip(tr("Record the live link: samples as a footnav CSV log and the raw bytes"));
   m_record->setEnabled(false);
   addWidget(m_record);
   connect(m_record, &QToolButton::clicked, this, [this](bool on) { emit recordRequested(on); });
@@ -96,9 +94,66 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   m_device->setObjectName(QStringLiteral("deviceLabel"));
   addWidget(m_device);
   refreshPorts();
+  retranslateUi();
   m_hotplug.setInterval(kHotplugMs);
   connect(&m_hotplug, &QTimer::timeout, this, &ConnectionBar::refreshPorts);
   m_hotplug.start();
+}
+
+void ConnectionBar::changeEvent(QEvent* event) {
+  QToolBar::changeEvent(event);
+  if (event->type() == QEvent::LanguageChange) retranslateUi();
+}
+
+void ConnectionBar::retranslateUi() {
+  setWindowTitle(tr("Connection"));  // also the View menu's toggle for the bar
+  m_sourceLabel->setText(tr(" Source "));
+  m_source->lineEdit()->setPlaceholderText(tr("a port or a path, e.g. /dev/footmodule"));
+  m_source->setToolTip(
+      tr("The built-in virtual foot module, a serial port (the list follows hot-plug, with "
+         "the /dev/serial/by-id names), or any path typed in: a pseudo-terminal or a udev "
+         "symlink"));
+  retranslateSources();
+  m_baudLabel->setText(tr("  Baud "));
+  m_encodingLabel->setText(tr("  Encoding "));
+  // The same order as the constructor's items (their data is what spec() reads).
+  m_encoding->setItemText(0, tr("Auto"));
+  m_encoding->setItemText(1, tr("Binary FNB1"));
+  m_encoding->setItemText(2, tr("Text lines"));
+  // A real x-IMU3 is found by Auto too; this forces it (and makes the demo one).
+  m_encoding->setItemText(3, tr("x-IMU3"));
+  m_connect->setText(m_live ? tr("Disconnect") : tr("Connect"));
+  m_record->setText(tr("Record"));
+  m_record->setToolTip(tr("Record the live link: samples as a footnav CSV log and the raw bytes"));
+  showRecording();
+  m_deviceShown.clear();  // made again even when the device said nothing new
+  showDevice();
+}
+
+QString ConnectionBar::demoText() { return tr("Demo: virtual foot module (paper route)"); }
+
+QString ConnectionBar::linkText(const QString& link, const QString& target) {
+  return tr("%1 (→ %2)").arg(link, QFileInfo(target).fileName());
+}
+
+void ConnectionBar::retranslateSources() {
+  // Setting the current item's text sets the line edit's: a path being typed
+  // (a text that is not the current item's) is put back afterwards.
+  const int shown = m_source->currentIndex();
+  const QString text = m_source->currentText();
+  const bool typing = shown >= 0 ? text != m_source->itemText(shown) : !text.isEmpty();
+  QHash<QString, QString> links;  // by-id link -> its device
+  for (const auto& l : serialLinks(m_byIdDir)) links.insert(l.first, l.second);
+  const QSignalBlocker block(m_source);
+  for (int i = 0; i < m_source->count(); ++i) {
+    const QString data = m_source->itemData(i).toString();
+    if (data == kDemo) {
+      m_source->setItemText(i, demoText());
+    } else if (const auto it = links.constFind(data); it != links.constEnd()) {
+      m_source->setItemText(i, linkText(it.key(), it.value()));
+    }
+  }
+  if (typing) m_source->setEditText(text);
 }
 
 QList<QPair<QString, QString>> ConnectionBar::serialLinks(const QString& dir) {
@@ -134,11 +189,9 @@ void ConnectionBar::refreshPorts() {
   const QString current = typing ? QString() : m_source->currentData().toString();
   QList<link::PortInfo> ports = m_ports ? m_ports() : QList<link::PortInfo>{};
   const QList<QPair<QString, QString>> byId = serialLinks(m_byIdDir);
-  QList<QPair<QString, QString>> items{{tr("Demo: virtual foot module (paper route)"), kDemo}};
+  QList<QPair<QString, QString>> items{{demoText(), kDemo}};
   for (const auto& p : ports) items.append({p.displayName(), p.path});
-  for (const auto& l : byId) {
-    items.append({tr("%1 (→ %2)").arg(l.first, QFileInfo(l.second).fileName()), l.first});
-  }
+  for (const auto& l : byId) items.append({linkText(l.first, l.second), l.first});
   QStringList wanted;
   for (const auto& it : items) wanted << it.second;
   // Typed paths (a pty) stay even when the enumerator does not list them.
@@ -190,6 +243,7 @@ app::SourceSpec ConnectionBar::spec() const {
 }
 
 void ConnectionBar::setStatus(const app::WorkerStatus& st) {
+  m_status = st;
   const bool wasLive = m_live;
   m_live = st.mode == app::WorkerStatus::Mode::Live;
   if (wasLive && !m_live) refreshPorts();
@@ -203,6 +257,12 @@ void ConnectionBar::setStatus(const app::WorkerStatus& st) {
   }
   m_record->setEnabled(m_live);
   if (m_record->isChecked() != st.recording) m_record->setChecked(st.recording);
+  showRecording();
+  showDevice();
+}
+
+void ConnectionBar::showRecording() {
+  const app::WorkerStatus& st = m_status;
   if (st.recording) {
     const qint64 s = st.recordingMs / 1000;
     m_recording->setText(tr("<span style='color:#C62828'>●</span> REC %1:%2  %3")
@@ -213,6 +273,10 @@ void ConnectionBar::setStatus(const app::WorkerStatus& st) {
   } else {
     m_recording->clear();
   }
+}
+
+void ConnectionBar::showDevice() {
+  const app::WorkerStatus& st = m_status;
   QString device = st.device.toHtmlEscaped();
   if (st.clippedSamples > 0) {
     device += tr("  <span style='color:#C62828'>%n sample(s) clipped</span>", "",

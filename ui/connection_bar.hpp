@@ -1,7 +1,9 @@
 // The connection toolbar: source (the demo's virtual module or a serial
 // port, refreshed on hot-plug, its /dev/serial/by-id names, or any path typed
 // in: a pty, a udev symlink), baud, encoding, connect/disconnect, and the
-// recording button with elapsed time and size.
+// recording button with elapsed time and size. A language change re-sets
+// every text it owns in place (retranslateUi), keeping what is selected,
+// typed and connected.
 #pragma once
 
 #include "app/sources.hpp"
@@ -53,17 +55,38 @@ class ConnectionBar : public QToolBar {
   void disconnectRequested();
   void recordRequested(bool on);
 
+ protected:
+  /// QEvent::LanguageChange (installTranslations): retranslateUi().
+  void changeEvent(QEvent* event) override;
+
  private:
+  /// Every text, tooltip and item text the bar owns, in the installed
+  /// language; the connect button, recording time and device line are derived
+  /// from the last status again. The constructor calls it too.
+  void retranslateUi();
+  /// The texts of the source items this bar names (the demo, the by-id
+  /// links), a path being typed kept as typed.
+  void retranslateSources();
+  void showRecording();
+  void showDevice();
+  [[nodiscard]] static QString demoText();
+  [[nodiscard]] static QString linkText(const QString& link, const QString& target);
+
   app::PortEnumerator m_ports;
   QString m_byIdDir = QStringLiteral("/dev/serial/by-id");
+  QLabel* m_sourceLabel;
   QComboBox* m_source;
+  QLabel* m_baudLabel;
   QComboBox* m_baud;
+  QLabel* m_encodingLabel;
   QComboBox* m_encoding;
   QToolButton* m_connect;
   QToolButton* m_record;
   QLabel* m_recording;
   QLabel* m_device;
   QString m_deviceShown;
+  app::WorkerStatus
+      m_status;  ///< the last setStatus (its texts are made again on a language change)
   QTimer m_hotplug;
   bool m_live = false;
   int m_shownLive = -1;  ///< what the connect button shows (-1: not set yet)
