@@ -1,5 +1,6 @@
 #include "ui/timeline_bar.hpp"
 
+#include <QEvent>
 #include <QIcon>
 
 #include <algorithm>
@@ -11,12 +12,11 @@ namespace {
 constexpr int kSliderSteps = 10000;
 }
 
-TimelineBar::TimelineBar(QWidget* parent) : QToolBar(tr("Timeline"), parent) {
+TimelineBar::TimelineBar(QWidget* parent) : QToolBar(parent) {
   setObjectName(QStringLiteral("timelineBar"));
   setMovable(false);
   m_play = new QToolButton;
   m_play->setIcon(QIcon(QStringLiteral(":/footnav/icons/play.svg")));
-  m_play->setToolTip(tr("Play / pause the replay (Space)"));
   addWidget(m_play);
   connect(m_play, &QToolButton::clicked, this, [this] {
     if (m_playing) {
@@ -26,18 +26,16 @@ TimelineBar::TimelineBar(QWidget* parent) : QToolBar(tr("Timeline"), parent) {
     }
   });
   m_speed = new QComboBox;
-  for (double s : {0.25, 0.5, 1.0, 2.0, 4.0, 10.0, 100.0}) {
-    m_speed->addItem(tr("%1×").arg(s), s);
-  }
-  m_speed->addItem(tr("Max"), app::ReplaySource::kMaxSpeed);
+  m_speed->setObjectName(QStringLiteral("speed"));
+  // Their texts: retranslateUi, from the value.
+  for (double s : {0.25, 0.5, 1.0, 2.0, 4.0, 10.0, 100.0}) m_speed->addItem(QString(), s);
+  m_speed->addItem(QString(), app::ReplaySource::kMaxSpeed);
   m_speed->setCurrentIndex(2);
-  m_speed->setToolTip(tr("Replay speed; Max shows the whole walk at once"));
   addWidget(m_speed);
   connect(m_speed, &QComboBox::currentIndexChanged, this, [this] { emit speedChanged(speed()); });
   m_slider = new QSlider(Qt::Horizontal);
   m_slider->setRange(0, kSliderSteps);
   m_slider->setMinimumWidth(300);
-  m_slider->setToolTip(tr("Scrub through the walk"));
   addWidget(m_slider);
   connect(m_slider, &QSlider::sliderMoved, this, [this](int v) { emit scrubbed(timeOf(v)); });
   connect(m_slider, &QSlider::actionTriggered, this, [this](int action) {
@@ -46,22 +44,14 @@ TimelineBar::TimelineBar(QWidget* parent) : QToolBar(tr("Timeline"), parent) {
     }
   });
   m_time = new QLabel;
+  m_time->setObjectName(QStringLiteral("cursorTime"));
   m_time->setMinimumWidth(150);
   m_time->setAlignment(Qt::AlignCenter);
   m_time->setStyleSheet(QStringLiteral("font-family:monospace;"));
-  // A fixed size: its text changes every frame, and a label whose size may
-  // change has the toolbar and with it the whole main window laid out again.
-  m_time->ensurePolished();
-  m_time->setFixedSize(
-      std::max(150, m_time->fontMetrics().horizontalAdvance(
-                        tr("%1 / %2 s").arg(88888.88, 0, 'f', 2).arg(88888.88, 0, 'f', 2)) +
-                        12),
-      m_time->sizeHint().height());
   addWidget(m_time);
   m_live = new QToolButton;
-  m_live->setText(tr("● Live"));
+  m_live->setObjectName(QStringLiteral("followLive"));
   m_live->setCheckable(true);
-  m_live->setToolTip(tr("Follow the newest sample"));
   // A widget in a QToolBar is shown and hidden through its action: the
   // toolbar's layout overrides the widget's own setVisible (the button stayed
   // on screen in a replay).
@@ -70,6 +60,35 @@ TimelineBar::TimelineBar(QWidget* parent) : QToolBar(tr("Timeline"), parent) {
     m_live->setChecked(true);
     emit followLiveRequested();
   });
+  retranslateUi();
+}
+
+void TimelineBar::changeEvent(QEvent* event) {
+  QToolBar::changeEvent(event);
+  if (event->type() == QEvent::LanguageChange) retranslateUi();
+}
+
+void TimelineBar::retranslateUi() {
+  setWindowTitle(tr("Timeline"));  // also the View menu's toggle for the bar
+  m_play->setToolTip(tr("Play / pause the replay (Space)"));
+  for (int i = 0; i < m_speed->count(); ++i) {
+    const double s = m_speed->itemData(i).toDouble();
+    m_speed->setItemText(i, s == app::ReplaySource::kMaxSpeed ? tr("Max") : tr("%1×").arg(s));
+  }
+  m_speed->setToolTip(tr("Replay speed; Max shows the whole walk at once"));
+  m_slider->setToolTip(tr("Scrub through the walk"));
+  // A fixed size: its text changes every frame, and a label whose size may
+  // change has the toolbar and with it the whole main window laid out again.
+  // Wide enough for the longest time in this language.
+  m_time->ensurePolished();
+  m_time->setFixedSize(
+      std::max(150, m_time->fontMetrics().horizontalAdvance(
+                        tr("%1 / %2 s").arg(88888.88, 0, 'f', 2).arg(88888.88, 0, 'f', 2)) +
+                        12),
+      m_time->sizeHint().height());
+  if (m_timeShown) showTime();
+  m_live->setText(tr("● Live"));
+  m_live->setToolTip(tr("Follow the newest sample"));
 }
 
 double TimelineBar::speed() const { return m_speed->currentData().toDouble(); }
@@ -103,9 +122,15 @@ void TimelineBar::setCursorTime(double t) {
     m_slider->setValue(std::clamp(v, 0, kSliderSteps));
     m_slider->blockSignals(false);
   }
+  m_timeShown = true;
+  showTime();
+}
+
+void TimelineBar::showTime() {
   // Live, the cursor follows samples newer than the last status's end: the
   // total is never shown below the time, and both to the same digits.
-  m_time->setText(tr("%1 / %2 s").arg(t, 0, 'f', 2).arg(std::max(m_end, t), 0, 'f', 2));
+  m_time->setText(
+      tr("%1 / %2 s").arg(m_cursor, 0, 'f', 2).arg(std::max(m_end, m_cursor), 0, 'f', 2));
 }
 
 void TimelineBar::setLiveFollowing(bool following) { m_live->setChecked(following); }

@@ -1,6 +1,7 @@
 // The timeline: play/pause, speed (0.25x to as fast as possible), a scrub
 // slider over the walk, the cursor time, and "Live" to follow the newest
-// sample again after the cursor was pinned.
+// sample again after the cursor was pinned. A language change re-sets every
+// text it owns in place (retranslateUi), keeping position, speed and state.
 #pragma once
 
 #include "app/worker.hpp"
@@ -33,8 +34,17 @@ class TimelineBar : public QToolBar {
   void scrubbed(double t);
   void followLiveRequested();
 
+ protected:
+  /// QEvent::LanguageChange (installTranslations): retranslateUi().
+  void changeEvent(QEvent* event) override;
+
  private:
   [[nodiscard]] double timeOf(int value) const;
+  /// Every text and tooltip of the bar in the installed language (the speed
+  /// items by their value, the cursor time from m_cursor); the constructor
+  /// calls it too.
+  void retranslateUi();
+  void showTime();
 
   QToolButton* m_play;
   QComboBox* m_speed;
@@ -43,6 +53,7 @@ class TimelineBar : public QToolBar {
   QToolButton* m_live;
   QAction* m_liveAction = nullptr;  ///< the toolbar's action for m_live
   double m_start = 0.0, m_end = 1.0, m_cursor = 0.0;
+  bool m_timeShown = false;  ///< setCursorTime was called (the time label has a text)
   bool m_playing = false;
   bool m_replay = false;
   int m_shownPlaying = -1;  ///< what the play button's icon shows (-1: not set yet)
