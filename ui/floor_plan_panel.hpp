@@ -1,5 +1,6 @@
 // Dock 4, floor plan: the canvas and its toggles (each track, truth,
-// footfalls, plan image, follow, fit).
+// footfalls, plan image, follow, fit). A language change re-sets every text
+// of its toolbar in place (retranslateUi), keeping the toggles and the view.
 #pragma once
 
 #include "ui/floor_plan_view.hpp"
@@ -41,13 +42,22 @@ class FloorPlanPanel : public Panel {
   /// The user changed the wall threshold (grey level below which a pixel is a wall).
   void wallThresholdChanged(int threshold);
 
+ protected:
+  /// QEvent::LanguageChange (installTranslations): retranslateUi().
+  void changeEvent(QEvent* event) override;
+
  private:
+  /// Every text and tooltip of the two toolbar rows in the installed
+  /// language, the readouts derived again; the constructor calls it too.
+  void retranslateUi();
+  void updatePosition();
   FloorPlanView* m_view;
   std::array<QCheckBox*, kEstimatorCount> m_tracks{};
   QCheckBox* m_truth;
   QCheckBox* m_footfalls;
   QCheckBox* m_image;
   QToolButton* m_follow;
+  QToolButton* m_fit;
   QToolButton* m_dismissBefore = nullptr;
   QLabel* m_position;
   QCheckBox* m_mapBox = nullptr;
@@ -57,6 +67,7 @@ class FloorPlanPanel : public Panel {
   QLabel* m_mapReadout = nullptr;
   void updateMapReadout();
   ViewState m_state;
+  double m_cursor = 0.0;
 };
 
 }  // namespace footnav::ui

@@ -3,6 +3,7 @@
 #include "ui/plan_calibration.hpp"
 #include "ui/theme.hpp"
 
+#include <QEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -49,6 +50,15 @@ FloorPlanView::FloorPlanView(QWidget* parent) : QWidget(parent) {
   setMinimumSize(240, 200);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setCursor(Qt::OpenHandCursor);
+  retranslateUi();
+}
+
+void FloorPlanView::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::LanguageChange) retranslateUi();
+}
+
+void FloorPlanView::retranslateUi() {
   setToolTip(
       tr("Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor"));
 }

@@ -102,6 +102,9 @@ class FloorPlanView : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent* event) override;
+  /// QEvent::LanguageChange: the tooltip again (the texts it paints are made
+  /// at each paint, and Qt repaints after a language change).
+  void changeEvent(QEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -110,6 +113,7 @@ class FloorPlanView : public QWidget {
   void keyPressEvent(QKeyEvent* event) override;
 
  private:
+  void retranslateUi();
   /// Decimated positions (m), kept as the float pairs the epochs hold (half
   /// the memory of QPointF; every fresh page costs a fault to fill).
   class TrackPoints {
