@@ -1,5 +1,6 @@
 #include "ui/banner.hpp"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QStyle>
 
@@ -13,8 +14,8 @@ Banner::Banner(QWidget* parent) : QFrame(parent) {
   m_text = new QLabel;
   m_text->setWordWrap(true);
   m_text->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  m_reconnect = new QPushButton(tr("Reconnect"));
-  m_close = new QPushButton(tr("Dismiss"));
+  m_reconnect = new QPushButton;
+  m_close = new QPushButton;
   m_close->setFlat(true);
   layout->addWidget(m_icon);
   layout->addWidget(m_text, 1);
@@ -24,6 +25,17 @@ Banner::Banner(QWidget* parent) : QFrame(parent) {
   connect(m_close, &QPushButton::clicked, this, &Banner::dismiss);
   m_hideTimer.setSingleShot(true);
   connect(&m_hideTimer, &QTimer::timeout, this, &Banner::dismiss);
+  retranslateUi();
+}
+
+void Banner::changeEvent(QEvent* event) {
+  QFrame::changeEvent(event);
+  if (event->type() == QEvent::LanguageChange) retranslateUi();
+}
+
+void Banner::retranslateUi() {
+  m_reconnect->setText(tr("Reconnect"));
+  m_close->setText(tr("Dismiss"));
 }
 
 void Banner::show(const app::Notice& n) {

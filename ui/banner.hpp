@@ -30,7 +30,13 @@ class Banner : public QFrame {
   void reconnectRequested();
   void activeChanged(bool active);
 
+ protected:
+  /// QEvent::LanguageChange: the buttons' texts again. A sentence already
+  /// shown stays in the language it was said in (the notice brings it made).
+  void changeEvent(QEvent* event) override;
+
  private:
+  void retranslateUi();
   QLabel* m_icon;
   QLabel* m_text;
   QPushButton* m_reconnect;
