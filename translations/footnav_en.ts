@@ -86,7 +86,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+26"/>
+        <location filename="../ui/connection_bar.cpp" line="+29"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -2055,7 +2055,7 @@
 <context>
     <name>footnav::ui::Banner</name>
     <message>
-        <location filename="../ui/banner.cpp" line="+16"/>
+        <location filename="../ui/banner.cpp" line="+37"/>
         <source>Reconnect</source>
         <translation>Reconnect</translation>
     </message>
@@ -2065,7 +2065,7 @@
         <translation>Dismiss</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+8"/>
         <source>  (×%1)</source>
         <translation>  (×%1)</translation>
     </message>
@@ -2078,17 +2078,17 @@
 <context>
     <name>footnav::ui::ConnectionBar</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+5"/>
+        <location filename="../ui/connection_bar.cpp" line="+78"/>
         <source>Connection</source>
         <translation>Connection</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source> Source </source>
         <translation> Source </translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+1"/>
         <source>a port or a path, e.g. /dev/footmodule</source>
         <translation>a port or a path, e.g. /dev/footmodule</translation>
     </message>
@@ -2103,7 +2103,7 @@
         <translation>  Baud </translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+1"/>
         <source>  Encoding </source>
         <translation>  Encoding </translation>
     </message>
@@ -2128,23 +2128,23 @@
         <translation>x-IMU3</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+134"/>
+        <location line="+1"/>
+        <location line="+129"/>
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location line="-115"/>
+        <location line="-128"/>
         <source>Record</source>
         <translation>Record</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Record the live link: samples as a footnav CSV log and the raw bytes</source>
         <translation>Record the live link: samples as a footnav CSV log and the raw bytes</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+6"/>
         <source>Demo: virtual foot module (paper route)</source>
         <translation>Demo: virtual foot module (paper route)</translation>
     </message>
@@ -2154,17 +2154,18 @@
         <translation>%1 (→ %2)</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="-11"/>
+        <location line="+129"/>
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+14"/>
         <source>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</source>
         <translation>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</translation>
     </message>
     <message numerus="yes">
-        <location line="+10"/>
+        <location line="+14"/>
         <source>  &lt;span style=&apos;color:#C62828&apos;&gt;%n sample(s) clipped&lt;/span&gt;</source>
         <translation>
             <numerusform>  &lt;span style=&apos;color:#C62828&apos;&gt;%n sample clipped&lt;/span&gt;</numerusform>
@@ -2319,42 +2320,42 @@
 <context>
     <name>footnav::ui::FloorPlanPanel</name>
     <message>
-        <location filename="../ui/floor_plan_panel.cpp" line="+28"/>
+        <location filename="../ui/floor_plan_panel.cpp" line="+114"/>
         <source>Show the %1 track</source>
         <translation>Show the %1 track</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
         <source>Truth</source>
         <translation>Truth</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
         <source>Footfalls</source>
         <translation>Footfalls</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Plan</source>
         <translation>Plan</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Show the floor-plan image</source>
         <translation>Show the floor-plan image</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+1"/>
         <source>Follow</source>
         <translation>Follow</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Keep the current position in the centre</source>
         <translation>Keep the current position in the centre</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
         <source>Fit</source>
         <translation>Fit</translation>
     </message>
@@ -2364,7 +2365,7 @@
         <translation>Show the whole walk (double-click the plan does the same)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+1"/>
         <source>Dismiss before</source>
         <translation>Dismiss before</translation>
     </message>
@@ -2374,17 +2375,17 @@
         <translation>Hide the faint tracks of the run before the last Apply</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+1"/>
         <source>Map</source>
         <translation>Map</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Show the map estimator&apos;s track (held on the plan by its walls)</source>
         <translation>Show the map estimator&apos;s track (held on the plan by its walls)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Walls</source>
         <translation>Walls</translation>
     </message>
@@ -2394,27 +2395,27 @@
         <translation>Show the walls the map estimator uses (plan pixels darker than the threshold)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>below </source>
         <translation>below </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Wall threshold: plan pixels with a grey level below this are walls</source>
         <translation>Wall threshold: plan pixels with a grey level below this are walls</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+1"/>
         <source>Set start</source>
         <translation>Set start</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Press where the walk starts on the plan and drag its walking direction (Escape cancels)</source>
         <translation>Press where the walk starts on the plan and drag its walking direction (Escape cancels)</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+25"/>
         <source>map: waiting for the first stride</source>
         <translation>map: waiting for the first stride</translation>
     </message>
@@ -2442,7 +2443,7 @@
         </translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+24"/>
         <source>OEKF  x %1  y %2 m  yaw %3°</source>
         <translation>OEKF  x %1  y %2 m  yaw %3°</translation>
     </message>
@@ -2450,7 +2451,7 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+53"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+63"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</translation>
     </message>
@@ -2517,7 +2518,7 @@
         <translation>Messages</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Raw sensors</source>
         <translation>Raw sensors</translation>
     </message>
@@ -2542,7 +2543,7 @@
         <translation>Errors and OEKF internals</translation>
     </message>
     <message>
-        <location line="-756"/>
+        <location line="-757"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
@@ -2705,12 +2706,7 @@
         <translation>%1 needs the plan&apos;s place on the globe, and there is none: %2. The track CSV needs no anchor.</translation>
     </message>
     <message>
-        <location line="+219"/>
-        <source>Language changed. The connection bar, the timeline and the floor plan&apos;s toolbar change when footnav starts again.</source>
-        <translation>Language changed. The connection bar, the timeline and the floor plan&apos;s toolbar change when footnav starts again.</translation>
-    </message>
-    <message>
-        <location line="+26"/>
+        <location line="+246"/>
         <source>Source</source>
         <translation>Source</translation>
     </message>
@@ -2768,7 +2764,7 @@
         </translation>
     </message>
     <message>
-        <location line="-962"/>
+        <location line="-963"/>
         <source>no walk</source>
         <translation>no walk</translation>
     </message>
@@ -2997,7 +2993,7 @@
         <translation>Re-running %p%</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+102"/>
         <source>Open &amp;floor plan…</source>
         <translation>Open &amp;floor plan…</translation>
     </message>
@@ -3042,14 +3038,14 @@
         <translation>Save…</translation>
     </message>
     <message>
-        <location line="-352"/>
-        <location line="+353"/>
+        <location line="-353"/>
+        <location line="+354"/>
         <source>Save checkpoints</source>
         <translation>Save checkpoints</translation>
     </message>
     <message>
-        <location line="-352"/>
-        <location line="+353"/>
+        <location line="-353"/>
+        <location line="+354"/>
         <source>Checkpoints (*.csv)</source>
         <translation>Checkpoints (*.csv)</translation>
     </message>
@@ -3471,22 +3467,22 @@ Profile key: %4</translation>
 <context>
     <name>footnav::ui::TimelineBar</name>
     <message>
-        <location filename="../ui/timeline_bar.cpp" line="+14"/>
+        <location filename="../ui/timeline_bar.cpp" line="+72"/>
         <source>Timeline</source>
         <translation>Timeline</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Play / pause the replay (Space)</source>
         <translation>Play / pause the replay (Space)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+3"/>
         <source>%1×</source>
         <translation>%1×</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>Max</source>
         <translation>Max</translation>
     </message>
@@ -3496,23 +3492,23 @@ Profile key: %4</translation>
         <translation>Replay speed; Max shows the whole walk at once</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+1"/>
         <source>Scrub through the walk</source>
         <translation>Scrub through the walk</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+11"/>
         <source>● Live</source>
         <translation>● Live</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Follow the newest sample</source>
         <translation>Follow the newest sample</translation>
     </message>
     <message>
-        <location line="-7"/>
-        <location line="+51"/>
+        <location line="-5"/>
+        <location line="+47"/>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
     </message>

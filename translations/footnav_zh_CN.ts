@@ -84,7 +84,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+26"/>
+        <location filename="../ui/connection_bar.cpp" line="+29"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -2050,7 +2050,7 @@
 <context>
     <name>footnav::ui::Banner</name>
     <message>
-        <location filename="../ui/banner.cpp" line="+16"/>
+        <location filename="../ui/banner.cpp" line="+37"/>
         <source>Reconnect</source>
         <translation>重新连接</translation>
     </message>
@@ -2060,7 +2060,7 @@
         <translation>关闭</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+8"/>
         <source>  (×%1)</source>
         <translation>  (×%1)</translation>
     </message>
@@ -2073,17 +2073,17 @@
 <context>
     <name>footnav::ui::ConnectionBar</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+5"/>
+        <location filename="../ui/connection_bar.cpp" line="+78"/>
         <source>Connection</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source> Source </source>
         <translation> 数据源 </translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+1"/>
         <source>a port or a path, e.g. /dev/footmodule</source>
         <translation>端口或路径，例如 /dev/footmodule</translation>
     </message>
@@ -2098,7 +2098,7 @@
         <translation>  波特率 </translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+1"/>
         <source>  Encoding </source>
         <translation>  编码 </translation>
     </message>
@@ -2123,23 +2123,23 @@
         <translation>x-IMU3</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+134"/>
+        <location line="+1"/>
+        <location line="+129"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-115"/>
+        <location line="-128"/>
         <source>Record</source>
         <translation>录制</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Record the live link: samples as a footnav CSV log and the raw bytes</source>
         <translation>录制实时链路：样本存为 footnav CSV 日志，并保存原始字节</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+6"/>
         <source>Demo: virtual foot module (paper route)</source>
         <translation>演示：虚拟足部模块（论文路线）</translation>
     </message>
@@ -2149,17 +2149,18 @@
         <translation>%1（→ %2）</translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="-11"/>
+        <location line="+129"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+14"/>
         <source>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</source>
         <translation>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; 录制 %1:%2  %3</translation>
     </message>
     <message numerus="yes">
-        <location line="+10"/>
+        <location line="+14"/>
         <source>  &lt;span style=&apos;color:#C62828&apos;&gt;%n sample(s) clipped&lt;/span&gt;</source>
         <translation>
             <numerusform>  &lt;span style=&apos;color:#C62828&apos;&gt;%n 个样本削顶&lt;/span&gt;</numerusform>
@@ -2313,42 +2314,42 @@
 <context>
     <name>footnav::ui::FloorPlanPanel</name>
     <message>
-        <location filename="../ui/floor_plan_panel.cpp" line="+28"/>
+        <location filename="../ui/floor_plan_panel.cpp" line="+114"/>
         <source>Show the %1 track</source>
         <translation>显示 %1 轨迹</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
         <source>Truth</source>
         <translation>真值</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
         <source>Footfalls</source>
         <translation>落脚点</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Plan</source>
         <translation>平面图</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Show the floor-plan image</source>
         <translation>显示平面图图像</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+1"/>
         <source>Follow</source>
         <translation>跟随</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Keep the current position in the centre</source>
         <translation>保持当前位置居中</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
         <source>Fit</source>
         <translation>全览</translation>
     </message>
@@ -2358,7 +2359,7 @@
         <translation>显示整段行走（双击平面图效果相同）</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+1"/>
         <source>Dismiss before</source>
         <translation>清除之前轨迹</translation>
     </message>
@@ -2368,17 +2369,17 @@
         <translation>隐藏上次“应用”之前那次运行的淡色轨迹</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+1"/>
         <source>Map</source>
         <translation>地图</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Show the map estimator&apos;s track (held on the plan by its walls)</source>
         <translation>显示地图估计器的轨迹（由平面图的墙体约束）</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Walls</source>
         <translation>墙体</translation>
     </message>
@@ -2388,27 +2389,27 @@
         <translation>显示地图估计器使用的墙体（比阈值更暗的平面图像素）</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>below </source>
         <translation>低于 </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Wall threshold: plan pixels with a grey level below this are walls</source>
         <translation>墙体阈值：灰度低于此值的平面图像素视为墙体</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+1"/>
         <source>Set start</source>
         <translation>设置起点</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Press where the walk starts on the plan and drag its walking direction (Escape cancels)</source>
         <translation>在平面图上按下行走的起点并拖动行走方向（按 Esc 取消）</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+25"/>
         <source>map: waiting for the first stride</source>
         <translation>地图：等待第一步</translation>
     </message>
@@ -2435,7 +2436,7 @@
         </translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+24"/>
         <source>OEKF  x %1  y %2 m  yaw %3°</source>
         <translation>OEKF  x %1  y %2 m  偏航 %3°</translation>
     </message>
@@ -2443,7 +2444,7 @@
 <context>
     <name>footnav::ui::FloorPlanView</name>
     <message>
-        <location filename="../ui/floor_plan_view.cpp" line="+53"/>
+        <location filename="../ui/floor_plan_view.cpp" line="+63"/>
         <source>Drag to pan, wheel to zoom, double-click to fit, click a track to move the cursor</source>
         <translation>拖动平移，滚轮缩放，双击全览，单击轨迹移动光标</translation>
     </message>
@@ -2510,7 +2511,7 @@
         <translation>消息</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Raw sensors</source>
         <translation>原始传感器</translation>
     </message>
@@ -2535,7 +2536,7 @@
         <translation>误差与 OEKF 内部量</translation>
     </message>
     <message>
-        <location line="-756"/>
+        <location line="-757"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2697,12 +2698,7 @@
         <translation>%1 需要平面图在地球上的位置，但尚未设置：%2。轨迹 CSV 不需要锚点。</translation>
     </message>
     <message>
-        <location line="+219"/>
-        <source>Language changed. The connection bar, the timeline and the floor plan&apos;s toolbar change when footnav starts again.</source>
-        <translation>语言已切换。连接栏、时间轴和平面图工具栏在 footnav 重新启动后切换。</translation>
-    </message>
-    <message>
-        <location line="+26"/>
+        <location line="+246"/>
         <source>Source</source>
         <translation>数据源</translation>
     </message>
@@ -2759,7 +2755,7 @@
         </translation>
     </message>
     <message>
-        <location line="-962"/>
+        <location line="-963"/>
         <source>no walk</source>
         <translation>无行走记录</translation>
     </message>
@@ -2986,7 +2982,7 @@
         <translation>重新运行中 %p%</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+102"/>
         <source>Open &amp;floor plan…</source>
         <translation>打开平面图(&amp;F)…</translation>
     </message>
@@ -3031,14 +3027,14 @@
         <translation>保存…</translation>
     </message>
     <message>
-        <location line="-352"/>
-        <location line="+353"/>
+        <location line="-353"/>
+        <location line="+354"/>
         <source>Save checkpoints</source>
         <translation>保存检查点</translation>
     </message>
     <message>
-        <location line="-352"/>
-        <location line="+353"/>
+        <location line="-353"/>
+        <location line="+354"/>
         <source>Checkpoints (*.csv)</source>
         <translation>检查点 (*.csv)</translation>
     </message>
@@ -3459,22 +3455,22 @@ Profile key: %4</source>
 <context>
     <name>footnav::ui::TimelineBar</name>
     <message>
-        <location filename="../ui/timeline_bar.cpp" line="+14"/>
+        <location filename="../ui/timeline_bar.cpp" line="+72"/>
         <source>Timeline</source>
         <translation>时间轴</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Play / pause the replay (Space)</source>
         <translation>播放 / 暂停回放（空格键）</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+3"/>
         <source>%1×</source>
         <translation>%1×</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>Max</source>
         <translation>最快</translation>
     </message>
@@ -3484,23 +3480,23 @@ Profile key: %4</source>
         <translation>回放速度；“最快”一次显示整段行走</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+1"/>
         <source>Scrub through the walk</source>
         <translation>拖动浏览整段行走</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+11"/>
         <source>● Live</source>
         <translation>● 实时</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Follow the newest sample</source>
         <translation>跟随最新样本</translation>
     </message>
     <message>
-        <location line="-7"/>
-        <location line="+51"/>
+        <location line="-5"/>
+        <location line="+47"/>
         <source>%1 / %2 s</source>
         <translation>%1 / %2 s</translation>
     </message>

@@ -1006,10 +1006,11 @@ void MainWindow::retranslate() {
   updateStatusBar();
   updateTitle();
   refreshNow();
-  statusBar()->showMessage(
-      tr("Language changed. The connection bar, the timeline and the floor plan's toolbar change "
-         "when footnav starts again."),
-      15000);
+  // The connection bar, the timeline, the floor plan's toolbar and the banner
+  // re-set their own texts in their changeEvent (Qt sends the LanguageChange
+  // on to them after this): nothing waits for a restart, so there is nothing
+  // to tell (a message would also hide what Apply just said about the
+  // parameters).
 }
 
 void MainWindow::rebuildPlotPanels() {

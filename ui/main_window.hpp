@@ -153,7 +153,8 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
   /// A new language (installTranslations): menus, dock titles, the status bar
-  /// and the plot panels change at once (issue 15).
+  /// and the plot panels change at once (issue 15); the connection bar, the
+  /// timeline, the floor plan panel and the banner re-set their own texts.
   void changeEvent(QEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
