@@ -473,6 +473,10 @@ nlohmann::json metricsJson(const RunCollector& run, const RunSetup& setup, const
                {"stationary_fraction", round6(run.stationaryFraction())},
                {"longest_without_stance_s", round6(stats.counters.longestNoStanceSeconds)},
                {"watchdog_actions", stats.counters.watchdogActions}};
+  // Headings taken back after the gate refused every one (MagAidingConfig::recoverySeconds).
+  j["heading_recoveries"] = {
+      {"kf", stats.counters.headingRecoveries[static_cast<std::size_t>(EstimatorId::Kf)]},
+      {"oekf", stats.counters.headingRecoveries[static_cast<std::size_t>(EstimatorId::Oekf)]}};
   j["alignment"] = {{"seconds", round6(stats.alignment.seconds)},
                     {"heading_deg", round6(stats.alignment.headingDeg)},
                     {"heading_source", stats.alignment.headingSource}};

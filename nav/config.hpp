@@ -179,6 +179,10 @@ struct MagAidingConfig {
   double dipToleranceDeg = 5.0;     ///< deg, dip deviation from the reference allowed
   double innovationGateDeg = 20.0;  ///< deg, larger heading innovations (and > 3 sigma) refused
   double minStanceSeconds = 0.1;    ///< s, aid only after the stance has lasted this long
+  /// s: when every heading for this long (and at least 10) was refused by
+  /// the innovation gate, the filter's yaw is taken to be lost, not the
+  /// field disturbed, and the next heading is taken (0: never).
+  double recoverySeconds = 5.0;
 };
 
 /// Optional prefilter of the raw signals (section 10 and the analysis issue).

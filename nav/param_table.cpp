@@ -497,6 +497,11 @@ std::vector<Param> ParamRows::build() {
       "magAiding.minStanceSeconds", tr("Stance before aiding"), tr("s"),
       tr("Aid only after the stance has lasted this long."),
       [](auto& c) -> auto& { return c.magAiding.minStanceSeconds; }, 0.0, 60.0);
+  real(
+      "magAiding.recoverySeconds", tr("Heading recovery after"), tr("s"),
+      tr("When every heading for this long (and at least 10) was refused by the innovation gate, "
+         "the filter's own heading is taken to be lost and the next one is taken (0: never)."),
+      [](auto& c) -> auto& { return c.magAiding.recoverySeconds; }, 0.0, 3600.0);
   page(tr("Prefilter"));
   section(tr("Impulse rejection"));
   flag(

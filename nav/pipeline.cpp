@@ -339,6 +339,9 @@ RunCounters Pipeline::counters() const {
   RunCounters c = m_impl->counters;
   c.watchdogActions = m_impl->detector.watchdogActions();
   c.longestNoStanceSeconds = m_impl->detector.longestNoStanceSeconds();
+  c.headingRecoveries[static_cast<std::size_t>(EstimatorId::Kf)] = m_impl->kf.headingRecoveries();
+  c.headingRecoveries[static_cast<std::size_t>(EstimatorId::Oekf)] =
+      m_impl->oekf.headingRecoveries();
   return c;
 }
 

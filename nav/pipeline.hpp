@@ -80,6 +80,9 @@ struct RunCounters {
   double heldSeconds = 0.0;         ///< s held after gaps until a stance (gaps included)
   std::size_t watchdogActions = 0;  ///< DetectorConfig::watchdog raises
   double longestNoStanceSeconds = 0.0;
+  /// Headings the KF / OEKF took back after refusing every one for
+  /// MagAidingConfig::recoverySeconds (indexed by EstimatorId; INS: 0).
+  std::array<std::size_t, kEstimatorCount> headingRecoveries{};
 };
 
 /// Result of the initial alignment (1.3).

@@ -476,13 +476,13 @@
         <location line="+29"/>
         <location line="+87"/>
         <location line="+125"/>
-        <location line="+41"/>
+        <location line="+46"/>
         <location line="+8"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-401"/>
+        <location line="-406"/>
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>当地重力加速度，检测器与力学编排使用同一数值。</translation>
     </message>
@@ -534,12 +534,13 @@
         <location line="+8"/>
         <location line="+8"/>
         <location line="+26"/>
-        <location line="+58"/>
+        <location line="+4"/>
+        <location line="+59"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-428"/>
+        <location line="-433"/>
         <source>A longer step, short of a gap, is integrated as this long.</source>
         <translation>更长但未构成间断的步长按此长度积分。</translation>
     </message>
@@ -596,13 +597,13 @@
         <location line="+45"/>
         <location line="+67"/>
         <location line="+4"/>
-        <location line="+137"/>
+        <location line="+142"/>
         <location line="+8"/>
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-375"/>
+        <location line="-380"/>
         <source>Heading uncertainty gained per second of gap.</source>
         <translation>间断每秒增加的航向不确定度。</translation>
     </message>
@@ -1622,7 +1623,17 @@
         <translation>支撑相持续达到此时长后才进行辅助。</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Heading recovery after</source>
+        <translation>航向恢复时间</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>When every heading for this long (and at least 10) was refused by the innovation gate, the filter&apos;s own heading is taken to be lost and the next one is taken (0: never).</source>
+        <translation>若在这段时间内（且至少 10 次）每个航向都被新息门限拒绝，则认为滤波器自身的航向已丢失，并采用下一个航向（0：从不）。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Prefilter</source>
         <translation>预滤波</translation>
     </message>

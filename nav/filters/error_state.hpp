@@ -80,6 +80,9 @@ class ErrorStateCore {
   void resumeAfterGap(const Vec3& displacement, const Quat& q, double positionSigma,
                       double yawSigma);
 
+  /// Adds `variance` to the yaw error's variance (its cross terms kept).
+  void inflateYaw(double variance) { m_p(kIdxTheta + 2, kIdxTheta + 2) += variance; }
+
   [[nodiscard]] EstimatorState& state() { return m_x; }
   [[nodiscard]] const EstimatorState& state() const { return m_x; }
   [[nodiscard]] const Mat15& covariance() const { return m_p; }

@@ -141,6 +141,8 @@ void KfEstimator::reset(const EstimatorInit& init) {
                     : 1;
   m_zaruCount = 0;
   m_zaruSum.setZero();
+  m_refusing = false;
+  m_recoveries = 0;
   m_info = UpdateInfo{};
   clearStanceHistory();
 }
@@ -246,7 +248,24 @@ void KfEstimator::headingUpdate(const ImuSample& s, const StepContext& ctx) {
   const double yawVar = m_core.covariance()(kIdxTheta + 2, kIdxTheta + 2);
   const double gate =
       std::max(m_mag.innovationGateDeg * kDegToRad, 3.0 * std::sqrt(yawVar + sigma * sigma));
-  if (std::abs(z) > gate) return;
+  if (std::abs(z) > gate) {
+    // Refused. A disturbance is local: the walker passes it. A heading the
+    // filter itself lost is refused stance after stance, wherever the
+    // walker goes: after recoverySeconds of nothing but refusals, the filter
+    // gives its yaw the uncertainty of the innovation and takes the heading.
+    if (m_mag.recoverySeconds <= 0.0) return;
+    if (!m_refusing) {
+      m_refusing = true;
+      m_refusedSince = s.t;
+      m_refusedCount = 0;
+    }
+    ++m_refusedCount;
+    if (s.t - m_refusedSince < m_mag.recoverySeconds || m_refusedCount < kRecoveryUpdates) return;
+    m_core.inflateYaw(z * z);
+    m_refusing = false;
+    ++m_recoveries;
+  }
+  m_refusing = false;
   m_core.update<1>(Eigen::Matrix<double, 1, 1>(z), kYaw, Eigen::Matrix<double, 1, 1>(sigma * sigma),
                    Eigen::Matrix<double, 1, 1>(1.0));
   m_info.headingAided = true;

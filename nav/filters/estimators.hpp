@@ -112,6 +112,8 @@ class KfEstimator : public Estimator {
   void resumeAfterGap(const GapResume& g) override;
   [[nodiscard]] const EstimatorState& state() const override { return m_core.state(); }
   [[nodiscard]] const ErrorStateCore& core() const { return m_core; }
+  /// Headings taken back after MagAidingConfig::recoverySeconds of refusals.
+  [[nodiscard]] std::size_t headingRecoveries() const { return m_recoveries; }
 
  protected:
   /// The zero-velocity update (and stance pseudo-measurements) of one sample.
@@ -133,6 +135,12 @@ class KfEstimator : public Estimator {
   std::size_t m_zaruEvery = 1;  ///< samples averaged into one ZARU update
   std::size_t m_zaruCount = 0;
   Vec3 m_zaruSum = Vec3::Zero();
+  // Heading recovery (MagAidingConfig::recoverySeconds).
+  static constexpr int kRecoveryUpdates = 10;  ///< refusals needed, at least
+  bool m_refusing = false;                     ///< every heading since m_refusedSince refused
+  double m_refusedSince = 0.0;
+  int m_refusedCount = 0;
+  std::size_t m_recoveries = 0;
 };
 
 class OekfEstimator final : public KfEstimator {

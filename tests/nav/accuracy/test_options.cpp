@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace footnav {
@@ -70,6 +71,49 @@ TEST(Options, RunningIsTracked) {
   const double run = medianOekf("", PipelineConfig{}, gait);
   std::printf("square with a running third: OEKF 2D RMSE %.4f m\n", run);
   EXPECT_LT(run, 0.2);
+}
+
+TEST(Options, AHeadingTheFilterLostIsTakenBack) {
+  // The start heading given 60 deg wrong while the field says otherwise: the
+  // innovation gate refuses every heading, so the filters used to keep the
+  // wrong one for the whole walk. After recoverySeconds of refusals at every
+  // stance, the filter's own heading is taken to be the lost one.
+  sim::SimConfig sc;
+  sc.seed = 3;
+  sc.laps = 2;
+  sc.route = "square";
+  const sim::SimResult w = sim::simulate(sc);
+  StartPose start;
+  start.position = w.truth.front().p;
+  start.headingDeg = w.truth.front().yawDeg + 60.0;
+  // The OEKF's heading error over the last lap.
+  const auto lastLapYawError = [&](const PipelineConfig& cfg) {
+    Pipeline p(cfg, start, w.log.rateHz);
+    std::vector<NavEpoch> out;
+    p.push(std::span<const ImuSample>(w.log.samples), out);
+    p.finish(out);
+    double worst = 0.0;
+    std::size_t k = 0;
+    for (const NavEpoch& e : out) {
+      while (k + 1 < w.truth.size() && w.truth[k + 1].t <= e.t) ++k;
+      if (e.t < 0.5 * w.truth.back().t) continue;
+      const double yaw = yawOf(e.est[static_cast<std::size_t>(EstimatorId::Oekf)].q) * kRadToDeg;
+      worst = std::max(worst, std::abs(std::remainder(yaw - w.truth[k].yawDeg, 360.0)));
+    }
+    return worst;
+  };
+  PipelineConfig never;
+  never.magAiding.recoverySeconds = 0.0;
+  const double recovered = lastLapYawError(PipelineConfig{});
+  const double kept = lastLapYawError(never);
+  std::printf(
+      "square x2, start heading 60 deg off: OEKF heading error over the second lap at "
+      "most %.1f deg (recovery after %.0f s), %.1f deg without\n",
+      recovered, PipelineConfig{}.magAiding.recoverySeconds, kept);
+  EXPECT_LT(recovered, 10.0);
+  EXPECT_GT(kept, 40.0);
+  // And a field that is right never triggers it: the clean walk is unchanged.
+  EXPECT_NEAR(medianOekf("", PipelineConfig{}), medianOekf("", never), 1e-9);
 }
 
 }  // namespace

@@ -119,7 +119,7 @@ TEST(ParamTable, EveryMemberOfEveryStructHasARow) {
   for (const auto& [group, count] : members) {
     EXPECT_EQ(children[group].size(), count) << "group '" << group << "'";
   }
-  EXPECT_EQ(paramTable().size(), 104U);
+  EXPECT_EQ(paramTable().size(), 105U);
 }
 
 TEST(ParamTable, DefaultsInsideTheirRanges) {
