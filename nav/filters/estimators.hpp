@@ -141,6 +141,10 @@ class KfEstimator : public Estimator {
   double m_refusedSince = 0.0;
   int m_refusedCount = 0;
   std::size_t m_recoveries = 0;
+  // Stance lengths, samples, for the heading's settle time.
+  static constexpr std::size_t kStanceLengths = 5;
+  std::size_t m_stanceLength = 0;
+  std::vector<std::size_t> m_stanceLengths;
 };
 
 class OekfEstimator final : public KfEstimator {

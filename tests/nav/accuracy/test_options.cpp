@@ -116,5 +116,46 @@ TEST(Options, AHeadingTheFilterLostIsTakenBack) {
   EXPECT_NEAR(medianOekf("", PipelineConfig{}), medianOekf("", never), 1e-9);
 }
 
+TEST(Options, AFastWalksShortStancesGetHeadings) {
+  // A fast walk's stances are shorter than minStanceSeconds plus the time to
+  // take a heading: the settle time shrinks to 4/5 of the walker's recent
+  // stances, so the heading still comes, late in each stance.
+  sim::SimConfig sc;
+  sc.seed = 2;
+  sc.route = "square";
+  sc.laps = 2;
+  sc.gait = sim::GaitConfig::forSpeed(2.0);
+  const sim::SimResult w = sim::simulate(sc);
+  StartPose start;
+  start.position = w.truth.front().p;
+  Pipeline p(PipelineConfig{}, start, w.log.rateHz);
+  std::vector<NavEpoch> out;
+  p.push(std::span<const ImuSample>(w.log.samples), out);
+  p.finish(out);
+  std::size_t aided = 0;
+  std::size_t stances = 0;
+  std::size_t longStances = 0;
+  std::size_t run = 0;
+  const auto minRun = static_cast<std::size_t>(
+      std::lround((PipelineConfig{}.magAiding.minStanceSeconds + 0.1) * w.log.rateHz));
+  for (const NavEpoch& e : out) {
+    aided += e.info[static_cast<std::size_t>(EstimatorId::Kf)].headingAided ? 1 : 0;
+    if (e.detector.stance) {
+      ++run;
+    } else if (run > 0) {
+      ++stances;
+      longStances += run >= minRun ? 1 : 0;
+      run = 0;
+    }
+  }
+  std::printf(
+      "fast square x2: %zu stances, %zu of them long enough for the fixed settle time; "
+      "%zu heading updates\n",
+      stances, longStances, aided);
+  ASSERT_GT(stances, 40u);
+  EXPECT_LT(longStances * 2, stances);  // the fixed settle time would miss most stances
+  EXPECT_GT(aided, stances / 3);        // against at most a few before
+}
+
 }  // namespace
 }  // namespace footnav
