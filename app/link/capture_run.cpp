@@ -32,14 +32,8 @@ void say(const CaptureOptions& o, const QString& text) {
 
 std::unique_ptr<ByteSource> makeSource(const CaptureOptions& o) {
   if (isRawCaptureFile(o.port)) return std::make_unique<RawReplaySource>(o.port, o.replaySpeed);
-  SerialSettings s;
-  s.port = o.port;
-  s.baud = o.baud;
+  SerialSettings s = serialSettings(o.port, o.baud, o);
   s.reconnect = o.reconnectTimeoutS > 0;
-  s.startRateHz = o.startRateHz;
-  s.requestInfo = o.requestInfo;
-  s.protocol = o.protocol;
-  s.openShoeLossless = o.openShoeLossless;
   return std::make_unique<SerialSource>(s);
 }
 
@@ -52,11 +46,8 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
   std::unique_ptr<ByteSource> source = makeSource(opts);
   Recorder recorder;
   LinkSession session(source.get(), opts.encoding, &recorder);
-  session.setProtocol(opts.protocol);
-  if (opts.protocol == LinkProtocol::OpenShoe) session.useOpenShoe({});
   // A capture being replayed cannot be talked to.
-  const bool replay = qobject_cast<RawReplaySource*>(source.get()) != nullptr;
-  if (opts.protocol != LinkProtocol::OpenShoe) session.useXImu3(opts.xImu3, !replay);
+  session.configure(opts, qobject_cast<RawReplaySource*>(source.get()) == nullptr);
   QObject::connect(&session, &LinkSession::problem, [&](const QString& s) {
     result.xImu3Problems << s;
     say(opts, s);
@@ -132,12 +123,7 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
     loop.exec();
   }
   session.finish();
-  if (opts.startRateHz) {
-    if (auto* serial = qobject_cast<SerialSource*>(source.get())) {
-      serial->sendStop();
-      serial->flushWrites(200);
-    }
-  }
+  session.stopStream();
   // The run's own close is no hang-up: nothing more to say or count.
   QObject::disconnect(source.get(), nullptr, nullptr, nullptr);
   recorder.appendEvent(QStringLiteral("disconnected: end of the run"), monotonicUs());
@@ -149,19 +135,8 @@ CaptureResult runCapture(const CaptureOptions& opts, CaptureSink sink) {
   result.seconds = double(monotonicUs() - startUs) * 1e-6;
   result.deviceInfo = session.decoder().deviceInfo();
   result.rateHz = session.decoder().announcedRateHz();
-  result.counters = session.decoder().counters();
+  result.counters = session.counters();
   if (const io::ximu3::Decoder* x = session.decoder().xImu3()) result.xImu3 = x->counters();
-  if (opts.protocol == LinkProtocol::OpenShoe) {  // the shared counters, in FNB1 terms
-    const io::openshoe::DecoderCounters& c = session.openShoeDecoder().counters();
-    result.counters = {};
-    result.counters.bytes = c.bytes;
-    result.counters.framesOk = c.packages;
-    result.counters.crcErrors = c.checksumErrors;
-    result.counters.bytesSkipped = c.bytesSkipped;
-    result.counters.samples = c.samples;
-    result.counters.rejectedSamples = c.rejectedSamples;
-    result.counters.lostSamples = c.lostPackages;
-  }
   result.recorder = recorder.counters();
   return result;
 }

@@ -19,7 +19,8 @@
 
 namespace footnav::link {
 
-struct CaptureOptions {
+/// The port, the run's length and files, and how to read and talk to the module (LinkOptions).
+struct CaptureOptions : LinkOptions {
   QString command = QStringLiteral("record");  ///< for messages
   QString port;  ///< serial port, pty, symlink, or an FNRAW1 capture file
   qint32 baud = 921600;
@@ -28,12 +29,7 @@ struct CaptureOptions {
   QString rawPath;         ///< raw capture; empty = none
   double durationS = 0.0;  ///< 0 = until the stream ends or a signal
   double reconnectTimeoutS = 5.0;
-  std::optional<std::uint16_t> startRateHz;  ///< FNB1 0x20 on connect (0x21 at the end)
-  bool requestInfo = false;                  ///< FNB1 0x22 on connect
-  double replaySpeed = 0.0;                  ///< for a capture file: 0 = as fast as possible
-  LinkProtocol protocol = LinkProtocol::Fnb1;
-  bool openShoeLossless = false;  ///< OpenShoe: the host ACKs every package
-  XImu3Settings xImu3;            ///< what to set on an x-IMU3 (found by the stream or forced)
+  double replaySpeed = 0.0;  ///< for a capture file: 0 = as fast as possible
 };
 
 enum class CaptureEnd { Duration, Signal, EndOfStream, OpenFailed, HangupTimeout };

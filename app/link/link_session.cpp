@@ -1,5 +1,7 @@
 #include "app/link/link_session.hpp"
 
+#include "app/link/serial_source.hpp"
+
 #include <stdexcept>
 
 namespace footnav::link {
@@ -37,6 +39,20 @@ void LinkSession::setProtocol(LinkProtocol p) {
 void LinkSession::useOpenShoe(const io::openshoe::DecoderOptions& opts) {
   m_protocol = LinkProtocol::OpenShoe;
   m_openShoe = io::openshoe::Decoder(opts);
+}
+
+void LinkSession::configure(const LinkOptions& options, bool talk) {
+  setProtocol(options.protocol);
+  if (options.protocol == LinkProtocol::OpenShoe) {
+    useOpenShoe({});
+  } else {
+    useXImu3(options.xImu3, talk);
+  }
+}
+
+void LinkSession::setRecorder(Recorder* recorder) {
+  m_recorder = recorder;
+  m_held.clear();  // held for the recorder that was
 }
 
 LinkSession::LinkSession(ByteSource* source, io::Encoding encoding, Recorder* recorder,
@@ -92,6 +108,31 @@ void LinkSession::finish() {
   m_holdForAnswers = false;
   deliver();
   if (m_recorder != nullptr) m_recorder->flush(true);
+}
+
+void LinkSession::stopStream() {
+  auto* serial = qobject_cast<SerialSource*>(m_source);
+  if (serial == nullptr || !serial->settings().startRateHz) return;
+  serial->sendStop();
+  serial->flushWrites(200);
+}
+
+double LinkSession::announcedRateHz() const {
+  return m_protocol == LinkProtocol::OpenShoe ? 0.0 : m_decoder.announcedRateHz();
+}
+
+io::DecoderCounters LinkSession::counters() const {
+  if (m_protocol != LinkProtocol::OpenShoe) return m_decoder.counters();
+  const io::openshoe::DecoderCounters& c = m_openShoe.counters();
+  io::DecoderCounters r;
+  r.bytes = c.bytes;
+  r.framesOk = c.packages;
+  r.crcErrors = c.checksumErrors;
+  r.bytesSkipped = c.bytesSkipped;
+  r.samples = c.samples;
+  r.rejectedSamples = c.rejectedSamples;
+  r.lostSamples = c.lostPackages;
+  return r;
 }
 
 void LinkSession::deliver() {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "app/link/byte_source.hpp"
+#include "app/link/link_options.hpp"
 #include "app/link/recorder.hpp"
 #include "app/link/ximu3_host.hpp"
 #include "nav/io/openshoe.hpp"
@@ -30,6 +31,13 @@ class LinkSession : public QObject {
               QObject* parent = nullptr);
 
   void setSampleSink(SampleSink sink) { m_sink = std::move(sink); }
+  /// Starts or stops writing to `recorder` (not owned; nullptr: none) mid-session,
+  /// as the window's Record button does.
+  void setRecorder(Recorder* recorder);
+  /// The protocol choice of `options` (before the first byte): setProtocol, then
+  /// OpenShoe's decoder (useOpenShoe) or the x-IMU3 settings (useXImu3, talking
+  /// to the device when `talk`; a replayed capture cannot be talked to).
+  void configure(const LinkOptions& options, bool talk);
   /// Switches to the OpenShoe decoder (before the first byte). In lossless mode
   /// every good package is acknowledged to the module through the source.
   void useOpenShoe(const io::openshoe::DecoderOptions& opts);
@@ -47,12 +55,23 @@ class LinkSession : public QObject {
   [[nodiscard]] const std::vector<io::openshoe::StepDisplacement>& steps() const { return m_steps; }
   /// End of stream: lets the decoder finish a last text line.
   void finish();
+  /// Before the source closes: a module told to start on connect
+  /// (SerialSettings::startRateHz) is told to stop, and the command given up
+  /// to 200 ms to leave.
+  void stopStream();
 
   [[nodiscard]] const io::StreamDecoder& decoder() const { return m_decoder; }
   [[nodiscard]] ByteSource* source() const { return m_source; }
   [[nodiscard]] std::uint64_t samples() const { return m_samples; }
   [[nodiscard]] std::uint64_t bytes() const { return m_bytes; }
   [[nodiscard]] int disconnects() const { return m_disconnects; }
+  /// Host arrival (monotonicUs) of the bytes the samples being delivered came in.
+  [[nodiscard]] qint64 arrivalUs() const { return m_arrivalUs; }
+  /// The rate the module announced (FNB1 info frame, x-IMU3 answers); 0 if none (OpenShoe).
+  [[nodiscard]] double announcedRateHz() const;
+  /// The receiver's counters in FNB1 terms (OpenShoe's packages as frames,
+  /// checksum errors as CRC errors, package-number gaps as lost samples).
+  [[nodiscard]] io::DecoderCounters counters() const;
   /// "frames_ok=... crc_errors=... lost_samples=..." (the receiver's counters, one line;
   /// OpenShoe: packages=... checksum_errors=... lost_samples=... acks_sent=...).
   [[nodiscard]] QString countersLine() const;

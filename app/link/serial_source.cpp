@@ -51,6 +51,17 @@ QList<PortInfo> systemPorts() {
   return out;
 }
 
+SerialSettings serialSettings(const QString& port, qint32 baud, const LinkOptions& link) {
+  SerialSettings s;
+  s.port = port;
+  s.baud = baud;
+  s.startRateHz = link.startRateHz;
+  s.requestInfo = link.requestInfo;
+  s.protocol = link.protocol;
+  s.openShoeLossless = link.openShoeLossless;
+  return s;
+}
+
 SerialSource::SerialSource(SerialSettings settings, PortEnumerator enumerator, QObject* parent)
     : ByteSource(parent),
       m_settings(std::move(settings)),

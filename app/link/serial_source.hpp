@@ -8,6 +8,7 @@
 #pragma once
 
 #include "app/link/byte_source.hpp"
+#include "app/link/link_options.hpp"
 
 #include <QList>
 #include <QMetaType>
@@ -61,6 +62,11 @@ struct SerialSettings {
   LinkProtocol protocol = LinkProtocol::Fnb1;
   bool openShoeLossless = false;  ///< OpenShoe: lossless mode (the host ACKs each package)
 };
+
+/// The settings of `port` at `baud` that send the host commands of `link` on
+/// connect (its protocol, start and info requests); reconnect as the default.
+[[nodiscard]] SerialSettings serialSettings(const QString& port, qint32 baud,
+                                            const LinkOptions& link);
 
 /// Why open() failed.
 enum class PortError { None, Missing, Busy, PermissionDenied, Other };
