@@ -22,15 +22,14 @@ sim::SimConfig demoSimConfig(double rateHz) { return map::floorWalk(demoFloor(ra
 SourceFactory defaultSourceFactory() {
   return [](const SourceSpec& spec) -> std::unique_ptr<link::ByteSource> {
     if (spec.kind == SourceSpec::Kind::Serial) {
-      link::SerialSettings s;
-      s.port = spec.port;
-      s.baud = spec.baud;
-      return std::make_unique<link::SerialSource>(s);
+      return std::make_unique<link::SerialSource>(link::serialSettings(spec.port, spec.baud, spec));
     }
     link::VirtualModuleConfig cfg;
     cfg.sourceName = "floor:office";
     cfg.loop = spec.demoLoop;
-    cfg.encoding = spec.encoding == io::Encoding::Text || spec.encoding == io::Encoding::XImu3
+    const bool xImu3 = spec.protocol == link::LinkProtocol::XImu3;
+    cfg.encoding = xImu3 ? io::Encoding::XImu3
+                   : spec.encoding == io::Encoding::Text || spec.encoding == io::Encoding::XImu3
                        ? spec.encoding
                        : io::Encoding::Binary;
     return std::make_unique<link::VirtualModuleSource>(

@@ -5,8 +5,8 @@
 #pragma once
 
 #include "app/link/byte_source.hpp"
+#include "app/link/link_options.hpp"
 #include "app/link/serial_source.hpp"
-#include "app/link/ximu3_host.hpp"
 #include "nav/io/stream_decoder.hpp"
 #include "nav/map/floor_gen.hpp"
 #include "nav/sim/simulator.hpp"
@@ -19,16 +19,20 @@
 
 namespace footnav::app {
 
-struct SourceSpec {
+/// The source, and how to read and talk to it: the protocol (FNB1 automatic,
+/// x-IMU3 forced, OpenShoe), OpenShoe's lossless mode, the start and info
+/// commands on connect and the x-IMU3 settings, as footnav-cli record / live
+/// take them (link::LinkOptions).
+struct SourceSpec : link::LinkOptions {
   enum class Kind { Demo, Serial };
   Kind kind = Kind::Demo;
   QString port;  ///< device path or port name (Serial)
   qint32 baud = 921600;
-  io::Encoding encoding = io::Encoding::Auto;  ///< Demo: XImu3 makes it an x-IMU3
-  link::XImu3Settings xImu3;                   ///< set on an x-IMU3 (found by the stream or forced)
-  double demoRateHz = 100.0;                   ///< virtual module's rate (Demo)
-  bool demoLoop = true;                        ///< walk the route again and again (Demo)
-  double demoSpeed = 1.0;                      ///< real time = 1 (Demo)
+  /// Demo: XImu3 (or the x-IMU3 protocol) makes it an x-IMU3; it speaks no OpenShoe.
+  io::Encoding encoding = io::Encoding::Auto;
+  double demoRateHz = 100.0;  ///< virtual module's rate (Demo)
+  bool demoLoop = true;       ///< walk the route again and again (Demo)
+  double demoSpeed = 1.0;     ///< real time = 1 (Demo)
 };
 
 /// The demo's floor (issue 14): a simulated office (nav/map/floor_gen, seed 1,

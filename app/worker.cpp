@@ -158,10 +158,12 @@ void Worker::shutdown() {
 void Worker::setConfig(const PipelineConfig& cfg) { m_config = cfg; }
 
 void Worker::closeSource() {
-  m_xImu3Host.reset();
   if (!m_source) return;
-  m_source->disconnect(this);
+  if (m_session) m_session->stopStream();  // a module told to start on connect (OpenShoe)
+  // The worker's own close is no hang-up: nothing more to say, count or record.
+  m_source->disconnect();
   m_source->close();
+  m_session.reset();
   m_source.reset();
 }
 
@@ -335,12 +337,16 @@ void Worker::startLive(const SourceSpec& spec) {
   m_lastBadNoticeMs = -1;
   m_linkTime.start(steadyUs());  // issue 15: outages count as lost samples
   m_outageLost = 0;
-  m_decoder = std::make_unique<io::StreamDecoder>(spec.encoding, spec.xImu3.decoderOptions());
-  m_decoded.clear();
+  if (spec.kind == SourceSpec::Kind::Demo && spec.protocol == link::LinkProtocol::OpenShoe) {
+    m_spec.protocol = link::LinkProtocol::Fnb1;  // the virtual module speaks FNB1 and x-IMU3
+    emit notice({Notice::Level::Info, Notice::Kind::General,
+                 tr("The demo's virtual module speaks FNB1 and x-IMU3, not OpenShoe: it streams "
+                    "FNB1.")});
+  }
   m_run.reset();
   m_processor.reset();
   try {
-    m_source = m_factory(spec);
+    m_source = m_factory(m_spec);
   } catch (const std::exception& e) {
     m_source.reset();
     emit notice({Notice::Level::Error, Notice::Kind::General, QString::fromStdString(e.what())});
@@ -369,13 +375,17 @@ void Worker::startLive(const SourceSpec& spec) {
   }
   walk->source = m_source->description().toStdString();
   m_walk = walk;
-  m_xImu3Host = std::make_unique<link::XImu3Host>(m_source.get(), spec.xImu3);
-  connect(m_xImu3Host.get(), &link::XImu3Host::problem, this, [this](const QString& s) {
+  // The link as footnav-cli live has it (app/link/link_session.hpp): the
+  // protocol, OpenShoe's acknowledgements, the x-IMU3 conversation, the recording.
+  m_session =
+      std::make_unique<link::LinkSession>(m_source.get(), m_spec.encoding, m_recorder.get());
+  m_session->configure(m_spec, true);
+  m_session->setSampleSink([this](std::span<const ImuSample> b) { onSamples(b); });
+  connect(m_session.get(), &link::LinkSession::problem, this, [this](const QString& s) {
     emit notice({Notice::Level::Warning, Notice::Kind::General, s});
   });
   m_status.mode = WorkerStatus::Mode::Live;
   m_status.sourceName = m_source->description();
-  connect(m_source.get(), &link::ByteSource::bytesArrived, this, &Worker::onBytes);
   connect(m_source.get(), &link::ByteSource::connectionChanged, this, &Worker::onConnection);
   connect(m_source.get(), &link::ByteSource::errorOccurred, this, &Worker::onSourceError);
   emit walkStarted(m_walk);
@@ -400,18 +410,16 @@ void Worker::reconnect() {
 
 void Worker::stopLive() {
   if (!m_source) return;
-  closeSource();
   finishLiveWalk();
+  closeSource();
 }
 
 void Worker::finishLiveWalk() {
-  if (!m_walk || m_walk->origin() != Walk::Origin::Live) return;
-  m_decoded.clear();
-  if (m_decoder) m_decoder->finish(m_decoded);
-  for (const ImuSample& s : m_decoded) m_walk->samples.append(toRecord(s));
+  if (!m_walk || m_walk->origin() != Walk::Origin::Live || !m_session) return;
+  m_session->finish();                      // a last text line, through onSamples; the recording
+  takeLinkCounters(m_session->counters());  // as the link ends
   if (m_processor) {
-    const double announced = m_decoder ? m_decoder->announcedRateHz() : 0.0;
-    m_processor->push(m_decoded, announced);
+    const double announced = m_session->announcedRateHz();
     m_processor->finish(announced);
     if (m_walk->rateHz <= 0) {
       m_walk->rateHz = m_processor->rateHz();
@@ -430,23 +438,13 @@ void Worker::finishLiveWalk() {
   publishStatus();
 }
 
-void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
-  if (!m_walk || !m_decoder) return;
-  writeRecording(data, hostTimeUs, false);
-  m_decoded.clear();
-  m_decoder->feed({reinterpret_cast<const std::uint8_t*>(data.constData()),
-                   static_cast<std::size_t>(data.size())},
-                  m_decoded);
-  if (m_xImu3Host) m_xImu3Host->afterFeed(*m_decoder);
-  if (m_decoded.empty()) return;
-  if (const auto gap = m_linkTime.take(m_decoded, hostTimeUs, m_decoder->announcedRateHz());
-      gap && gap->reanchored)
+void Worker::onSamples(std::span<const ImuSample> batch) {
+  if (!m_walk || batch.empty()) return;
+  const qint64 hostTimeUs = m_session->arrivalUs();
+  const double announced = m_session->announcedRateHz();
+  if (const auto gap = m_linkTime.take(batch, hostTimeUs, announced); gap && gap->reanchored)
     m_outageLost += gap->lost;  // the module's clock and seq did not show it
-  if (m_recorder) {
-    m_recorder->appendSamples(m_decoded, m_decoder->deviceInfo(), m_decoder->announcedRateHz(),
-                              hostTimeUs);
-  }
-  for (const ImuSample& s : m_decoded) m_walk->samples.append(toRecord(s));
+  for (const ImuSample& s : batch) m_walk->samples.append(toRecord(s));
   m_walk->lastArrivalUs.store(hostTimeUs > 0 ? hostTimeUs : steadyUs());
   if (!m_processor) {
     startRun(m_config);
@@ -454,7 +452,7 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
   }
   // The run host holds the first samples until the rate is known (announced
   // by the module, else from their spacing), as `footnav-cli live` does.
-  m_processor->push(m_decoded, m_decoder->announcedRateHz());
+  m_processor->push(batch, announced);
   if (m_processor->started() && m_walk->rateHz <= 0) {
     m_walk->rateHz = m_processor->rateHz();
     m_walk->start = m_processor->start();
@@ -463,12 +461,8 @@ void Worker::onBytes(const QByteArray& data, qint64 hostTimeUs) {
 
 void Worker::onConnection(bool connected, const QString& message) {
   m_status.connected = connected;
+  // The session (connected first) has asked an x-IMU3 again and told the recording.
   if (!connected) m_linkTime.disconnected(steadyUs(), message);
-  if (connected && m_xImu3Host && m_decoder) {
-    m_xImu3Host->reset();  // a new connection: ask again
-    m_xImu3Host->afterFeed(*m_decoder);
-  }
-  if (m_recorder) m_recorder->connectionChanged(connected, message, steadyUs());
   if (connected) {
     emit notice({Notice::Level::Info, Notice::Kind::Reconnected, message});
   } else {
@@ -520,6 +514,7 @@ void Worker::startRecording(const QString& basePath) {
     emit notice({Notice::Level::Error, Notice::Kind::Recording, text});
   });
   m_recorder->start(cfg);  // a file that fails is said by errorOccurred; the other carries on
+  if (m_session) m_session->setRecorder(m_recorder.get());
   m_recordingClock.start();
   m_status.recordingPath = cfg.logPath;
   publishStatus();
@@ -527,21 +522,24 @@ void Worker::startRecording(const QString& basePath) {
 
 void Worker::stopRecording() {
   if (!m_recorder) return;
+  if (m_session) m_session->setRecorder(nullptr);
   m_recorder->stop();
   m_recorder.reset();
   m_status.recording = false;
 }
 
-void Worker::writeRecording(const QByteArray& data, qint64 hostTimeUs, bool event) {
-  if (!m_recorder) return;
-  if (event) {
-    m_recorder->appendEvent(QString::fromUtf8(data), hostTimeUs);
-  } else {
-    m_recorder->appendRaw(data, hostTimeUs);
+// ----- Status --------------------------------------------------------------
+
+void Worker::takeLinkCounters(const io::DecoderCounters& c) {
+  ReceiverCounters rc = toCounters(c);
+  rc.lostSamples += m_outageLost;
+  m_walk->setCounters(rc);
+  m_status.countersLine = m_session->countersLine();
+  m_status.clippedSamples = c.clippedSamples;
+  if (const io::StreamDecoder& d = m_session->decoder(); d.xImu3() != nullptr) {
+    m_status.device = link::xImu3Summary(d.deviceInfo(), d.announcedRateHz());
   }
 }
-
-// ----- Status --------------------------------------------------------------
 
 void Worker::updateLiveStats() {
   const qint64 now = m_hostClock.elapsed();
@@ -552,15 +550,9 @@ void Worker::updateLiveStats() {
   }
   const auto& [t0, n0] = m_rateWindow.front();
   m_status.rateHz = now > t0 ? 1000.0 * double(n - n0) / double(now - t0) : 0.0;
-  if (m_decoder) {
-    const auto& c = m_decoder->counters();
-    ReceiverCounters rc = toCounters(c);
-    rc.lostSamples += m_outageLost;
-    m_walk->setCounters(rc);
-    m_status.clippedSamples = c.clippedSamples;
-    if (m_decoder->xImu3() != nullptr) {
-      m_status.device = link::xImu3Summary(m_decoder->deviceInfo(), m_decoder->announcedRateHz());
-    }
+  if (m_session && m_walk) {
+    const io::DecoderCounters c = m_session->counters();
+    takeLinkCounters(c);
     // Bad data: one banner when errors keep coming, at most every 10 s.
     const quint64 bad = c.crcErrors + c.badTextLines + c.rejectedSamples;
     if (bad > m_lastBad + 10 && (m_lastBadNoticeMs < 0 || now - m_lastBadNoticeMs > 10000)) {

@@ -1,12 +1,13 @@
 // The worker (architecture.md, "Worker"): a QObject living in its own
-// QThread that owns the source, the decoder, the pipeline and the recorder.
-// It appends to the Walk and publishes a WorkerStatus at about 30 Hz, never
-// per sample. Every slot is called queued (WorkerHost does it); nothing here
-// touches a widget.
+// QThread that owns the source, the link session (link::LinkSession, the
+// decoding, protocols and host conversation footnav-cli's link has), the run
+// host and the recorder. It appends to the Walk and publishes a WorkerStatus
+// at about 30 Hz, never per sample. Every slot is called queued (WorkerHost
+// does it); nothing here touches a widget.
 #pragma once
 
+#include "app/link/link_session.hpp"
 #include "app/link/recorder.hpp"
-#include "app/link/ximu3_host.hpp"
 #include "app/map_stage.hpp"
 #include "app/replay_source.hpp"
 #include "app/sources.hpp"
@@ -25,6 +26,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace footnav::app {
@@ -64,6 +66,9 @@ struct WorkerStatus {
   quint64 epochs = 0;
   double rateHz = 0.0;  ///< measured over the last second (live), file rate (replay)
   ReceiverCounters counters;
+  /// The live link's counters as footnav-cli prints them (LinkSession::countersLine);
+  /// kept after a disconnect, empty for a file.
+  QString countersLine;
   double stanceFraction = 0.0;  ///< last 10 s (live) or whole walk (replay)
   footnav::RunCounters nav;     ///< gaps held over, stance watchdog (Pipeline::counters)
   bool stanceWarning = false;   ///< stance fraction stayed near zero
@@ -130,7 +135,8 @@ class Worker : public QObject {
 
  private:
   class Processor;
-  void onBytes(const QByteArray& data, qint64 hostTimeUs);
+  /// The link session's decoded samples: to the walk and the run host.
+  void onSamples(std::span<const ImuSample> batch);
   void onConnection(bool connected, const QString& message);
   void onSourceError(const QString& message);
   void publishStatus();
@@ -140,20 +146,19 @@ class Worker : public QObject {
   void startRun(const PipelineConfig& cfg);
   bool processStored(std::size_t count, double from, double to, const QString& stage);
   void updateLiveStats();
-  void writeRecording(const QByteArray& data, qint64 hostTimeUs, bool event);
+  /// The session's counters into the walk and the status (lost samples with the outages').
+  void takeLinkCounters(const io::DecoderCounters& c);
 
   SourceFactory m_factory;
   PipelineConfig m_config;
   std::unique_ptr<link::ByteSource> m_source;
-  std::unique_ptr<link::XImu3Host> m_xImu3Host;  ///< talks to an x-IMU3 once the stream is one
+  std::unique_ptr<link::LinkSession> m_session;  ///< on m_source (destroyed before it)
   SourceSpec m_spec;
-  std::unique_ptr<io::StreamDecoder> m_decoder;
   std::shared_ptr<Walk> m_walk;
   std::shared_ptr<Run> m_run;
   std::unique_ptr<Processor> m_processor;
   footnav::RunCounters m_noticedNav;  ///< what the last gap / watchdog notices said
   void noticeNavCounters();
-  std::vector<ImuSample> m_decoded;
   ReplaySource m_replay;
   QTimer m_statusTimer;
   QElapsedTimer m_progressClock;
