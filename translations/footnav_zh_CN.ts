@@ -84,7 +84,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+29"/>
+        <location filename="../ui/connection_bar.cpp" line="+30"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -1807,7 +1807,7 @@
 <context>
     <name>footnav::app::Worker</name>
     <message>
-        <location filename="../app/worker.cpp" line="+202"/>
+        <location filename="../app/worker.cpp" line="+204"/>
         <source>Reading</source>
         <translation>读取中</translation>
     </message>
@@ -1862,7 +1862,12 @@
         <translation>重新运行已取消。</translation>
     </message>
     <message>
-        <location line="+247"/>
+        <location line="+19"/>
+        <source>The demo&apos;s virtual module speaks FNB1 and x-IMU3, not OpenShoe: it streams FNB1.</source>
+        <translation>演示用的虚拟模块只支持 FNB1 和 x-IMU3，不支持 OpenShoe：它将以 FNB1 发送数据。</translation>
+    </message>
+    <message>
+        <location line="+218"/>
         <source>Bad data on the link: %1 CRC errors, %2 unparsable lines, %3 rejected samples so far. Check the baud rate and the encoding.</source>
         <translation>链路上有错误数据：迄今 %1 个 CRC 错误，%2 行无法解析，%3 个样本被拒绝。请检查波特率和编码。</translation>
     </message>
@@ -1889,7 +1894,7 @@
 <context>
     <name>footnav::link::SerialSource</name>
     <message>
-        <location filename="../app/link/serial_source.cpp" line="+99"/>
+        <location filename="../app/link/serial_source.cpp" line="+110"/>
         <source>The port %1 does not exist: is the module plugged in and switched on?</source>
         <translation>端口 %1 不存在：模块是否已插好并开机？</translation>
     </message>
@@ -2084,7 +2089,7 @@
 <context>
     <name>footnav::ui::ConnectionBar</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+78"/>
+        <location filename="../ui/connection_bar.cpp" line="+94"/>
         <source>Connection</source>
         <translation>连接</translation>
     </message>
@@ -2135,12 +2140,47 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+129"/>
+        <source>OpenShoe</source>
+        <translation>OpenShoe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OpenShoe, lossless</source>
+        <translation>OpenShoe（无损）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How the module speaks: FNB1 binary or text lines (Auto tells them, and an x-IMU3, by the stream), the x-IMU3 forced, or OpenShoe / oblu (told to start on connect; lossless: every package is acknowledged)</source>
+        <translation>模块的通信方式：FNB1 二进制或文本行（“自动”根据数据流区分它们以及 x-IMU3）、强制 x-IMU3，或 OpenShoe / oblu（连接时命令其开始输出；无损：每个数据包都予以确认）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Commands</source>
+        <translation>命令</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Commands the window sends an FNB1 module on every connect</source>
+        <translation>每次连接时本窗口向 FNB1 模块发送的命令</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ask for the device info</source>
+        <translation>请求设备信息</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start streaming at the module&apos;s rate (stop on disconnect)</source>
+        <translation>以模块的速率开始发送数据（断开时停止）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+140"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-128"/>
+        <location line="-139"/>
         <source>Record</source>
         <translation>录制</translation>
     </message>
@@ -2161,7 +2201,7 @@
     </message>
     <message>
         <location line="-11"/>
-        <location line="+129"/>
+        <location line="+140"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
@@ -2517,7 +2557,7 @@
     <name>footnav::ui::MainWindow</name>
     <message>
         <location filename="../ui/main_window.cpp" line="+125"/>
-        <location line="+878"/>
+        <location line="+882"/>
         <source>Messages</source>
         <translation>消息</translation>
     </message>
@@ -2547,7 +2587,7 @@
         <translation>误差与 OEKF 内部量</translation>
     </message>
     <message>
-        <location line="-757"/>
+        <location line="-761"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2682,7 +2722,7 @@
         <translation>录制文件现为 %1</translation>
     </message>
     <message>
-        <location line="+177"/>
+        <location line="+181"/>
         <source>Unsaved checkpoints</source>
         <translation>未保存的检查点</translation>
     </message>
@@ -2729,7 +2769,8 @@
         <translation>链路上丢失的样本（序号间断）或日志中丢失的样本（时间间断）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-354"/>
+        <location line="+355"/>
         <source>Frames whose CRC failed, and text lines that did not parse</source>
         <translation>CRC 校验失败的帧以及无法解析的文本行</translation>
     </message>
@@ -2766,7 +2807,7 @@
         </translation>
     </message>
     <message>
-        <location line="-963"/>
+        <location line="-967"/>
         <source>no walk</source>
         <translation>无行走记录</translation>
     </message>
@@ -2845,12 +2886,12 @@
     </message>
     <message>
         <location line="-320"/>
-        <location line="+322"/>
+        <location line="+326"/>
         <source>stance %1 %</source>
         <translation>支撑相 %1 %</translation>
     </message>
     <message numerus="yes">
-        <location line="-324"/>
+        <location line="-328"/>
         <location line="+319"/>
         <source>lost %1, %n gap(s) held</source>
         <translation>
@@ -2858,7 +2899,7 @@
         </translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+71"/>
         <source>&amp;Export</source>
         <translation>导出(&amp;E)</translation>
     </message>

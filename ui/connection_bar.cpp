@@ -6,6 +6,7 @@
 #include <QHash>
 #include <QIcon>
 #include <QLineEdit>
+#include <QMenu>
 #include <QSettings>
 #include <QSignalBlocker>
 
@@ -56,11 +57,27 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   addWidget(m_encodingLabel);
   m_encoding = new QComboBox;
   m_encoding->setObjectName(QStringLiteral("encoding"));
-  // Their texts: retranslateUi, by this order.
-  for (const char* code : {"auto", "binary", "text", "x-imu3"}) {
+  // Their texts: retranslateUi, by this order. The encodings of FNB1, then
+  // the protocols footnav-cli's --protocol names (link::LinkOptions).
+  for (const char* code : {"auto", "binary", "text", "x-imu3", "openshoe", "openshoe-lossless"}) {
     m_encoding->addItem(QString(), QString::fromLatin1(code));
   }
   addWidget(m_encoding);
+  // FNB1's host commands on connect (footnav-cli --request-info, --start-rate 0).
+  m_commands = new QToolButton;
+  m_commands->setObjectName(QStringLiteral("hostCommands"));
+  m_commands->setPopupMode(QToolButton::InstantPopup);
+  auto* menu = new QMenu(m_commands);
+  m_requestInfo = menu->addAction(QString());
+  m_requestInfo->setCheckable(true);
+  m_requestInfo->setObjectName(QStringLiteral("requestInfo"));
+  m_sendStart = menu->addAction(QString());
+  m_sendStart->setCheckable(true);
+  m_sendStart->setObjectName(QStringLiteral("sendStart"));
+  m_commands->setMenu(menu);
+  addWidget(m_commands);
+  connect(m_encoding, &QComboBox::currentIndexChanged, this,
+          [this](int i) { m_commands->setEnabled(i >= 0 && i <= 2); });  // FNB1's encodings
   addSeparator();
   m_connect = new QToolButton;
   m_connect->setIcon(QIcon(QStringLiteral(":/footnav/icons/connect.svg")));
@@ -122,6 +139,16 @@ void ConnectionBar::retranslateUi() {
   m_encoding->setItemText(2, tr("Text lines"));
   // A real x-IMU3 is found by Auto too; this forces it (and makes the demo one).
   m_encoding->setItemText(3, tr("x-IMU3"));
+  m_encoding->setItemText(4, tr("OpenShoe"));
+  m_encoding->setItemText(5, tr("OpenShoe, lossless"));
+  m_encoding->setToolTip(
+      tr("How the module speaks: FNB1 binary or text lines (Auto tells them, and an x-IMU3, "
+         "by the stream), the x-IMU3 forced, or OpenShoe / oblu (told to start on connect; "
+         "lossless: every package is acknowledged)"));
+  m_commands->setText(tr("Commands"));
+  m_commands->setToolTip(tr("Commands the window sends an FNB1 module on every connect"));
+  m_requestInfo->setText(tr("Ask for the device info"));
+  m_sendStart->setText(tr("Start streaming at the module's rate (stop on disconnect)"));
   m_connect->setText(m_live ? tr("Disconnect") : tr("Connect"));
   m_record->setText(tr("Record"));
   m_record->setToolTip(tr("Record the live link: samples as a footnav CSV log and the raw bytes"));
@@ -238,7 +265,21 @@ app::SourceSpec ConnectionBar::spec() const {
   bool ok = false;
   const int baud = m_baud->currentText().toInt(&ok);
   s.baud = ok && baud > 0 ? baud : 921600;
-  s.encoding = io::encodingFromString(m_encoding->currentData().toString().toStdString());
+  const QString code = m_encoding->currentData().toString();
+  if (code.startsWith(QLatin1String("openshoe"))) {
+    // OpenShoe streams only when told to: raw IMU output at every tick on connect.
+    s.protocol = link::LinkProtocol::OpenShoe;
+    s.openShoeLossless = code.endsWith(QLatin1String("lossless"));
+    s.startRateHz = 0;
+    return s;
+  }
+  s.encoding = io::encodingFromString(code.toStdString());
+  if (s.encoding == io::Encoding::XImu3) {
+    s.protocol = link::LinkProtocol::XImu3;  // talked to by the session, no FNB1 command
+    return s;
+  }
+  s.requestInfo = m_requestInfo->isChecked();
+  if (m_sendStart->isChecked()) s.startRateHz = 0;  // 0: the module's default rate
   return s;
 }
 

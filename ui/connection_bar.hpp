@@ -1,6 +1,7 @@
 // The connection toolbar: source (the demo's virtual module or a serial
 // port, refreshed on hot-plug, its /dev/serial/by-id names, or any path typed
-// in: a pty, a udev symlink), baud, encoding, connect/disconnect, and the
+// in: a pty, a udev symlink), baud, encoding or protocol (FNB1, x-IMU3,
+// OpenShoe), FNB1's host commands on connect, connect/disconnect, and the
 // recording button with elapsed time and size. A language change re-sets
 // every text it owns in place (retranslateUi), keeping what is selected,
 // typed and connected.
@@ -9,6 +10,7 @@
 #include "app/sources.hpp"
 #include "app/worker.hpp"
 
+#include <QAction>
 #include <QComboBox>
 #include <QLabel>
 #include <QTimer>
@@ -79,7 +81,10 @@ class ConnectionBar : public QToolBar {
   QLabel* m_baudLabel;
   QComboBox* m_baud;
   QLabel* m_encodingLabel;
-  QComboBox* m_encoding;
+  QComboBox* m_encoding;  ///< FNB1's encodings and the protocols
+  QToolButton* m_commands;
+  QAction* m_requestInfo;
+  QAction* m_sendStart;
   QToolButton* m_connect;
   QToolButton* m_record;
   QLabel* m_recording;

@@ -686,6 +686,10 @@ void MainWindow::updateStatusBar() {
                               .arg(st.counters.lostSamples)
                         : tr("lost %1").arg(st.counters.lostSamples));
   m_sbCrc->setText(tr("CRC errors %1").arg(st.counters.crcErrors + st.counters.badTextLines));
+  // The live link's counters line (what footnav-cli record / live print), under the tip.
+  QString crcTip = tr("Frames whose CRC failed, and text lines that did not parse");
+  if (!st.countersLine.isEmpty()) crcTip += QStringLiteral("\n") + st.countersLine;
+  if (m_sbCrc->toolTip() != crcTip) m_sbCrc->setToolTip(crcTip);
   if (m_exportMenu) m_exportMenu->setEnabled(m_walk && m_run && m_run->epochs.size() > 0);
   m_sbStance->setText(tr("stance %1 %").arg(100.0 * st.stanceFraction, 0, 'f', 0));
   const bool bad = st.counters.lostSamples > 0 || st.counters.crcErrors > 0;
