@@ -5,6 +5,7 @@
 #include "app/link/virtual_module.hpp"
 #include "ui/attitude_panel.hpp"
 #include "ui/banner.hpp"
+#include "ui/connection_bar.hpp"
 #include "ui/errors_panel.hpp"
 #include "ui/floor_plan_panel.hpp"
 #include "ui/main_window.hpp"
@@ -12,6 +13,7 @@
 #include "ui/timeline_bar.hpp"
 #include "ui/zupt_panel.hpp"
 
+#include <QComboBox>
 #include <QDockWidget>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -89,6 +91,7 @@ class TstWindow : public QObject {
   void cursorIsSharedByEveryPlotAndTheFloorPlan();
   void badFileShowsABannerNotADialog();
   void livePtyShowsDataAndADisconnectShowsTheBanner();
+  void connectionBarOffersTheProtocolsAndCommandsOfTheCli();
 };
 
 void TstWindow::hasFiveDocksAndViewToggles() {
@@ -239,6 +242,56 @@ void TstWindow::livePtyShowsDataAndADisconnectShowsTheBanner() {
       !w->banner()->isVisible() || w->banner()->kind() != app::Notice::Kind::Disconnected, 6000);
   QVERIFY(w->status().counters.lostSamples > 0);  // the gap is counted, not invented
   QTRY_VERIFY_WITH_TIMEOUT(w->status().nav.gaps >= 1, 3000);
+  // The status carries the link session's counters line, the hang-up counted.
+  QTRY_VERIFY_WITH_TIMEOUT(w->status().countersLine.contains(" disconnects=1"), 3000);
+  QVERIFY2(w->status().countersLine.startsWith("encoding=binary bytes="),
+           qPrintable(w->status().countersLine));
+  QVERIFY2(w->status().countersLine.contains(" crc_errors=0 "),
+           qPrintable(w->status().countersLine));
+}
+
+void TstWindow::connectionBarOffersTheProtocolsAndCommandsOfTheCli() {
+  auto w = makeWindow();
+  ConnectionBar* bar = w->connectionBar();
+  auto* protocol = bar->findChild<QComboBox*>(QStringLiteral("encoding"));
+  auto* commands = bar->findChild<QToolButton*>(QStringLiteral("hostCommands"));
+  auto* info = bar->findChild<QAction*>(QStringLiteral("requestInfo"));
+  auto* start = bar->findChild<QAction*>(QStringLiteral("sendStart"));
+  QVERIFY(protocol && commands && info && start);
+  bar->selectPort(QStringLiteral("/dev/ttyUSB7"));
+  // Auto: FNB1 or an x-IMU3 told by the stream, no command unless asked for.
+  protocol->setCurrentIndex(protocol->findData(QStringLiteral("auto")));
+  app::SourceSpec s = bar->spec();
+  QCOMPARE(s.kind, app::SourceSpec::Kind::Serial);
+  QVERIFY(s.protocol == link::LinkProtocol::Fnb1);
+  QVERIFY(!s.startRateHz && !s.requestInfo);
+  QVERIFY(commands->isEnabled());
+  info->setChecked(true);
+  start->setChecked(true);
+  s = bar->spec();  // footnav-cli --request-info --start-rate 0
+  QVERIFY(s.requestInfo);
+  QCOMPARE(s.startRateHz, std::optional<std::uint16_t>(0));
+  // x-IMU3 forced (the CLI's --protocol x-imu3): no FNB1 commands.
+  protocol->setCurrentIndex(protocol->findData(QStringLiteral("x-imu3")));
+  s = bar->spec();
+  QVERIFY(s.protocol == link::LinkProtocol::XImu3);
+  QVERIFY(s.encoding == io::Encoding::XImu3);
+  QVERIFY(!s.requestInfo && !s.startRateHz);
+  QVERIFY(!commands->isEnabled());
+  // OpenShoe (--protocol openshoe --start-rate 0 [--lossless]): started on connect.
+  protocol->setCurrentIndex(protocol->findData(QStringLiteral("openshoe")));
+  s = bar->spec();
+  QVERIFY(s.protocol == link::LinkProtocol::OpenShoe);
+  QVERIFY(!s.openShoeLossless && !s.requestInfo);
+  QCOMPARE(s.startRateHz, std::optional<std::uint16_t>(0));
+  protocol->setCurrentIndex(protocol->findData(QStringLiteral("openshoe-lossless")));
+  s = bar->spec();
+  QVERIFY(s.protocol == link::LinkProtocol::OpenShoe && s.openShoeLossless);
+  QCOMPARE(s.startRateHz, std::optional<std::uint16_t>(0));
+  const link::SerialSettings serial = link::serialSettings(s.port, s.baud, s);
+  QVERIFY(serial.protocol == link::LinkProtocol::OpenShoe && serial.openShoeLossless);
+  QCOMPARE(serial.startRateHz, std::optional<std::uint16_t>(0));
+  QCOMPARE(serial.port, QStringLiteral("/dev/ttyUSB7"));
 }
 
 QTEST_MAIN(TstWindow)
