@@ -479,13 +479,13 @@
         <location line="+29" />
         <location line="+87" />
         <location line="+125" />
-        <location line="+41" />
+        <location line="+46" />
         <location line="+8" />
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location line="-401" />
+        <location line="-406" />
         <source>Local gravity, the same value in the detector and the mechanization.</source>
         <translation>Local gravity, the same value in the detector and the mechanization.</translation>
     </message>
@@ -537,12 +537,13 @@
         <location line="+8" />
         <location line="+8" />
         <location line="+26" />
-        <location line="+58" />
+        <location line="+4" />
+        <location line="+59" />
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location line="-428" />
+        <location line="-433" />
         <source>A longer step, short of a gap, is integrated as this long.</source>
         <translation>A longer step, short of a gap, is integrated as this long.</translation>
     </message>
@@ -599,13 +600,13 @@
         <location line="+45" />
         <location line="+67" />
         <location line="+4" />
-        <location line="+137" />
+        <location line="+142" />
         <location line="+8" />
         <source>rad/s</source>
         <translation>rad/s</translation>
     </message>
     <message>
-        <location line="-375" />
+        <location line="-380" />
         <source>Heading uncertainty gained per second of gap.</source>
         <translation>Heading uncertainty gained per second of gap.</translation>
     </message>
@@ -1625,7 +1626,17 @@
         <translation>Aid only after the stance has lasted this long.</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
+        <source>Heading recovery after</source>
+        <translation>Heading recovery after</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>When every heading for this long (and at least 10) was refused by the innovation gate, the filter's own heading is taken to be lost and the next one is taken (0: never).</source>
+        <translation>When every heading for this long (and at least 10) was refused by the innovation gate, the filter's own heading is taken to be lost and the next one is taken (0: never).</translation>
+    </message>
+    <message>
+        <location line="+3" />
         <source>Prefilter</source>
         <translation>Prefilter</translation>
     </message>
@@ -2169,12 +2180,12 @@
     </message>
     <message>
         <location line="+1" />
-        <location line="+140" />
+        <location line="+143" />
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location line="-139" />
+        <location line="-142" />
         <source>Record</source>
         <translation>Record</translation>
     </message>
@@ -2195,7 +2206,7 @@
     </message>
     <message>
         <location line="-11" />
-        <location line="+140" />
+        <location line="+143" />
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>

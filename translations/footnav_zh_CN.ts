@@ -2175,12 +2175,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+140"/>
+        <location line="+143"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-139"/>
+        <location line="-142"/>
         <source>Record</source>
         <translation>录制</translation>
     </message>
@@ -2201,7 +2201,7 @@
     </message>
     <message>
         <location line="-11"/>
-        <location line="+140"/>
+        <location line="+143"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
