@@ -89,9 +89,11 @@ struct DetectorConfig {
 /// Continuous-time noise densities of the error-state model (2.2).
 struct ProcessNoise {
   double accNoise = 0.1;  ///< m/s^2/sqrt(Hz), sigma_a (real feet: shock, vibration; decisions.md)
-  double gyroNoise = 8.7e-4;   ///< rad/s/sqrt(Hz), sigma_g
-  double accBiasWalk = 1e-4;   ///< m/s^2/sqrt(s), sigma_ba
-  double gyroBiasWalk = 1e-5;  ///< rad/s/sqrt(s), sigma_bg
+  double gyroNoise = 8.7e-4;  ///< rad/s/sqrt(Hz), sigma_g
+  double accBiasWalk = 1e-4;  ///< m/s^2/sqrt(s), sigma_ba
+  /// rad/s/sqrt(s), sigma_bg: a consumer MEMS part warming up (the
+  /// simulator's consumer grade; docs/decisions.md "Gyro bias walk")
+  double gyroBiasWalk = 1e-4;
 };
 
 /// Initial covariance (std) of the error state (2.2).

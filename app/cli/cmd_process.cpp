@@ -55,7 +55,8 @@ int run(const QStringList& args) {
                                      "1000");
   const QCommandLineOption mapSeed("map-seed", "Random seed of the map estimator.", "N", "1");
   const QCommandLineOption mapSource("map-source", "Estimator the map filter follows: ins or oekf.",
-                                     "NAME", "ins");
+                                     "NAME",
+                                     map::MapConfig{}.source == EstimatorId::Oekf ? "oekf" : "ins");
   p.addOptions({truth, checkpoints, out, config, filters, json, heading, format, foot, rate,
                 skipBad, plan, start, threshold, particles, mapSeed, mapSource});
   p.addPositionalArgument(

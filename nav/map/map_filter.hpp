@@ -35,26 +35,29 @@
 namespace footnav::map {
 
 struct MapConfig {
-  /// The estimator whose strides drive the particles. The INS by default:
-  /// its heading drifts with the gyro bias alone, smoothly, which the
-  /// particles' drift state follows; the KF/OEKF's ZARU bias estimate can run
-  /// away under a consumer gyro (docs/decisions.md "Map matching").
-  EstimatorId source = EstimatorId::Ins;
+  /// The estimator whose strides drive the particles: the OEKF, which
+  /// estimates the gyro bias itself (since the seventh session its bias
+  /// random walk is a consumer part's, so the estimate follows a warming
+  /// gyro). Until then it was the INS, whose heading drifts with the bias
+  /// alone and which the particles' drift state (startDriftSigmaDegS,
+  /// driftNoiseDegSPerSqrtS; 0.02 and 0.01 for the INS) followed
+  /// (docs/decisions.md "Map matching").
+  EstimatorId source = EstimatorId::Oekf;
   int particles = 1000;
   std::uint64_t seed = 1;
-  double startPositionSigmaM = 0.15;     ///< spread of the start position
-  double startHeadingSigmaDeg = 2.0;     ///< spread of the start heading
-  double startScaleSigma = 0.01;         ///< stride scale, relative
-  double startDriftSigmaDegS = 0.02;     ///< heading-drift rate, deg/s
-  double headingNoiseDegSqrtS = 0.5;     ///< heading random walk, deg/sqrt(s)
-  double headingNoisePerTurn = 0.02;     ///< extra heading std per radian the OEKF turned
-  double driftNoiseDegSPerSqrtS = 0.01;  ///< random walk of the drift rate, deg/s/sqrt(s)
-  double lengthNoise = 0.02;             ///< relative std of each stride's length
-  double scaleNoise = 0.001;             ///< random walk of the stride scale per stride
-  double positionNoiseM = 0.02;          ///< isotropic std added to each stride
-  double resampleBelow = 0.5;            ///< resample when alive / N falls below this
-  double recoveryNoiseFactor = 3.0;      ///< noise gain of the retry when all died
-  double reinitPositionSigmaM = 1.0;     ///< re-initialisation spread around the estimate
+  double startPositionSigmaM = 0.15;    ///< spread of the start position
+  double startHeadingSigmaDeg = 2.0;    ///< spread of the start heading
+  double startScaleSigma = 0.01;        ///< stride scale, relative
+  double startDriftSigmaDegS = 0.0;     ///< heading-drift rate, deg/s (0: the source drifts not)
+  double headingNoiseDegSqrtS = 0.5;    ///< heading random walk, deg/sqrt(s)
+  double headingNoisePerTurn = 0.02;    ///< extra heading std per radian the OEKF turned
+  double driftNoiseDegSPerSqrtS = 0.0;  ///< random walk of the drift rate, deg/s/sqrt(s)
+  double lengthNoise = 0.02;            ///< relative std of each stride's length
+  double scaleNoise = 0.001;            ///< random walk of the stride scale per stride
+  double positionNoiseM = 0.02;         ///< isotropic std added to each stride
+  double resampleBelow = 0.5;           ///< resample when alive / N falls below this
+  double recoveryNoiseFactor = 3.0;     ///< noise gain of the retry when all died
+  double reinitPositionSigmaM = 1.0;    ///< re-initialisation spread around the estimate
   double reinitHeadingSigmaDeg = 10.0;
   bool keepHistory = true;  ///< keep the ancestry for smoothedTrack() (offline, replay)
 };
