@@ -1,5 +1,6 @@
 #include "app/map_stage.hpp"
 
+#include "app/run_host.hpp"
 #include "app/walk.hpp"
 
 #include <QFile>
@@ -22,11 +23,9 @@ const QString kStartFormat = QStringLiteral("footnav-start-pose/1");
 std::unique_ptr<MapStage> MapStage::make(const MapSetup& setup, const Walk& walk,
                                          const std::shared_ptr<Run>& run) {
   if (!setup.enabled() || !run) return nullptr;
-  std::optional<map::MapStart> start = setup.start;
   // As `footnav-cli process --plan` without --start: the truth's first row.
-  if (!start && !walk.truth.empty() && std::isfinite(walk.truth.front().yawDeg)) {
-    start = map::MapStart{walk.truth.front().p.head<2>(), walk.truth.front().yawDeg};
-  }
+  const std::optional<map::MapStart> start =
+      setup.start ? setup.start : mapStartFromTruth(walk.truth);
   if (!start) return nullptr;
   map::MapConfig cfg = setup.config;
   cfg.keepHistory = walk.origin() == Walk::Origin::File;

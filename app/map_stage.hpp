@@ -31,6 +31,7 @@ struct MapSetup {
   std::shared_ptr<const map::WallGrid> walls;  ///< null: no map estimator
   std::optional<map::MapStart> start;  ///< none: the truth's first row when it has a yaw, else off
   map::MapConfig config;
+  std::string planName;  ///< the plan's path as given, for the map track's and metrics' records
   [[nodiscard]] bool enabled() const { return walls != nullptr && !walls->empty(); }
 };
 

@@ -1,5 +1,7 @@
 #include "app/run_host.hpp"
 
+#include "app/map_stage.hpp"
+
 #include "app/batch_handoff.hpp"
 
 #include "nav/analysis/prefilter.hpp"
@@ -534,11 +536,24 @@ Metadata trackComments(const RunSetup& setup, const std::string& filter, bool he
                        setup.planName);
 }
 
-WalkRun runWalkAgain(const Walk& walk) {
+std::optional<map::MapStart> mapStartFromTruth(const std::vector<TruthPoint>& truth) {
+  if (truth.empty() || !std::isfinite(truth.front().yawDeg)) return std::nullopt;
+  return map::MapStart{truth.front().p.head<2>(), truth.front().yawDeg};
+}
+
+WalkRun runWalkAgain(const Walk& walk, const MapSetup* map) {
   WalkRun out;
   const std::shared_ptr<Run> current = walk.run();
   if (!current) return out;
   out.setup = runSetupFor(walk, current->config());
+  if (map != nullptr && map->enabled()) {
+    out.setup.mapStart = map->start ? map->start : mapStartFromTruth(walk.truth);
+    if (out.setup.mapStart) {
+      out.setup.walls = map->walls;
+      out.setup.mapConfig = map->config;
+      out.setup.planName = map->planName;
+    }
+  }
   out.run = std::make_unique<RunCollector>(out.setup.filters, out.setup);
   RunCollector& run = *out.run;
   RunHost host(out.setup, [&run](const std::vector<NavEpoch>& b) { run.addAll(b); });

@@ -27,6 +27,8 @@
 
 namespace footnav::app {
 
+struct MapSetup;
+
 /// What a run is judged against and how it starts (cli.md `process`).
 struct RunSetup {
   PipelineConfig config;
@@ -42,6 +44,10 @@ struct RunSetup {
   map::MapConfig mapConfig;
   std::string planName;
 };
+
+/// Where the map estimator starts without a --start: the truth's first row,
+/// when it has a yaw (cli.md `process --plan`); none otherwise.
+[[nodiscard]] std::optional<map::MapStart> mapStartFromTruth(const std::vector<TruthPoint>& truth);
 
 /// The start pose cli.md prescribes: first truth row, else first checkpoint,
 /// else the origin; heading from --heading, else the magnetometer (the
@@ -264,7 +270,9 @@ struct WalkRun {
 /// Runs the walk's samples so far with its current run's parameters (a file:
 /// as `process` does; a live walk: as a stream, as it ran). Any thread: reads
 /// the append-only stores below the sizes seen on entry. Null run without a run.
-[[nodiscard]] WalkRun runWalkAgain(const Walk& walk);
+/// With `map` (the window's plan), the map estimator runs too, from its start
+/// or the truth's first row (mapStartFromTruth), as `process --plan` does.
+[[nodiscard]] WalkRun runWalkAgain(const Walk& walk, const MapSetup* map = nullptr);
 
 /// Writes DIR/track_<filter>.csv (and track_map.csv) and DIR/zupt.csv. Throws std::runtime_error.
 void writeOutputs(const std::string& dir, const RunCollector& run, const RunSetup& setup,

@@ -6,6 +6,8 @@
 //     processes FILE through the window's worker, writes what the window
 //     exports (app/export/walk_export.hpp exportWalkTo) and quits, no display.
 #include "app/export/walk_export.hpp"
+#include "app/map_stage.hpp"
+#include "app/plan_walls.hpp"
 #include "app/settings.hpp"
 #include "app/worker.hpp"
 #include "nav/config_json.hpp"
@@ -145,6 +147,24 @@ int exportAndQuit(int argc, char** argv) {
   }
   footnav::app::WorkerHost host;
   host.setConfig(cfg);
+  // --plan: the map estimator runs too (as `footnav-cli process --plan`,
+  // starting at the truth's first row), and its track is exported, with
+  // GeoJSON where the plan has an anchor on the globe.
+  footnav::app::MapSetup map;
+  std::optional<footnav::app::GeoAnchor> anchor;
+  if (parser.isSet(opts.plan)) {
+    const QString planPath = parser.value(opts.plan);
+    QString why;
+    map.walls = footnav::app::loadPlanWalls(planPath, footnav::app::kDefaultWallThreshold, &why);
+    if (!map.walls) {
+      std::fprintf(stderr, "footnav: %s\n", qPrintable(why));
+      return 3;
+    }
+    map.planName = planPath.toStdString();
+    anchor = footnav::app::readPlanAnchor(planPath, &why);
+    if (!why.isEmpty()) std::fprintf(stderr, "footnav: %s\n", qPrintable(why));
+    host.setMapSetup(map);
+  }
   const QString dir = parser.value(opts.exportDir);
   std::shared_ptr<footnav::app::Walk> walk;
   int rc = 0;
@@ -163,6 +183,11 @@ int exportAndQuit(int argc, char** argv) {
           return;
         }
         std::fprintf(stderr, "footnav: %s\n", qPrintable(message));
+        if (map.enabled() && !footnav::app::mapStartFromTruth(walk->truth)) {
+          std::fprintf(stderr,
+                       "footnav: --plan: the map estimator starts at the truth's first row, and "
+                       "this walk has no truth with a yaw column (--truth): no map track\n");
+        }
         auto* watcher = new QFutureWatcher<footnav::app::WalkExportResult>(&app);
         QObject::connect(watcher, &QFutureWatcher<footnav::app::WalkExportResult>::finished, &app,
                          [&rc, watcher] {
@@ -171,8 +196,9 @@ int exportAndQuit(int argc, char** argv) {
                            rc = r.ok ? 0 : 3;
                            QCoreApplication::quit();
                          });
-        watcher->setFuture(QtConcurrent::run(
-            [w = walk, dir] { return footnav::app::exportWalkTo(*w, dir, std::nullopt); }));
+        watcher->setFuture(QtConcurrent::run([w = walk, dir, anchor, &map] {
+          return footnav::app::exportWalkTo(*w, dir, anchor, {}, &map);
+        }));
       });
   footnav::app::LoadRequest req;
   req.path = files.first();

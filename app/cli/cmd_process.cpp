@@ -153,8 +153,7 @@ int run(const QStringList& args) {
   if (setup.walls) {
     if (givenStart) {
       setup.mapStart = givenStart;
-    } else if (!setup.truth.empty() && std::isfinite(setup.truth.front().yawDeg)) {
-      setup.mapStart = map::MapStart{setup.truth.front().p.head<2>(), setup.truth.front().yawDeg};
+    } else if ((setup.mapStart = app::mapStartFromTruth(setup.truth))) {
     } else {
       return usageError(cmd, "--plan needs --start X,Y,YAW_DEG (or a truth with a yaw column)");
     }

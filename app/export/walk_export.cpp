@@ -66,13 +66,14 @@ void fillFromRun(WalkExportData& d, const RunSetup& setup, const RunCollector& r
 }
 
 WalkExportResult exportWalkTo(const Walk& walk, const QString& dir,
-                              const std::optional<GeoAnchor>& anchor, const ReportOptions& report) {
+                              const std::optional<GeoAnchor>& anchor, const ReportOptions& report,
+                              const MapSetup* map) {
   WalkExportResult res;
   if (!walk.run()) {
     res.message = WalkExportText::tr("There is no walk to export.");
     return res;
   }
-  const WalkRun again = runWalkAgain(walk);
+  const WalkRun again = runWalkAgain(walk, map);
   const std::string d = dir.toStdString();
   try {
     writeOutputs(d, *again.run, again.setup, again.stats.headingAligned);
@@ -82,6 +83,7 @@ WalkExportResult exportWalkTo(const Walk& walk, const QString& dir,
   }
   for (const char* f : {"track_ins.csv", "track_kf.csv", "track_oekf.csv", "zupt.csv"})
     res.files << QDir(dir).filePath(QString::fromLatin1(f));
+  if (again.run->hasMap()) res.files << QDir(dir).filePath(QStringLiteral("track_map.csv"));
   WalkExportData data = exportDataFromWalkMeta(walk);
   fillFromRun(data, again.setup, *again.run, again.stats);
   const QString metricsPath = QDir(dir).filePath(QStringLiteral("metrics.json"));

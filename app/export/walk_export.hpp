@@ -42,6 +42,7 @@ struct WalkExportResult {
 /// tracks.geojson where the plan has an anchor. Any thread but the GUI's.
 [[nodiscard]] WalkExportResult exportWalkTo(const Walk& walk, const QString& dir,
                                             const std::optional<GeoAnchor>& anchor,
-                                            const ReportOptions& report = {});
+                                            const ReportOptions& report = {},
+                                            const MapSetup* map = nullptr);
 
 }  // namespace footnav::app

@@ -57,6 +57,7 @@ class TstOneRun : public QObject {
 
 void TstOneRun::windowExportEqualsProcess_data() {
   QTest::addColumn<QString>("file");
+  QTest::addColumn<QStringList>("extra");  // given to both
   QDirIterator it(QStringLiteral(FOOTNAV_TEST_DATA), QDir::Files, QDirIterator::Subdirectories);
   QStringList files;
   while (it.hasNext()) files << it.next();
@@ -65,7 +66,8 @@ void TstOneRun::windowExportEqualsProcess_data() {
     const QString lower = f.toLower();
     if (lower.endsWith(QLatin1String(".md")) || lower.contains(QLatin1String("license")))
       continue;  // the data's documentation
-    QTest::newRow(qPrintable(QDir(QStringLiteral(FOOTNAV_TEST_DATA)).relativeFilePath(f))) << f;
+    QTest::newRow(qPrintable(QDir(QStringLiteral(FOOTNAV_TEST_DATA)).relativeFilePath(f)))
+        << f << QStringList();
   }
   // A simulated walk, written by the CLI's simulator.
   static QTemporaryDir simDir;
@@ -74,18 +76,35 @@ void TstOneRun::windowExportEqualsProcess_data() {
                     {QStringLiteral("simulate"), QStringLiteral("--route"),
                      QStringLiteral("square"), QStringLiteral("--out"), sim,
                      QStringLiteral("--truth"), simDir.filePath(QStringLiteral("sim_truth.csv"))});
-  if (s.code == 0) QTest::newRow("simulated square") << sim;
+  if (s.code == 0) QTest::newRow("simulated square") << sim << QStringList();
+  // A simulated office with its plan: the map estimator's track too (issue 13).
+  const QString office = simDir.filePath(QStringLiteral("office.csv"));
+  const QString plan = simDir.filePath(QStringLiteral("office.png"));
+  const QString truth = simDir.filePath(QStringLiteral("office_truth.csv"));
+  const Ran o =
+      run(QStringLiteral(FOOTNAV_CLI),
+          {QStringLiteral("simulate"), QStringLiteral("--floor"), QStringLiteral("office"),
+           QStringLiteral("--floor-length"), QStringLiteral("80"),
+           QStringLiteral("--no-magnetometer"), QStringLiteral("--out"), office,
+           QStringLiteral("--truth"), truth, QStringLiteral("--plan-out"), plan});
+  if (o.code == 0) {
+    QTest::newRow("simulated office with plan")
+        << office << QStringList{QStringLiteral("--truth"), truth, QStringLiteral("--plan"), plan};
+  }
 }
 
 void TstOneRun::windowExportEqualsProcess() {
   QFETCH(QString, file);
+  QFETCH(QStringList, extra);
   QTemporaryDir dir;
   const QString cliOut = dir.filePath(QStringLiteral("cli"));
   const QString guiOut = dir.filePath(QStringLiteral("window"));
-  const Ran cli = run(
-      QStringLiteral(FOOTNAV_CLI),
-      {QStringLiteral("process"), file, QStringLiteral("--out"), cliOut, QStringLiteral("--json")});
-  const Ran gui = run(QStringLiteral(FOOTNAV_GUI), {file, QStringLiteral("--export"), guiOut});
+  const Ran cli = run(QStringLiteral(FOOTNAV_CLI),
+                      QStringList{QStringLiteral("process"), file, QStringLiteral("--out"), cliOut,
+                                  QStringLiteral("--json")} +
+                          extra);
+  const Ran gui = run(QStringLiteral(FOOTNAV_GUI),
+                      QStringList{file, QStringLiteral("--export"), guiOut} + extra);
   if (cli.code != 0) {
     // Refused by `process` (a truth file, a parameter file, raw6 without a
     // rate...): the window refuses it too, with a sentence.
@@ -98,6 +117,8 @@ void TstOneRun::windowExportEqualsProcess() {
   QVERIFY2(gui.code == 0, gui.err.constData());
   const QStringList tracks = QDir(cliOut).entryList({QStringLiteral("*.csv")}, QDir::Files);
   QVERIFY(tracks.contains(QStringLiteral("track_oekf.csv")));
+  if (extra.contains(QStringLiteral("--plan")))
+    QVERIFY(tracks.contains(QStringLiteral("track_map.csv")));
   for (const QString& t : tracks) {
     const QByteArray a = readAll(cliOut + '/' + t);
     const QByteArray b = readAll(guiOut + '/' + t);
