@@ -102,14 +102,14 @@ int run(const QStringList& args) {
   const int wallThreshold = p.value(threshold).toInt(&okNum);
   if (!okNum || wallThreshold < 1 || wallThreshold > 256)
     return usageError(cmd, "--wall-threshold takes a grey level from 1 to 256");
+  const QString src = p.value(mapSource).toLower();
+  if (src != "ins" && src != "oekf") return usageError(cmd, "--map-source takes ins or oekf");
+  setup.mapConfig = map::MapConfig::following(src == "oekf" ? EstimatorId::Oekf : EstimatorId::Ins);
   setup.mapConfig.particles = p.value(particles).toInt(&okNum);
   if (!okNum || setup.mapConfig.particles < 1 || setup.mapConfig.particles > 100000)
     return usageError(cmd, "--map-particles takes a whole number from 1 to 100000");
   setup.mapConfig.seed = p.value(mapSeed).toULongLong(&okNum);
   if (!okNum) return usageError(cmd, "--map-seed takes a non-negative integer");
-  const QString src = p.value(mapSource).toLower();
-  if (src != "ins" && src != "oekf") return usageError(cmd, "--map-source takes ins or oekf");
-  setup.mapConfig.source = src == "oekf" ? EstimatorId::Oekf : EstimatorId::Ins;
   if (p.isSet(plan)) {
     QString why;
     setup.walls = app::loadPlanWalls(p.value(plan), wallThreshold, &why);

@@ -60,6 +60,19 @@ struct MapConfig {
   double reinitPositionSigmaM = 1.0;    ///< re-initialisation spread around the estimate
   double reinitHeadingSigmaDeg = 10.0;
   bool keepHistory = true;  ///< keep the ancestry for smoothedTrack() (offline, replay)
+
+  /// The defaults for following `source`: the INS's heading drifts with the
+  /// gyro bias, which the drift state follows (0.02 deg/s, 0.01
+  /// deg/s/sqrt(s)); the OEKF estimates the bias itself (drift state off).
+  [[nodiscard]] static MapConfig following(EstimatorId source) {
+    MapConfig c;
+    c.source = source;
+    if (source == EstimatorId::Ins) {
+      c.startDriftSigmaDegS = 0.02;
+      c.driftNoiseDegSPerSqrtS = 0.01;
+    }
+    return c;
+  }
 };
 
 /// Where the walk starts on the plan (cli `--start X,Y,YAW_DEG`).
