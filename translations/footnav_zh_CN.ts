@@ -411,12 +411,12 @@
         <translation>跳过的字节</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+39"/>
         <source>There is no walk to export.</source>
         <translation>没有可导出的行走记录。</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Could not write %1.</source>
         <translation>无法写入 %1。</translation>
     </message>
@@ -2226,7 +2226,7 @@
 <context>
     <name>footnav::ui::ErrorsPanel</name>
     <message>
-        <location filename="../ui/errors_panel.cpp" line="+44"/>
+        <location filename="../ui/errors_panel.cpp" line="+47"/>
         <source>East error</source>
         <translation>东向误差</translation>
     </message>
@@ -2360,6 +2360,11 @@
         <location line="+2"/>
         <source>; tracks rotated so their first metre matches the truth</source>
         <translation>；轨迹已旋转，使其第一米与真值重合</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>The truth has moved less than %1 m along this axis so far: the residual rate (error over the truth&apos;s spread) is not meaningful yet.</source>
+        <translation>到目前为止，真值沿此轴的移动不足 %1 米：残差率（误差与真值离散度之比）尚无意义。</translation>
     </message>
 </context>
 <context>
@@ -3684,7 +3689,7 @@ Profile key: %4</source>
 <context>
     <name>main</name>
     <message>
-        <location filename="../ui/main.cpp" line="+73"/>
+        <location filename="../ui/main.cpp" line="+75"/>
         <source>Ground station for foot-mounted inertial navigation.</source>
         <translation>足部惯性导航地面站。</translation>
     </message>

@@ -12,6 +12,9 @@
 namespace footnav::ui {
 
 namespace {
+/// m: below this RMS spread of the truth along an axis, no residual rate is shown.
+constexpr double kMinSpreadM = 0.5;
+
 enum Row {
   kEastRange,
   kEastRmse,
@@ -161,7 +164,7 @@ void ErrorsPanel::updateTable() {
   }
   if (!s.aligned.isEmpty()) ref += tr("; tracks rotated so their first metre matches the truth");
   m_reference->setText(ref);
-  auto cell = [this](int row, std::size_t col, const QString& text) {
+  auto cell = [this](int row, std::size_t col, const QString& text, const QString& tip = {}) {
     auto* item = m_table->item(row, static_cast<int>(col));
     if (!item) {
       item = new QTableWidgetItem;
@@ -169,6 +172,7 @@ void ErrorsPanel::updateTable() {
       m_table->setItem(row, static_cast<int>(col), item);
     }
     if (item->text() != text) item->setText(text);  // each refresh: repaint only what changed
+    if (item->toolTip() != tip) item->setToolTip(tip);
   };
   const QString dash = QStringLiteral("–");
   for (std::size_t e = 0; e < kEstimatorCount; ++e) {
@@ -177,17 +181,32 @@ void ErrorsPanel::updateTable() {
     auto range = [](const app::AxisMetrics& a) {
       return QStringLiteral("[%1, %2]").arg(theme::fixed(a.minM, 3), theme::fixed(a.maxM, 3));
     };
-    auto resid = [](const app::AxisMetrics& a) {
+    // The residual rate is the error against the truth's own spread along
+    // the axis (algorithms.md 11.1): early in a walk, or on a walk along
+    // one axis, that spread is near zero and the rate means nothing.
+    // (nav/eval reports 0 % where the spread is exactly zero.)
+    auto flat = [](const app::AxisMetrics& a) {
+      if (a.residualPct <= 0.0) return a.rmseM > 0.0;
+      return a.rmseM * 100.0 / a.residualPct < kMinSpreadM;
+    };
+    auto resid = [&](const app::AxisMetrics& a) {
+      if (flat(a)) return dash;
       return QStringLiteral("%1 / %2")
           .arg(a.residualPct, 0, 'f', 1)
           .arg(a.confidencePct, 0, 'f', 1);
     };
+    const QString flatTip =
+        tr("The truth has moved less than %1 m along this axis so far: the residual rate "
+           "(error over the truth's spread) is not meaningful yet.")
+            .arg(kMinSpreadM, 0, 'f', 1);
     cell(kEastRange, e, truth ? range(m.east) : dash);
     cell(kEastRmse, e, truth ? theme::fixed(m.east.rmseM, 3) : dash);
-    cell(kEastResidual, e, truth ? resid(m.east) : dash);
+    cell(kEastResidual, e, truth ? resid(m.east) : dash,
+         truth && flat(m.east) ? flatTip : QString());
     cell(kNorthRange, e, truth ? range(m.north) : dash);
     cell(kNorthRmse, e, truth ? theme::fixed(m.north.rmseM, 3) : dash);
-    cell(kNorthResidual, e, truth ? resid(m.north) : dash);
+    cell(kNorthResidual, e, truth ? resid(m.north) : dash,
+         truth && flat(m.north) ? flatTip : QString());
     cell(kRmse2d, e, truth ? theme::fixed(m.rmse2dM, 3) : dash);
     cell(kCep50, e, truth ? theme::fixed(m.cep50M, 3) : dash);
     cell(kCep95, e, truth ? theme::fixed(m.cep95M, 3) : dash);
