@@ -12,6 +12,16 @@ constexpr std::array<int, 15> kInertialDivisors = {1,  2,  4,  5,  8,   10,  16,
                                                    25, 40, 50, 80, 100, 200, 400};
 constexpr std::array<int, 6> kMagDivisors = {1, 2, 4, 5, 10, 20};
 
+constexpr int kInertialBaseHz = 400;
+constexpr int kMagBaseHz = 20;
+
+template <std::size_t N>
+std::vector<int> ratesOf(int baseHz, const std::array<int, N>& divisors) {
+  std::vector<int> out;
+  for (int d : divisors) out.push_back(baseHz / d);
+  return out;
+}
+
 template <std::size_t N>
 int divisorFor(int baseHz, int hz, const std::array<int, N>& allowed) {
   for (int d : allowed) {
@@ -22,20 +32,26 @@ int divisorFor(int baseHz, int hz, const std::array<int, N>& allowed) {
 
 }  // namespace
 
+std::vector<int> XImu3Settings::inertialRates() {
+  return ratesOf(kInertialBaseHz, kInertialDivisors);
+}
+
+std::vector<int> XImu3Settings::magnetometerRates() { return ratesOf(kMagBaseHz, kMagDivisors); }
+
 QString XImu3Settings::validate() const {
-  if (inertialHz != 0 && divisorFor(400, inertialHz, kInertialDivisors) < 0) {
+  if (inertialHz != 0 && divisorFor(kInertialBaseHz, inertialHz, kInertialDivisors) < 0) {
     return QStringLiteral(
                "x-IMU3 inertial rate %1 Hz is not 400 Hz divided by a documented divisor "
                "(400, 200, 100, 80, 50, 40, 25, 20, 16, 10, 8, 5, 4, 2, 1)")
         .arg(inertialHz);
   }
-  if (magnetometerHz != 0 && divisorFor(20, magnetometerHz, kMagDivisors) < 0) {
+  if (magnetometerHz != 0 && divisorFor(kMagBaseHz, magnetometerHz, kMagDivisors) < 0) {
     return QStringLiteral(
                "x-IMU3 magnetometer rate %1 Hz is not 20 Hz divided by a documented divisor "
                "(20, 10, 5, 4, 2, 1)")
         .arg(magnetometerHz);
   }
-  if (accelRangeG != 16.0 && accelRangeG != 24.0) {
+  if (std::find(kAccelRangesG.begin(), kAccelRangesG.end(), accelRangeG) == kAccelRangesG.end()) {
     return QStringLiteral("the x-IMU3 accelerometer range is 24 g (16 g on units before 2020)");
   }
   return {};
@@ -69,8 +85,9 @@ std::vector<XImu3Command> xImu3StartupCommands(const XImu3Settings& s) {
   std::vector<XImu3Command> c = {
       {"ping"}, {"serial_number"}, {"firmware_version"}, {"hardware_version"}};
   if (!s.configure) return c;
-  const int di = s.inertialHz > 0 ? divisorFor(400, s.inertialHz, kInertialDivisors) : -1;
-  const int dm = s.magnetometerHz > 0 ? divisorFor(20, s.magnetometerHz, kMagDivisors) : -1;
+  const int di =
+      s.inertialHz > 0 ? divisorFor(kInertialBaseHz, s.inertialHz, kInertialDivisors) : -1;
+  const int dm = s.magnetometerHz > 0 ? divisorFor(kMagBaseHz, s.magnetometerHz, kMagDivisors) : -1;
   if (di > 0) c.push_back({"inertial_message_rate_divisor", std::to_string(di)});
   if (dm > 0) c.push_back({"magnetometer_message_rate_divisor", std::to_string(dm)});
   // Outputs footnav does not use, off to save bandwidth (section 5's start-up).

@@ -17,6 +17,7 @@
 #include <QStringList>
 #include <QTimer>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,13 @@ struct XImu3Settings {
   bool binary = true;         ///< binary data messages (else ASCII)
   bool configure = true;      ///< false: identify only, change nothing
   double accelRangeG = 24.0;  ///< 24 (current units) or 16 (units made before 2020)
+  static constexpr std::array<double, 2> kAccelRangesG = {24.0, 16.0};  ///< what validate() takes
+
+  /// The inertial rates validate() takes, highest first (400 Hz / the
+  /// documented divisors), and the magnetometer's (20 Hz / its divisors); 0
+  /// (leave as it is) is taken too.
+  [[nodiscard]] static std::vector<int> inertialRates();
+  [[nodiscard]] static std::vector<int> magnetometerRates();
 
   /// Checks the rates against the documented divisors; empty when good, else a sentence.
   [[nodiscard]] QString validate() const;
