@@ -84,7 +84,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+30"/>
+        <location filename="../ui/connection_bar.cpp" line="+32"/>
         <source>%1 B</source>
         <translation>%1 B</translation>
     </message>
@@ -2089,7 +2089,7 @@
 <context>
     <name>footnav::ui::ConnectionBar</name>
     <message>
-        <location filename="../ui/connection_bar.cpp" line="+94"/>
+        <location filename="../ui/connection_bar.cpp" line="+104"/>
         <source>Connection</source>
         <translation>连接</translation>
     </message>
@@ -2159,28 +2159,33 @@
         <translation>命令</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Commands the window sends an FNB1 module on every connect</source>
-        <translation>每次连接时本窗口向 FNB1 模块发送的命令</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Ask for the device info</source>
         <translation>请求设备信息</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+14"/>
         <source>Start streaming at the module&apos;s rate (stop on disconnect)</source>
         <translation>以模块的速率开始发送数据（断开时停止）</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+143"/>
+        <location line="-11"/>
+        <location line="+164"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-142"/>
+        <location line="-168"/>
+        <source>Commands the window sends an FNB1 module on every connect, and the link settings</source>
+        <translation>窗口在每次连接时向 FNB1 模块发送的命令，以及链路设置</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Link settings…</source>
+        <translation>链路设置…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Record</source>
         <translation>录制</translation>
     </message>
@@ -2190,7 +2195,12 @@
         <translation>录制实时链路：样本存为 footnav CSV 日志，并保存原始字节</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
+        <source>Start streaming at %1 Hz (stop on disconnect)</source>
+        <translation>以 %1 Hz 开始发送数据（断开时停止）</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Demo: virtual foot module (paper route)</source>
         <translation>演示：虚拟足部模块（论文路线）</translation>
     </message>
@@ -2200,8 +2210,8 @@
         <translation>%1（→ %2）</translation>
     </message>
     <message>
-        <location line="-11"/>
-        <location line="+143"/>
+        <location line="-30"/>
+        <location line="+164"/>
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
@@ -2556,6 +2566,119 @@
         <location line="+1"/>
         <source>stance</source>
         <translation>支撑相</translation>
+    </message>
+</context>
+<context>
+    <name>footnav::ui::LinkSettingsDialog</name>
+    <message>
+        <location filename="../ui/link_settings_dialog.cpp" line="+23"/>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Leave as it is</source>
+        <translation>保持不变</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Link settings</source>
+        <translation>链路设置</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The module&apos;s default</source>
+        <translation>模块的默认值</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The rate of the FNB1 start command the Commands menu sends on connect (footnav-cli --start-rate)</source>
+        <translation>“命令”菜单在连接时发送的 FNB1 开始命令的速率（footnav-cli --start-rate）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FNB1 start rate:</source>
+        <translation>FNB1 开始速率：</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>x-IMU3: the inertial rate to set on connect (--ximu3-rate)</source>
+        <translation>x-IMU3：连接时设置的惯性数据速率（--ximu3-rate）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>x-IMU3 inertial rate:</source>
+        <translation>x-IMU3 惯性数据速率：</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>x-IMU3: the magnetometer rate to set on connect (--ximu3-mag-rate)</source>
+        <translation>x-IMU3：连接时设置的磁力计速率（--ximu3-mag-rate）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>x-IMU3 magnetometer rate:</source>
+        <translation>x-IMU3 磁力计速率：</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Binary</source>
+        <translation>二进制</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ASCII</source>
+        <translation>ASCII</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>x-IMU3: the data messages to ask for (--ximu3-form)</source>
+        <translation>x-IMU3：请求的数据消息格式（--ximu3-form）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>x-IMU3 data messages:</source>
+        <translation>x-IMU3 数据消息：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Only identify the device; change none of its settings</source>
+        <translation>仅识别设备，不更改其任何设置</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>x-IMU3: --ximu3-keep-settings</source>
+        <translation>x-IMU3：--ximu3-keep-settings</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>x-IMU3 settings:</source>
+        <translation>x-IMU3 设置：</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 g</source>
+        <translation>%1 g</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>x-IMU3: the accelerometer&apos;s range, for the clipping count (--accel-range; 16 g on units made before 2020)</source>
+        <translation>x-IMU3：加速度计量程，用于削顶计数（--accel-range；2020 年以前的设备为 16 g）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>x-IMU3 accelerometer range:</source>
+        <translation>x-IMU3 加速度计量程：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Applies at the next connect.</source>
+        <translation>下次连接时生效。</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,7 @@
 #include "ui/connection_bar.hpp"
 
+#include "ui/link_settings_dialog.hpp"
+
 #include <QDir>
 #include <QEvent>
 #include <QFileInfo>
@@ -34,7 +36,9 @@ QString humanBytes(qint64 b) {
 }  // namespace
 
 ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
-    : QToolBar(parent), m_ports(std::move(ports)) {
+    : QToolBar(parent),
+      m_ports(std::move(ports)),
+      m_linkSettings(app::AppSettings().linkSettings()) {
   setObjectName(QStringLiteral("connectionBar"));
   setMovable(false);
   m_sourceLabel = new QLabel;
@@ -63,7 +67,8 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
     m_encoding->addItem(QString(), QString::fromLatin1(code));
   }
   addWidget(m_encoding);
-  // FNB1's host commands on connect (footnav-cli --request-info, --start-rate 0).
+  // FNB1's host commands on connect (footnav-cli --request-info, --start-rate),
+  // and the link settings (the start rate, the x-IMU3's: --ximu3-*).
   m_commands = new QToolButton;
   m_commands->setObjectName(QStringLiteral("hostCommands"));
   m_commands->setPopupMode(QToolButton::InstantPopup);
@@ -74,10 +79,17 @@ ConnectionBar::ConnectionBar(app::PortEnumerator ports, QWidget* parent)
   m_sendStart = menu->addAction(QString());
   m_sendStart->setCheckable(true);
   m_sendStart->setObjectName(QStringLiteral("sendStart"));
+  menu->addSeparator();
+  m_linkSettingsAction = menu->addAction(QString());
+  m_linkSettingsAction->setObjectName(QStringLiteral("linkSettings"));
+  connect(m_linkSettingsAction, &QAction::triggered, this, [this] { openLinkSettings(); });
   m_commands->setMenu(menu);
   addWidget(m_commands);
-  connect(m_encoding, &QComboBox::currentIndexChanged, this,
-          [this](int i) { m_commands->setEnabled(i >= 0 && i <= 2); });  // FNB1's encodings
+  connect(m_encoding, &QComboBox::currentIndexChanged, this, [this](int i) {
+    const bool fnb1 = i >= 0 && i <= 2;  // FNB1's encodings
+    m_requestInfo->setEnabled(fnb1);
+    m_sendStart->setEnabled(fnb1);
+  });
   addSeparator();
   m_connect = new QToolButton;
   m_connect->setIcon(QIcon(QStringLiteral(":/footnav/icons/connect.svg")));
@@ -146,15 +158,36 @@ void ConnectionBar::retranslateUi() {
          "by the stream), the x-IMU3 forced, or OpenShoe / oblu (told to start on connect; "
          "lossless: every package is acknowledged)"));
   m_commands->setText(tr("Commands"));
-  m_commands->setToolTip(tr("Commands the window sends an FNB1 module on every connect"));
+  m_commands->setToolTip(
+      tr("Commands the window sends an FNB1 module on every connect, and the link settings"));
   m_requestInfo->setText(tr("Ask for the device info"));
-  m_sendStart->setText(tr("Start streaming at the module's rate (stop on disconnect)"));
+  showStartRate();
+  m_linkSettingsAction->setText(tr("Link settings…"));
   m_connect->setText(m_live ? tr("Disconnect") : tr("Connect"));
   m_record->setText(tr("Record"));
   m_record->setToolTip(tr("Record the live link: samples as a footnav CSV log and the raw bytes"));
   showRecording();
   m_deviceShown.clear();  // made again even when the device said nothing new
   showDevice();
+}
+
+void ConnectionBar::showStartRate() {
+  m_sendStart->setText(
+      m_linkSettings.startRateHz == 0
+          ? tr("Start streaming at the module's rate (stop on disconnect)")
+          : tr("Start streaming at %1 Hz (stop on disconnect)").arg(m_linkSettings.startRateHz));
+}
+
+LinkSettingsDialog* ConnectionBar::openLinkSettings() {
+  auto* dlg = new LinkSettingsDialog(m_linkSettings, this);
+  dlg->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dlg, &QDialog::accepted, this, [this, dlg] {
+    m_linkSettings = dlg->settings();
+    app::AppSettings().setLinkSettings(m_linkSettings);
+    showStartRate();
+  });
+  dlg->open();
+  return dlg;
 }
 
 QString ConnectionBar::demoText() { return tr("Demo: virtual foot module (paper route)"); }
@@ -265,6 +298,7 @@ app::SourceSpec ConnectionBar::spec() const {
   bool ok = false;
   const int baud = m_baud->currentText().toInt(&ok);
   s.baud = ok && baud > 0 ? baud : 921600;
+  s.xImu3 = m_linkSettings.xImu3;  // an x-IMU3 forced, or found by Auto (and the demo's)
   const QString code = m_encoding->currentData().toString();
   if (code.startsWith(QLatin1String("openshoe"))) {
     // OpenShoe streams only when told to: raw IMU output at every tick on connect.
@@ -279,7 +313,8 @@ app::SourceSpec ConnectionBar::spec() const {
     return s;
   }
   s.requestInfo = m_requestInfo->isChecked();
-  if (m_sendStart->isChecked()) s.startRateHz = 0;  // 0: the module's default rate
+  if (m_sendStart->isChecked())
+    s.startRateHz = m_linkSettings.startRateHz;  // 0: the module's default
   return s;
 }
 

@@ -1,12 +1,14 @@
 // The connection toolbar: source (the demo's virtual module or a serial
 // port, refreshed on hot-plug, its /dev/serial/by-id names, or any path typed
 // in: a pty, a udev symlink), baud, encoding or protocol (FNB1, x-IMU3,
-// OpenShoe), FNB1's host commands on connect, connect/disconnect, and the
+// OpenShoe), FNB1's host commands on connect and the link settings
+// (LinkSettingsDialog: the start rate, the x-IMU3's), connect/disconnect, and the
 // recording button with elapsed time and size. A language change re-sets
 // every text it owns in place (retranslateUi), keeping what is selected,
 // typed and connected.
 #pragma once
 
+#include "app/settings.hpp"
 #include "app/sources.hpp"
 #include "app/worker.hpp"
 
@@ -18,6 +20,8 @@
 #include <QToolButton>
 
 namespace footnav::ui {
+
+class LinkSettingsDialog;
 
 class ConnectionBar : public QToolBar {
   Q_OBJECT
@@ -46,6 +50,11 @@ class ConnectionBar : public QToolBar {
   void setBaud(qint32 baud);
   void setStatus(const app::WorkerStatus& status);
   void refreshPorts();
+  /// The link settings spec() puts in (AppSettings' at construction, then what the dialog kept).
+  [[nodiscard]] const app::LinkSettings& linkSettings() const { return m_linkSettings; }
+  /// Opens the "Link settings" dialog (window-modal, not waiting for it): OK
+  /// keeps its values here and in AppSettings, Cancel changes nothing.
+  LinkSettingsDialog* openLinkSettings();
   [[nodiscard]] QComboBox* sourceBox() const { return m_source; }
   [[nodiscard]] QToolButton* connectButton() const { return m_connect; }
   [[nodiscard]] QToolButton* recordButton() const { return m_record; }
@@ -70,6 +79,8 @@ class ConnectionBar : public QToolBar {
   /// links), a path being typed kept as typed.
   void retranslateSources();
   void showRecording();
+  /// The start command's text, with the rate the link settings chose.
+  void showStartRate();
   void showDevice();
   [[nodiscard]] static QString demoText();
   [[nodiscard]] static QString linkText(const QString& link, const QString& target);
@@ -85,6 +96,8 @@ class ConnectionBar : public QToolBar {
   QToolButton* m_commands;
   QAction* m_requestInfo;
   QAction* m_sendStart;
+  QAction* m_linkSettingsAction;
+  app::LinkSettings m_linkSettings;
   QToolButton* m_connect;
   QToolButton* m_record;
   QLabel* m_recording;

@@ -265,7 +265,7 @@ void TstWindow::connectionBarOffersTheProtocolsAndCommandsOfTheCli() {
   QCOMPARE(s.kind, app::SourceSpec::Kind::Serial);
   QVERIFY(s.protocol == link::LinkProtocol::Fnb1);
   QVERIFY(!s.startRateHz && !s.requestInfo);
-  QVERIFY(commands->isEnabled());
+  QVERIFY(commands->isEnabled() && info->isEnabled() && start->isEnabled());
   info->setChecked(true);
   start->setChecked(true);
   s = bar->spec();  // footnav-cli --request-info --start-rate 0
@@ -277,7 +277,9 @@ void TstWindow::connectionBarOffersTheProtocolsAndCommandsOfTheCli() {
   QVERIFY(s.protocol == link::LinkProtocol::XImu3);
   QVERIFY(s.encoding == io::Encoding::XImu3);
   QVERIFY(!s.requestInfo && !s.startRateHz);
-  QVERIFY(!commands->isEnabled());
+  // The menu stays (its Link settings are the x-IMU3's too); FNB1's commands are off.
+  QVERIFY(commands->isEnabled());
+  QVERIFY(!info->isEnabled() && !start->isEnabled());
   // OpenShoe (--protocol openshoe --start-rate 0 [--lossless]): started on connect.
   protocol->setCurrentIndex(protocol->findData(QStringLiteral("openshoe")));
   s = bar->spec();
