@@ -2242,7 +2242,7 @@
 <context>
     <name>footnav::ui::ErrorsPanel</name>
     <message>
-        <location filename="../ui/errors_panel.cpp" line="+44" />
+        <location filename="../ui/errors_panel.cpp" line="+47" />
         <source>East error</source>
         <translation>East error</translation>
     </message>
@@ -2376,6 +2376,11 @@
         <location line="+2" />
         <source>; tracks rotated so their first metre matches the truth</source>
         <translation>; tracks rotated so their first metre matches the truth</translation>
+    </message>
+    <message>
+        <location line="+34" />
+        <source>The truth has moved less than %1 m along this axis so far: the residual rate (error over the truth's spread) is not meaningful yet.</source>
+        <translation>The truth has moved less than %1 m along this axis so far: the residual rate (error over the truth's spread) is not meaningful yet.</translation>
     </message>
 </context>
 <context>

@@ -2372,7 +2372,7 @@
         <translation>；轨迹已旋转，使其第一米与真值重合</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>The truth has moved less than %1 m along this axis so far: the residual rate (error over the truth&apos;s spread) is not meaningful yet.</source>
         <translation>到目前为止，真值沿此轴的移动不足 %1 米：残差率（误差与真值离散度之比）尚无意义。</translation>
     </message>
