@@ -18,6 +18,7 @@ constexpr int kMagBaseHz = 20;
 template <std::size_t N>
 std::vector<int> ratesOf(int baseHz, const std::array<int, N>& divisors) {
   std::vector<int> out;
+  out.reserve(N);
   for (int d : divisors) out.push_back(baseHz / d);
   return out;
 }
