@@ -108,6 +108,9 @@ void TstLinkSettings::dialogValuesReachTheSpecAndSurviveARestart() {
   choose(dlg->findChild<QComboBox*>(QStringLiteral("ximu3MagRate")), 5);
   choose(dlg->findChild<QComboBox*>(QStringLiteral("ximu3Form")), false);  // ASCII
   choose(dlg->findChild<QComboBox*>(QStringLiteral("accelRange")), 16.0);
+  // FOOTNAV_SHOT=FILE.png saves the dialog as filled in, to look at.
+  if (qEnvironmentVariableIsSet("FOOTNAV_SHOT"))
+    dlg->grab().save(qEnvironmentVariable("FOOTNAV_SHOT"));
   dlg->accept();
 
   // FNB1 with the start command: footnav-cli --start-rate 250.
