@@ -2200,12 +2200,7 @@
         <translation>以 %1 Hz 开始发送数据（断开时停止）</translation>
     </message>
     <message>
-        <location line="+15"/>
-        <source>Demo: virtual foot module (paper route)</source>
-        <translation>演示：虚拟足部模块（论文路线）</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+18"/>
         <source>%1 (→ %2)</source>
         <translation>%1（→ %2）</translation>
     </message>
@@ -2216,7 +2211,12 @@
         <translation>断开</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="-137"/>
+        <source>Demo: virtual foot module (a generated office)</source>
+        <translation>演示：虚拟足部模块（生成的办公室）</translation>
+    </message>
+    <message>
+        <location line="+151"/>
         <source>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</source>
         <translation>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; 录制 %1:%2  %3</translation>
     </message>
