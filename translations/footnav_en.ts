@@ -2205,7 +2205,12 @@
         <translation>Start streaming at %1 Hz (stop on disconnect)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+15"/>
+        <source>Demo: virtual module (office)</source>
+        <translation>Demo: virtual module (office)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>%1 (→ %2)</source>
         <translation>%1 (→ %2)</translation>
     </message>
@@ -2216,12 +2221,7 @@
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location line="-137"/>
-        <source>Demo: virtual foot module (a generated office)</source>
-        <translation>Demo: virtual foot module (a generated office)</translation>
-    </message>
-    <message>
-        <location line="+151"/>
+        <location line="+14"/>
         <source>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</source>
         <translation>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</translation>
     </message>

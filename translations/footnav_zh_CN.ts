@@ -2200,7 +2200,12 @@
         <translation>以 %1 Hz 开始发送数据（断开时停止）</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+15"/>
+        <source>Demo: virtual module (office)</source>
+        <translation>演示：虚拟模块（办公室）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>%1 (→ %2)</source>
         <translation>%1（→ %2）</translation>
     </message>
@@ -2211,12 +2216,7 @@
         <translation>断开</translation>
     </message>
     <message>
-        <location line="-137"/>
-        <source>Demo: virtual foot module (a generated office)</source>
-        <translation>演示：虚拟足部模块（生成的办公室）</translation>
-    </message>
-    <message>
-        <location line="+151"/>
+        <location line="+14"/>
         <source>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; REC %1:%2  %3</source>
         <translation>&lt;span style=&apos;color:#C62828&apos;&gt;●&lt;/span&gt; 录制 %1:%2  %3</translation>
     </message>

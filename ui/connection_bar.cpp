@@ -190,7 +190,7 @@ LinkSettingsDialog* ConnectionBar::openLinkSettings() {
   return dlg;
 }
 
-QString ConnectionBar::demoText() { return tr("Demo: virtual foot module (a generated office)"); }
+QString ConnectionBar::demoText() { return tr("Demo: virtual module (office)"); }
 
 QString ConnectionBar::linkText(const QString& link, const QString& target) {
   return tr("%1 (→ %2)").arg(link, QFileInfo(target).fileName());

@@ -377,7 +377,7 @@ void TstWindowRetranslate::liveTextsFollowTheState() {
   auto* live = w->timeline()->findChild<QToolButton*>(QStringLiteral("followLive"));
   QVERIFY(live->isVisibleTo(w->timeline()));
   const QString demo = conn->sourceBox()->currentText();
-  QCOMPARE(demo, QStringLiteral("Demo: virtual foot module (a generated office)"));
+  QCOMPARE(demo, QStringLiteral("Demo: virtual module (office)"));
 
   QVERIFY(switchTo("zh_CN"));
   QTRY_COMPARE(conn->connectButton()->text(), QStringLiteral("断开"));  // still connected
@@ -389,7 +389,7 @@ void TstWindowRetranslate::liveTextsFollowTheState() {
            qPrintable(conn->recordingLabel()->text()));
   QCOMPARE(live->text(), QStringLiteral("● 实时"));
   QVERIFY(live->isVisibleTo(w->timeline()));
-  QCOMPARE(conn->sourceBox()->currentText(), QStringLiteral("演示：虚拟足部模块（生成的办公室）"));
+  QCOMPARE(conn->sourceBox()->currentText(), QStringLiteral("演示：虚拟模块（办公室）"));
   QCOMPARE(conn->spec().kind, app::SourceSpec::Kind::Demo);
   // The status bar's source says "connected" in Chinese.
   const QString connected =
@@ -429,13 +429,13 @@ void TstWindowRetranslate::sourceItemsKeepTheSelection() {
   QCOMPARE(bar.spec().kind, app::SourceSpec::Kind::Serial);
   QCOMPARE(bar.spec().port, link);
   const int demo = bar.sourceBox()->findData(QStringLiteral("demo:"));
-  QCOMPARE(bar.sourceBox()->itemText(demo), QStringLiteral("演示：虚拟足部模块（生成的办公室）"));
+  QCOMPARE(bar.sourceBox()->itemText(demo), QStringLiteral("演示：虚拟模块（办公室）"));
 
   QVERIFY(switchTo("en"));
   QTRY_COMPARE(bar.sourceBox()->currentText(), link + QStringLiteral(" (→ null)"));
   QCOMPARE(bar.spec().port, link);
   QCOMPARE(bar.sourceBox()->itemText(demo),
-           QStringLiteral("Demo: virtual foot module (a generated office)"));
+           QStringLiteral("Demo: virtual module (office)"));
 }
 
 void TstWindowRetranslate::settingsDialogsApplySwitchesTheBars() {
