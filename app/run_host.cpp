@@ -1,8 +1,7 @@
 #include "app/run_host.hpp"
 
-#include "app/map_stage.hpp"
-
 #include "app/batch_handoff.hpp"
+#include "app/map_stage.hpp"
 
 #include "nav/analysis/prefilter.hpp"
 #include "nav/attitude/rotation.hpp"

@@ -151,10 +151,8 @@ int run(const QStringList& args) {
   for (const auto& n : file.notices) std::fprintf(stderr, "warning: %s\n", n.c_str());
   if (log.samples.empty()) return inputError(cmd, setup.logName + ": the log holds no samples");
   if (setup.walls) {
-    if (givenStart) {
-      setup.mapStart = givenStart;
-    } else if ((setup.mapStart = app::mapStartFromTruth(setup.truth))) {
-    } else {
+    setup.mapStart = givenStart ? givenStart : app::mapStartFromTruth(setup.truth);
+    if (!setup.mapStart) {
       return usageError(cmd, "--plan needs --start X,Y,YAW_DEG (or a truth with a yaw column)");
     }
   }
