@@ -161,6 +161,7 @@ int exportAndQuit(int argc, char** argv) {
       return 3;
     }
     map.planName = planPath.toStdString();
+    why.clear();
     anchor = footnav::app::readPlanAnchor(planPath, &why);
     if (!why.isEmpty()) std::fprintf(stderr, "footnav: %s\n", qPrintable(why));
     host.setMapSetup(map);
