@@ -434,8 +434,7 @@ void TstWindowRetranslate::sourceItemsKeepTheSelection() {
   QVERIFY(switchTo("en"));
   QTRY_COMPARE(bar.sourceBox()->currentText(), link + QStringLiteral(" (→ null)"));
   QCOMPARE(bar.spec().port, link);
-  QCOMPARE(bar.sourceBox()->itemText(demo),
-           QStringLiteral("Demo: virtual module (office)"));
+  QCOMPARE(bar.sourceBox()->itemText(demo), QStringLiteral("Demo: virtual module (office)"));
 }
 
 void TstWindowRetranslate::settingsDialogsApplySwitchesTheBars() {
