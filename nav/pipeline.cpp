@@ -178,9 +178,11 @@ struct Pipeline::Impl {
 
     StepContext ctx;
     ctx.stance = st.stance;
+    if (prevStance && !st.stance) endStance();
     stanceSamples = (st.stance && prevStance) ? stanceSamples + 1 : 0;
     prevStance = st.stance;
     ctx.stanceSamples = stanceSamples;
+    ctx.recentStanceSamples = recentStance;
     ctx.fusionBefore = fusion.attitude();
     fusion.update(s, dt, st.stance);
     ctx.fusionAfter = fusion.attitude();
@@ -198,9 +200,17 @@ struct Pipeline::Impl {
     pendingResume.reset();
   }
 
+  /// The stance that just ended joins the recent ones (StepContext::recentStanceSamples).
+  void endStance() {
+    stanceLengths.push_back(stanceSamples + 1);
+    if (stanceLengths.size() > 5) stanceLengths.pop_front();
+    recentStance = stanceLengths.size() == 5 ? medianOfRecent(stanceLengths) : 0;
+  }
+
   /// A sample in or after a gap, before the next stance: nothing moves.
   void hold(const ImuSample& s, const DetectorStats& st, bool irregular,
             std::vector<NavEpoch>& out) {
+    if (prevStance) endStance();  // a gap cuts it short: what it was counts
     stanceSamples = 0;
     prevStance = false;
     NavEpoch& e = out.emplace_back();
@@ -283,6 +293,8 @@ struct Pipeline::Impl {
   SampleClock clock{1.0 / rateHz};
   bool prevStance = false;
   std::size_t stanceSamples = 0;
+  std::deque<std::size_t> stanceLengths;  ///< samples, the last five stances
+  std::size_t recentStance = 0;           ///< their median once there are five
   std::size_t clamped = 0;
   RunCounters counters;
   bool bridging = false;

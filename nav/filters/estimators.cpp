@@ -143,8 +143,6 @@ void KfEstimator::reset(const EstimatorInit& init) {
   m_zaruSum.setZero();
   m_refusing = false;
   m_recoveries = 0;
-  m_stanceLength = 0;
-  m_stanceLengths.clear();
   m_info = UpdateInfo{};
   clearStanceHistory();
 }
@@ -236,23 +234,14 @@ void KfEstimator::headingUpdate(const ImuSample& s, const StepContext& ctx) {
   // field strength and dip must match the alignment's, the stance must have
   // settled, and the innovation must be plausible. About 10 updates a second.
   if (!m_mag.enabled || m_magRef <= 0.0 || !s.hasMag()) return;
-  // The stance's length, for the settle time of the walks to come.
-  if (ctx.stanceSamples == 0 && m_stanceLength > 0) {
-    m_stanceLengths.push_back(m_stanceLength);
-    if (m_stanceLengths.size() > kStanceLengths) m_stanceLengths.erase(m_stanceLengths.begin());
-  }
-  m_stanceLength = ctx.stanceSamples + 1;
   // Settle for minStanceSeconds, or for 4/5 of the walker's recent stances
-  // (median of the last kStanceLengths) where those are shorter, a fast
-  // walk's or a run's: else such a walk gets no heading at all. The heading
-  // is still taken late in the stance, after the most zero-velocity updates
-  // have levelled the attitude it is computed with.
+  // where those are shorter, a fast walk's or a run's: else such a walk gets
+  // no heading at all. The heading is still taken late in the stance, after
+  // the most zero-velocity updates have levelled the attitude it is computed
+  // with.
   auto settle = static_cast<std::size_t>(std::lround(m_mag.minStanceSeconds * m_rateHz));
-  if (m_stanceLengths.size() >= kStanceLengths) {
-    std::array<std::size_t, kStanceLengths> l{};
-    std::copy(m_stanceLengths.begin(), m_stanceLengths.end(), l.begin());
-    std::nth_element(l.begin(), l.begin() + kStanceLengths / 2, l.end());
-    settle = std::min(settle, std::max<std::size_t>(1, l[kStanceLengths / 2] * 4 / 5));
+  if (ctx.recentStanceSamples > 0) {
+    settle = std::min(settle, std::max<std::size_t>(1, ctx.recentStanceSamples * 4 / 5));
   }
   const auto every =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(m_rateHz / 10.0)));

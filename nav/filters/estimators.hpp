@@ -23,7 +23,10 @@ namespace footnav {
 /// Everything an estimator sees at one sample besides the sample itself.
 struct StepContext {
   bool stance = false;
-  std::size_t stanceSamples = 0;         ///< samples since this stance began (0 = first)
+  std::size_t stanceSamples = 0;  ///< samples since this stance began (0 = first)
+  /// Samples of the walker's recent stances: the median of the last five
+  /// (0 until five have ended).
+  std::size_t recentStanceSamples = 0;
   Quat fusionBefore = Quat::Identity();  ///< fusion attitude before this sample
   Quat fusionAfter = Quat::Identity();   ///< and after it
 };
@@ -141,10 +144,6 @@ class KfEstimator : public Estimator {
   double m_refusedSince = 0.0;
   int m_refusedCount = 0;
   std::size_t m_recoveries = 0;
-  // Stance lengths, samples, for the heading's settle time.
-  static constexpr std::size_t kStanceLengths = 5;
-  std::size_t m_stanceLength = 0;
-  std::vector<std::size_t> m_stanceLengths;
 };
 
 class OekfEstimator final : public KfEstimator {

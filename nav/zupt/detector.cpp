@@ -196,18 +196,22 @@ double ZuptDetector::threshold(double stat, double gyroNorm) {
   return tau;
 }
 
+std::size_t medianOfRecent(const std::deque<std::size_t>& recent) {
+  std::array<std::size_t, 5> p{};
+  const auto n = static_cast<std::ptrdiff_t>(std::min<std::size_t>(recent.size(), p.size()));
+  if (n == 0) return 0;
+  std::copy(recent.end() - n, recent.end(), p.begin());
+  std::nth_element(p.begin(), p.begin() + n / 2, p.begin() + n);
+  return p[static_cast<std::size_t>(n / 2)];
+}
+
 void ZuptDetector::watch(std::size_t k, bool stance) {
   if (stance && !m_prevStance) {  // a stance begins
     if (m_seenStance) {
       m_periods.push_back(k - m_lastStanceStart);
       if (m_periods.size() > 5) m_periods.pop_front();
       m_longestNoStance = std::max(m_longestNoStance, k - m_lastStanceEnd);
-      // The stride period: the median of the last few stance-to-stance times.
-      std::array<std::size_t, 5> p{};
-      std::copy(m_periods.begin(), m_periods.end(), p.begin());
-      const auto n = static_cast<std::ptrdiff_t>(m_periods.size());
-      std::nth_element(p.begin(), p.begin() + n / 2, p.begin() + n);
-      m_period = p[static_cast<std::size_t>(n / 2)];
+      m_period = medianOfRecent(m_periods);  // the stride period
     }
     m_lastStanceStart = k;
     m_seenStance = true;

@@ -19,6 +19,10 @@
 
 namespace footnav {
 
+/// The median (the upper one for an even count) of at most five recent
+/// counts: the detector's stride period, the pipeline's stance length.
+[[nodiscard]] std::size_t medianOfRecent(const std::deque<std::size_t>& recent);
+
 class ZuptDetector {
  public:
   ZuptDetector(const DetectorConfig& cfg, double gravity, double rateHz);
