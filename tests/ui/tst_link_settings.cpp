@@ -4,6 +4,7 @@
 // AppSettings and a new bar read them), and Cancel or Escape changes nothing.
 #include "ui/connection_bar.hpp"
 #include "ui/link_settings_dialog.hpp"
+#include "window_test_util.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -12,7 +13,6 @@
 #include <QPointer>
 #include <QSettings>
 #include <QSpinBox>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -40,9 +40,8 @@ class TstLinkSettings : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
     QVERIFY(m_settingsDir.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, m_settingsDir.path());
+    testing::useSettingsIn(m_settingsDir.path());
     QSettings(QStringLiteral("footnav"), QStringLiteral("footnav")).clear();
   }
   void init() { app::AppSettings().setLinkSettings(app::LinkSettings{}); }

@@ -6,9 +6,8 @@
 #include "nav/sim/simulator.hpp"
 #include "ui/errors_panel.hpp"
 #include "ui/main_window.hpp"
+#include "window_test_util.hpp"
 
-#include <QSignalSpy>
-#include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -26,8 +25,14 @@ constexpr int kNorthResidualRow = 5;
 class TstTable4 : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+  void initTestCase() {
+    QVERIFY(m_settingsDir.isValid());
+    testing::useSettingsIn(m_settingsDir.path());
+  }
   void residualRateNeedsATruthThatMoved();
+
+ private:
+  QTemporaryDir m_settingsDir;
 };
 
 void TstTable4::residualRateNeedsATruthThatMoved() {
@@ -43,15 +48,9 @@ void TstTable4::residualRateNeedsATruthThatMoved() {
   io::writeLogFile(walk.toStdString(), r.log);
   io::writeTruthFile(dir.filePath(QStringLiteral("walk_truth.csv")).toStdString(), r.truth);
 
-  MainWindow w(app::defaultSourceFactory(), [] { return QList<link::PortInfo>{}; });
-  w.resize(1600, 1000);
-  w.show();
-  QSignalSpy loaded(&w, &MainWindow::loadFinished);
-  w.openFile(walk);
-  QVERIFY(loaded.wait(60000));
-  QVERIFY2(loaded.at(0).at(0).toBool(), qPrintable(loaded.at(0).at(1).toString()));
-  w.refreshNow();
-  QTableWidget* t = w.errorsPanel()->table();
+  const auto w = testing::makeWindow();
+  QVERIFY(testing::loadWalk(*w, walk));
+  QTableWidget* t = w->errorsPanel()->table();
   for (int col = 0; col < 3; ++col) {
     const QTableWidgetItem* north = t->item(kNorthResidualRow, col);
     const QTableWidgetItem* east = t->item(kEastResidualRow, col);
