@@ -27,11 +27,13 @@ SourceFactory defaultSourceFactory() {
     link::VirtualModuleConfig cfg;
     cfg.sourceName = "floor:office";
     cfg.loop = spec.demoLoop;
-    const bool xImu3 = spec.protocol == link::LinkProtocol::XImu3;
-    cfg.encoding = xImu3 ? io::Encoding::XImu3
-                   : spec.encoding == io::Encoding::Text || spec.encoding == io::Encoding::XImu3
-                       ? spec.encoding
-                       : io::Encoding::Binary;
+    // The x-IMU3 protocol or encoding makes the demo an x-IMU3; text stays text.
+    if (spec.protocol == link::LinkProtocol::XImu3 || spec.encoding == io::Encoding::XImu3) {
+      cfg.encoding = io::Encoding::XImu3;
+    } else {
+      cfg.encoding =
+          spec.encoding == io::Encoding::Text ? io::Encoding::Text : io::Encoding::Binary;
+    }
     return std::make_unique<link::VirtualModuleSource>(
         sim::simulate(demoSimConfig(spec.demoRateHz)).log, cfg, spec.demoSpeed);
   };
